@@ -1,0 +1,124 @@
+//! PNG encoding of images and masks, and the atomic file write every writer in the project uses.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use crate::{Image, Mask};
+
+/// A failure to read or write an image file; names the file and what to do.
+#[derive(Debug, thiserror::Error)]
+pub enum IoError {
+    #[error("{path}: {source}")]
+    Io { path: PathBuf, source: std::io::Error },
+    #[error("{path}: not a readable PNG ({source}); regenerate it (e.g. `shadecheck bless`)")]
+    Decode { path: PathBuf, source: image::ImageError },
+    #[error("{path}: expected a {expected} PNG, found {found:?}; regenerate it (e.g. `shadecheck bless`)")]
+    Format { path: PathBuf, expected: &'static str, found: image::ColorType },
+    #[error("{path}: could not encode PNG: {source}")]
+    Encode { path: PathBuf, source: image::ImageError },
+}
+
+/// Writes `bytes` to `path` atomically: into a temporary file beside it, flushed to disk, then renamed
+/// over `path`. An interrupted run leaves either the old file or the new one, never a torn one.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
+    let io = |source| IoError::Io { path: path.to_path_buf(), source };
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(io)?;
+    }
+    let file_name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{file_name}.{}.tmp", std::process::id()));
+    let result = (|| {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        std::fs::rename(&tmp, path)
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result.map_err(io)
+}
+
+fn encode_png(path: &Path, width: u32, height: u32, raw: &[u8], color: image::ExtendedColorType) -> Result<Vec<u8>, IoError> {
+    use image::ImageEncoder;
+    let mut out = Vec::new();
+    image::codecs::png::PngEncoder::new(&mut out)
+        .write_image(raw, width, height, color)
+        .map_err(|source| IoError::Encode { path: path.to_path_buf(), source })?;
+    Ok(out)
+}
+
+fn decode_png(path: &Path) -> Result<image::DynamicImage, IoError> {
+    let bytes = std::fs::read(path).map_err(|source| IoError::Io { path: path.to_path_buf(), source })?;
+    image::load_from_memory_with_format(&bytes, image::ImageFormat::Png)
+        .map_err(|source| IoError::Decode { path: path.to_path_buf(), source })
+}
+
+/// Writes `image` as a 16-bit RGBA PNG (values quantized by [`Image::to_unorm16`]), atomically.
+pub fn write_rgba16_png(path: &Path, image: &Image) -> Result<(), IoError> {
+    let raw: Vec<u8> = image.to_unorm16().iter().flat_map(|p| p.iter().flat_map(|c| c.to_ne_bytes())).collect();
+    let png = encode_png(path, image.width, image.height, &raw, image::ExtendedColorType::Rgba16)?;
+    write_atomic(path, &png)
+}
+
+/// Reads a 16-bit RGBA PNG written by [`write_rgba16_png`]; returns its raw 16-bit codes and dimensions.
+pub fn read_rgba16_png(path: &Path) -> Result<(u32, u32, Vec<[u16; 4]>), IoError> {
+    match decode_png(path)? {
+        image::DynamicImage::ImageRgba16(buf) => {
+            let (w, h) = buf.dimensions();
+            let data = buf.as_raw().chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect();
+            Ok((w, h, data))
+        }
+        other => Err(IoError::Format { path: path.to_path_buf(), expected: "16-bit RGBA", found: other.color() }),
+    }
+}
+
+/// Writes `mask` as an 8-bit grayscale PNG: each pixel's value is its flag bits × 85
+/// (0 = compared, 85 = coverage, 170 = depth, 255 = both), so it is readable in any viewer.
+pub fn write_mask_png(path: &Path, mask: &Mask) -> Result<(), IoError> {
+    let raw: Vec<u8> = mask.flags.iter().map(|f| f * 85).collect();
+    let png = encode_png(path, mask.width, mask.height, &raw, image::ExtendedColorType::L8)?;
+    write_atomic(path, &png)
+}
+
+/// Reads a mask written by [`write_mask_png`].
+pub fn read_mask_png(path: &Path) -> Result<Mask, IoError> {
+    match decode_png(path)? {
+        image::DynamicImage::ImageLuma8(buf) => {
+            let (width, height) = buf.dimensions();
+            Ok(Mask { width, height, flags: buf.as_raw().iter().map(|v| v / 85).collect() })
+        }
+        other => Err(IoError::Format { path: path.to_path_buf(), expected: "8-bit grayscale", found: other.color() }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Exemption;
+
+    #[test]
+    fn png16_and_mask_round_trip() {
+        let dir = std::env::temp_dir().join(format!("framebuffer-io-{}", std::process::id()));
+        let mut img = Image::new(3, 2, [0.0, 0.0, 0.0, 0.0]);
+        img.set(2, 1, [0.25, 0.5, 1.0, 1.0]);
+        img.set(0, 0, [1.0 / 65535.0, 0.0, 0.0, 1.0]);
+        let p = dir.join("a.png");
+        write_rgba16_png(&p, &img).unwrap();
+        let (w, h, data) = read_rgba16_png(&p).unwrap();
+        assert_eq!((w, h), (3, 2));
+        assert_eq!(data, img.to_unorm16());
+        assert_eq!(data[0], [1, 0, 0, 65535]);
+
+        let mut mask = Mask::none(3, 2);
+        mask.exempt(1, 0, Exemption::Coverage);
+        mask.exempt(1, 1, Exemption::Depth);
+        mask.exempt(1, 1, Exemption::Coverage);
+        let m = dir.join("a.mask.png");
+        write_mask_png(&m, &mask).unwrap();
+        assert_eq!(read_mask_png(&m).unwrap(), mask);
+        assert_eq!(mask.count(), 2);
+        assert_eq!(mask.count_of(Exemption::Depth), 1);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

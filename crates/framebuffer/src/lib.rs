@@ -1,0 +1,16 @@
+//! The data a render hands to a comparison: a linear-float RGBA [`Image`] and a [`Mask`] of the pixels
+//! whose value a conforming GPU may legitimately choose differently.
+//!
+//! Conventions: row 0 is the top row of the framebuffer (wgpu's framebuffer coordinates, y down);
+//! values are linear (no sRGB encoding), unclamped, alpha 1 where a fragment was written and 0 where the
+//! clear colour (0, 0, 0, 0) remains.
+//!
+//! This crate knows nothing of who made an image: the CPU reference and the GPU renderer both produce it.
+
+mod image;
+mod io;
+mod mask;
+
+pub use crate::image::Image;
+pub use crate::io::{read_mask_png, read_rgba16_png, write_atomic, write_mask_png, write_rgba16_png, IoError};
+pub use crate::mask::{Exemption, Mask};

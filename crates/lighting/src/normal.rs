@@ -1,0 +1,156 @@
+//! Normals: normalization that never returns NaN, face normals by the cross product, and vertex normals
+//! for shared vertices by averaging ("Calculando o vetor normal (vértices compartilhados)").
+
+use crate::{Real, Vector3};
+
+/// Why a vector has no direction.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum Degenerate {
+    /// Every component is zero (e.g. the cross product of parallel edges, or normals that cancel).
+    #[error("the vector is zero, so it has no direction")]
+    Zero,
+    /// A component is NaN or infinite.
+    #[error("the vector has a NaN or infinite component")]
+    NonFinite,
+}
+
+/// v / ‖v‖, computed without overflow or underflow: v is first divided by its largest component
+/// magnitude m, so the squared length lies in [1, 3] whatever the scale of v (1e-300 or 1e300 both work).
+///
+/// Returns [`Degenerate::Zero`] for the zero vector and [`Degenerate::NonFinite`] for NaN/∞ components;
+/// it never returns NaN.
+pub fn normalize<V: Vector3>(v: V) -> Result<V, Degenerate> {
+    let [x, y, z] = v.to_array();
+    if !(x.is_finite() && y.is_finite() && z.is_finite()) {
+        return Err(Degenerate::NonFinite);
+    }
+    let m = x.abs().max(y.abs()).max(z.abs());
+    if m == V::Real::ZERO {
+        return Err(Degenerate::Zero);
+    }
+    let scaled = V::new(x / m, y / m, z / m);
+    let length = scaled.dot(scaled).sqrt();
+    Ok(scaled * (V::Real::ONE / length))
+}
+
+/// [`normalize`], with the documented result zero for a degenerate vector. Shading uses it where a
+/// direction may legitimately vanish (e.g. interpolated normals that cancel): a zero direction makes
+/// every dot product zero, so the lighting terms that depend on it vanish instead of turning NaN.
+pub fn normalize_or_zero<V: Vector3>(v: V) -> V {
+    normalize(v).unwrap_or(V::ZERO)
+}
+
+/// The unit normal of triangle ABC: N = normalize((B − A) × (C − A)). It points towards the side from
+/// which A, B, C appear counter-clockwise (right-hand rule).
+///
+/// Errors with [`Degenerate`] for a triangle of zero area (collinear or repeated vertices).
+pub fn face_normal<V: Vector3>(a: V, b: V, c: V) -> Result<V, Degenerate> {
+    normalize((b - a).cross(c - a))
+}
+
+/// How the face normals around a shared vertex are weighted before normalizing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum NormalWeighting {
+    /// The lecture's rule: N = N1 + N2 + … of the unit face normals, then normalize.
+    #[default]
+    Unweighted,
+    /// Each face normal weighted by the triangle's area (the unnormalized cross product): large faces dominate.
+    Area,
+    /// Each unit face normal weighted by the triangle's angle at the vertex: independent of how a face
+    /// is split into triangles.
+    Angle,
+}
+
+/// The normal of every vertex, from the triangles that share it: the weighted sum of their face normals
+/// (see [`NormalWeighting`]), normalized. A degenerate triangle contributes nothing.
+///
+/// Entry i is [`Degenerate::Zero`] when vertex i is used by no (non-degenerate) triangle or its face
+/// normals cancel. Indices out of range are skipped (the caller validates meshes).
+pub fn vertex_normals<V: Vector3>(
+    positions: &[V],
+    triangles: &[[u32; 3]],
+    weighting: NormalWeighting,
+) -> Vec<Result<V, Degenerate>> {
+    let mut sums = vec![V::ZERO; positions.len()];
+    for tri in triangles {
+        let Some(p) = tri.iter().map(|&i| positions.get(i as usize).copied()).collect::<Option<Vec<V>>>() else {
+            continue;
+        };
+        let cross = (p[1] - p[0]).cross(p[2] - p[0]);
+        let Ok(unit) = normalize(cross) else { continue };
+        for corner in 0..3 {
+            let weighted = match weighting {
+                NormalWeighting::Unweighted => unit,
+                NormalWeighting::Area => cross,
+                NormalWeighting::Angle => {
+                    let u = normalize_or_zero(p[(corner + 1) % 3] - p[corner]);
+                    let w = normalize_or_zero(p[(corner + 2) % 3] - p[corner]);
+                    unit * u.dot(w).max(-V::Real::ONE).min(V::Real::ONE).acos()
+                }
+            };
+            sums[tri[corner] as usize] += weighted;
+        }
+    }
+    sums.into_iter().map(normalize).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::{DVec3, Vec3};
+
+    #[test]
+    fn lecture_cross_product_gives_unit_z() {
+        // The lecture's example: v1 = B − A and v2 = C − A in the xy plane give v1 × v2 = (0, 0, 1).
+        let (a, b, c) = (DVec3::ZERO, DVec3::X, DVec3::Y);
+        assert_eq!((b - a).cross(c - a), DVec3::new(0.0, 0.0, 1.0));
+        assert_eq!(face_normal(a, b, c), Ok(DVec3::Z));
+    }
+
+    #[test]
+    fn normalize_survives_extreme_scales() {
+        for s in [1e-300, 1e-160, 1.0, 1e160, 1e300] {
+            let n = normalize(DVec3::new(3.0 * s, 0.0, 4.0 * s)).unwrap();
+            assert!((n - DVec3::new(0.6, 0.0, 0.8)).length() < 1e-15, "scale {s}: {n}");
+        }
+        let n = normalize(Vec3::new(1e-40, 1e-40, 0.0)).unwrap();
+        assert!((n.length() - 1.0).abs() < 1e-6, "{n}");
+        assert_eq!(normalize(DVec3::ZERO), Err(Degenerate::Zero));
+        assert_eq!(normalize(DVec3::new(f64::NAN, 0.0, 1.0)), Err(Degenerate::NonFinite));
+        assert_eq!(normalize(DVec3::new(f64::INFINITY, 0.0, 1.0)), Err(Degenerate::NonFinite));
+        assert_eq!(normalize_or_zero(DVec3::ZERO), DVec3::ZERO);
+    }
+
+    #[test]
+    fn shared_vertex_normal_is_the_lectures_sum() {
+        // Two faces meeting at a right angle along the x axis: N1 = +z, N2 = +y; the shared vertices get
+        // N = normalize(N1 + N2) = (0, 1/√2, 1/√2) in every weighting (equal areas and angles).
+        let p = [DVec3::ZERO, DVec3::X, DVec3::new(0.0, -1.0, 0.0), DVec3::new(0.0, 0.0, -1.0)];
+        let tris = [[0, 2, 1], [0, 1, 3]];
+        // Face 0 = (0, 2, 1): (B−A)×(C−A) = (0,−1,0)×(1,0,0) = (0,0,1). Face 1 = (0, 1, 3): (1,0,0)×(0,0,−1) = (0,1,0).
+        for w in [NormalWeighting::Unweighted, NormalWeighting::Area] {
+            let n = vertex_normals(&p, &tris, w);
+            let h = std::f64::consts::FRAC_1_SQRT_2;
+            assert!((n[0].unwrap() - DVec3::new(0.0, h, h)).length() < 1e-15, "{w:?}: {:?}", n[0]);
+            assert_eq!(n[2], Ok(DVec3::Z));
+            assert_eq!(n[3], Ok(DVec3::Y));
+        }
+        assert_eq!(vertex_normals(&[DVec3::ZERO], &[], NormalWeighting::Unweighted)[0], Err(Degenerate::Zero));
+    }
+
+    #[test]
+    fn weightings_differ_where_they_should() {
+        // A vertex shared by a big face (normal +z) and a small one (normal +x), both right triangles
+        // with their right angle at the vertex: area weighting leans to +z, angle and unweighted do not.
+        let p = [DVec3::ZERO, DVec3::new(4.0, 0.0, 0.0), DVec3::new(0.0, 4.0, 0.0), DVec3::new(0.0, 0.0, -1.0)];
+        let tris = [[0, 1, 2], [0, 2, 3]];
+        let un = vertex_normals(&p, &tris, NormalWeighting::Unweighted)[0].unwrap();
+        let area = vertex_normals(&p, &tris, NormalWeighting::Area)[0].unwrap();
+        let angle = vertex_normals(&p, &tris, NormalWeighting::Angle)[0].unwrap();
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        assert!((un - DVec3::new(-h, 0.0, h)).length() < 1e-15, "{un}");
+        assert!((angle - un).length() < 1e-15, "{angle}");
+        // Areas 8 and 2: normalize(8 z − 2 x).
+        assert!((area - DVec3::new(-2.0, 0.0, 8.0).normalize()).length() < 1e-15, "{area}");
+    }
+}

@@ -1,0 +1,147 @@
+//! The resolved draw: exactly the numbers a GPU receives (f32 vertex buffers and uniform blocks), so the
+//! CPU reference and the GPU renderer start from bit-identical inputs.
+
+/// Which shading model renders a scene (the lecture's "método de sombreamento").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum ShadingModel {
+    /// Lighting per vertex, the colour interpolated across the triangle ("sombreamento de Goraud").
+    Gouraud,
+    /// Eye-space position and normal interpolated, lighting per fragment ("sombreamento de Phong").
+    Phong,
+}
+
+impl ShadingModel {
+    /// Both models, in the order reports list them.
+    pub const ALL: [ShadingModel; 2] = [ShadingModel::Gouraud, ShadingModel::Phong];
+
+    /// The lower-case name used on the command line and in file names: `gouraud`, `phong`.
+    pub fn name(self) -> &'static str {
+        match self {
+            ShadingModel::Gouraud => "gouraud",
+            ShadingModel::Phong => "phong",
+        }
+    }
+
+    /// Parses [`ShadingModel::name`]'s output.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.name() == name)
+    }
+}
+
+impl std::fmt::Display for ShadingModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A triangle list in object space, as the vertex buffers hold it. Front faces wind counter-clockwise
+/// as seen by the camera; the renderers cull back faces.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct MeshData {
+    /// `@location(0)`: object-space positions.
+    pub positions: Vec<[f32; 3]>,
+    /// `@location(1)`: object-space unit normals, one per position.
+    pub normals: Vec<[f32; 3]>,
+    /// Three indices per triangle into `positions`/`normals`.
+    pub indices: Vec<u32>,
+}
+
+/// The contract's `Transforms` block. Matrices are column-major: `model_view[c][r]` is column c, row r.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Transforms {
+    /// M: object space → eye space (camera at the origin looking down −z).
+    pub model_view: [[f32; 4]; 4],
+    /// Eye space → clip space, wgpu conventions (z in [0, 1]).
+    pub projection: [[f32; 4]; 4],
+    /// K = (M⁻¹)ᵀ of M's upper-left 3×3, columns.
+    pub normal_matrix: [[f32; 3]; 3],
+}
+
+/// The contract's `Light`: one slot of `Lighting::lights`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Light {
+    /// Eye space. w = 1: positional light at xyz; w = 0: directional, xyz is the direction the light travels.
+    pub position: [f32; 4],
+    /// C_l of the diffuse term.
+    pub diffuse: [f32; 3],
+    /// C_l of the specular term.
+    pub specular: [f32; 3],
+    /// (kc, kl, kq); a positional light is scaled by 1 / (kc + kl d + kq d²). Ignored for directional lights.
+    pub attenuation: [f32; 3],
+}
+
+/// The contract's `Lighting` block.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Lighting {
+    /// I_a, the scene's ambient light.
+    pub ambient: [f32; 3],
+    /// Lights in use, 0..=4. Slots at index ≥ count hold decoys that a conforming shader never reads.
+    pub count: u32,
+    pub lights: [Light; 4],
+}
+
+/// The contract's `Material` block.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Material {
+    /// C of the ambient term.
+    pub ambient: [f32; 3],
+    /// C_m of the diffuse term.
+    pub diffuse: [f32; 3],
+    /// C_m of the specular term.
+    pub specular: [f32; 3],
+    /// n, ≥ 1.
+    pub shininess: f32,
+}
+
+/// The three uniform blocks at `@group(0) @binding(0..=2)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Uniforms {
+    pub transforms: Transforms,
+    pub lighting: Lighting,
+    pub material: Material,
+}
+
+/// Which terms of the colour equation a scene needs. A term left out contributes exactly zero (or
+/// exactly the factor 1) for this scene, so skipping it changes no bit of the result.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Specialisation {
+    /// Lights in use (= `Lighting::count`).
+    pub light_count: u32,
+    /// Some light in use has a non-zero specular colour and the material's specular colour is non-zero.
+    pub specular: bool,
+    /// Some positional light in use has attenuation other than (1, 0, 0).
+    pub attenuation: bool,
+}
+
+impl Specialisation {
+    /// Everything on, for all four lights: what an unspecialised shader computes.
+    pub const FULL: Specialisation = Specialisation { light_count: 4, specular: true, attenuation: true };
+
+    /// The terms `uniforms` needs; see the field docs for the rules.
+    pub fn of(uniforms: &Uniforms) -> Self {
+        let lighting = &uniforms.lighting;
+        let used = &lighting.lights[..lighting.count.min(4) as usize];
+        let nonzero = |c: &[f32; 3]| c.iter().any(|&v| v != 0.0);
+        Specialisation {
+            light_count: lighting.count,
+            specular: nonzero(&uniforms.material.specular) && used.iter().any(|l| nonzero(&l.specular)),
+            attenuation: used.iter().any(|l| l.position[3] != 0.0 && l.attenuation != [1.0, 0.0, 0.0]),
+        }
+    }
+}
+
+/// One draw, fully resolved: image size, vertex data and uniform values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    pub width: u32,
+    pub height: u32,
+    pub mesh: MeshData,
+    pub uniforms: Uniforms,
+}
+
+impl Frame {
+    /// The terms this frame's colour equation needs.
+    pub fn specialisation(&self) -> Specialisation {
+        Specialisation::of(&self.uniforms)
+    }
+}

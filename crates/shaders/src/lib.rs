@@ -1,0 +1,54 @@
+//! The project's WGSL and everything that reads WGSL without a GPU: naga parsing and validation with
+//! diagnostics that point at the line, the pipeline constants that specialise a shader for a scene,
+//! a plain-data reflection of a module's interface checked against the student contract, and the byte
+//! layout of the three uniform blocks.
+//!
+//! Data flow: source → [`validate`] → [`Validated`] → ([`interface`] → [`check_interface`]) and
+//! ([`Validated::pipeline_constants`] → the GPU pipeline). [`pack`] turns `scene::Uniforms` into the
+//! bytes of the uniform buffers; its tests prove the offsets against naga's layout of the contract.
+//!
+//! This crate never links wgpu.
+
+mod interface;
+mod pack;
+mod specialise;
+mod validate;
+
+pub use interface::{
+    check_interface, interface, BindingInfo, EntryPointInfo, Interface, InterfaceProblem, IoInfo, MemberInfo, Stage,
+};
+pub use pack::{
+    pack, pack_lighting, pack_material, pack_transforms, UniformBytes, LIGHTING_SIZE, MATERIAL_SIZE, TRANSFORMS_SIZE,
+};
+pub use specialise::{fold_overrides, override_constants, ATTENUATION, MAX_LIGHTS, SPECULAR};
+pub use validate::{validate, ShaderError, Validated};
+
+/// Re-exported so that callers name the same naga version as this crate.
+pub use naga;
+
+/// The reference Gouraud shader ("sombreamento de Gouraud"): lighting per vertex.
+pub const GOURAUD_WGSL: &str = include_str!("../../../shaders/gouraud.wgsl");
+/// The reference Phong shader ("sombreamento de Phong"): lighting per fragment.
+pub const PHONG_WGSL: &str = include_str!("../../../shaders/phong.wgsl");
+/// The normative student contract: structs, bindings and vertex inputs, no entry points.
+pub const CONTRACT_WGSL: &str = include_str!("../../../shaders/contract.wgsl");
+
+/// Path (relative to the repository root) of [`GOURAUD_WGSL`], as diagnostics name it.
+pub const GOURAUD_PATH: &str = "shaders/gouraud.wgsl";
+/// Path of [`PHONG_WGSL`].
+pub const PHONG_PATH: &str = "shaders/phong.wgsl";
+/// Path of [`CONTRACT_WGSL`].
+pub const CONTRACT_PATH: &str = "shaders/contract.wgsl";
+
+/// Every WGSL file the project ships, as `(path relative to the repository root, source)`.
+pub fn shipped() -> [(&'static str, &'static str); 3] {
+    [(GOURAUD_PATH, GOURAUD_WGSL), (PHONG_PATH, PHONG_WGSL), (CONTRACT_PATH, CONTRACT_WGSL)]
+}
+
+/// The project's reference shader for `model`, as `(path, source)`.
+pub fn reference(model: scene::ShadingModel) -> (&'static str, &'static str) {
+    match model {
+        scene::ShadingModel::Gouraud => (GOURAUD_PATH, GOURAUD_WGSL),
+        scene::ShadingModel::Phong => (PHONG_PATH, PHONG_WGSL),
+    }
+}
