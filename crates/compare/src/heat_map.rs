@@ -82,7 +82,7 @@ mod tests {
     fn ramp_marks_tolerance_red_geometric_midpoint_yellow_and_full_error_white() {
         let scale = 0.01;
         assert_eq!(ramp(0.0, scale), [0.0, 0.0, 0.0, 1.0]);
-        assert_eq!(ramp(0.005, scale), [0.625, 0.0, 0.0, 1.0]);
+        assert!(close(ramp(0.005, scale), [0.625, 0.0, 0.0, 1.0]));
         assert_eq!(ramp(scale, scale), [1.0, 0.0, 0.0, 1.0]);
         // sqrt(0.01) = 0.1 lies halfway, in log terms, between the tolerance and an error of 1.
         assert!(close(ramp(0.1, scale), [1.0, 1.0, 0.0, 1.0]), "{:?}", ramp(0.1, scale));

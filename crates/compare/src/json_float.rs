@@ -37,7 +37,9 @@ impl<'de> Deserialize<'de> for Lossless {
                 "NaN" => Ok(Lossless(f32::NAN)),
                 "inf" => Ok(Lossless(f32::INFINITY)),
                 "-inf" => Ok(Lossless(f32::NEG_INFINITY)),
-                other => Err(serde::de::Error::custom(format!("expected a number, \"NaN\", \"inf\" or \"-inf\", found {other:?}"))),
+                other => Err(serde::de::Error::custom(format!(
+                    "expected a number, \"NaN\", \"inf\" or \"-inf\", found {other:?}"
+                ))),
             },
         }
     }

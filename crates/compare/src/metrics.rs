@@ -289,7 +289,10 @@ mod tests {
         let err = compare(&e, &e, &Mask::none(2, 2), &Tolerance::exact()).unwrap_err();
         assert!(matches!(err, CompareError::MaskSizeMismatch { mask: (2, 2), image: (4, 4) }), "{err}");
         let bad = Image { width: 4, height: 4, pixels: vec![GREY; 15] };
-        assert!(matches!(compare(&e, &bad, &Mask::none(4, 4), &Tolerance::exact()), Err(CompareError::Malformed { len: 15, .. })));
+        assert!(matches!(
+            compare(&e, &bad, &Mask::none(4, 4), &Tolerance::exact()),
+            Err(CompareError::Malformed { len: 15, .. })
+        ));
     }
 
     #[test]

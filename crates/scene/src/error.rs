@@ -1,0 +1,146 @@
+//! Every way a scene can fail to load or resolve, as a value: which file, where in it (line and column),
+//! which field, what is wrong and what to do about it.
+
+use std::fmt;
+use std::path::PathBuf;
+
+/// A 1-based line and column (in characters) in a scene file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Position {
+    /// 1-based line number.
+    pub line: usize,
+    /// 1-based column, counted in Unicode scalar values.
+    pub column: usize,
+}
+
+impl Position {
+    /// The position of byte `offset` in `text` (clamped to the text's end, and moved back to a character
+    /// boundary), so any span a parser reports converts without panicking.
+    pub fn of_offset(text: &str, offset: usize) -> Position {
+        let mut offset = offset.min(text.len());
+        while !text.is_char_boundary(offset) {
+            offset -= 1;
+        }
+        let before = &text[..offset];
+        let line = before.matches('\n').count() + 1;
+        let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+        let column = before[line_start..].chars().count() + 1;
+        Position { line, column }
+    }
+}
+
+impl fmt::Display for Position {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}:{}", self.line, self.column)
+    }
+}
+
+/// A scene that could not be loaded, validated or resolved.
+///
+/// Displays as `FILE:LINE:COLUMN: field `FIELD`: WHAT IS WRONG; WHAT TO DO`, leaving out the parts that
+/// are unknown (a file that cannot be read has no line).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SceneError {
+    /// The scene file the error is about (for an OBJ problem: the scene file that names the OBJ).
+    pub file: PathBuf,
+    /// Where in `file`, when known.
+    pub position: Option<Position>,
+    /// The offending field as a path: `camera.near`, `lights[4].kind` (light slots count from 0, as in the
+    /// contract's `lights` array), `mesh.obj`.
+    pub field: Option<String>,
+    /// What went wrong.
+    pub kind: ErrorKind,
+}
+
+impl SceneError {
+    /// An error about `file` with no position or field yet.
+    pub fn new(file: impl Into<PathBuf>, kind: ErrorKind) -> Self {
+        SceneError { file: file.into(), position: None, field: None, kind }
+    }
+}
+
+impl fmt::Display for SceneError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.file.display())?;
+        if let Some(p) = self.position {
+            write!(f, ":{p}")?;
+        }
+        write!(f, ": ")?;
+        if let Some(field) = &self.field {
+            write!(f, "field `{field}`: ")?;
+        }
+        write!(f, "{}", self.kind)
+    }
+}
+
+impl std::error::Error for SceneError {}
+
+/// What went wrong, with what to do about it. The [`SceneError`] around it says where.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ErrorKind {
+    /// The scene file (or the catalog directory) could not be read.
+    #[error("cannot read it ({reason}); check that the path exists and is readable")]
+    Read { reason: String },
+    /// The text is not valid TOML.
+    #[error("malformed TOML: {message}; fix the syntax here (see docs/SCENE_FORMAT.md for an example scene)")]
+    Syntax { message: String },
+    /// Valid TOML that does not fit the schema: an unknown field, a wrong type, a missing field, an
+    /// unknown enum value.
+    #[error("{message}; docs/SCENE_FORMAT.md lists every field, its type and its default")]
+    Schema { message: String },
+    /// `format = 1` is missing or names another version.
+    #[error("{}", match found {
+        None => "the file does not start with `format = 1`; add that line at the top".to_string(),
+        Some(v) => format!("format {v} is not supported (this build reads format 1); write `format = 1`"),
+    })]
+    Format { found: Option<String> },
+    /// A NaN or infinite number (TOML allows `nan` and `inf` literals).
+    #[error("{value} is not a finite number; TOML's nan and inf are not allowed in scenes, write a finite value")]
+    NotFinite { value: f64 },
+    /// A number outside the range the field allows.
+    #[error("{value} is out of range: {expected}")]
+    OutOfRange { value: f64, expected: String },
+    /// More than four `[[lights]]`.
+    #[error("{count} lights, but the contract has 4 light slots; remove {} of them", count - 4)]
+    TooManyLights { count: usize },
+    /// A field that contradicts another, or does not apply here (e.g. `stacks` on a cube).
+    #[error("{reason}")]
+    Conflict { reason: String },
+    /// A required field for this kind of light or mesh is absent.
+    #[error("{reason}")]
+    Missing { reason: String },
+    /// The camera cannot form a view: eye at the target, or `up` along the view direction.
+    #[error("{reason}")]
+    Camera { reason: String },
+    /// The model-view matrix's 3×3 has no usable inverse, so there is no normal matrix K = (M⁻¹)ᵀ.
+    #[error(
+        "the model-view matrix's 3×3 is singular or nearly so (|det| / product of column lengths = {ratio:e}), \
+         so the normal matrix K = (M⁻¹)ᵀ does not exist; make every `model.scale` component clearly non-zero"
+    )]
+    SingularModel { ratio: f64 },
+    /// The OBJ file named by `mesh.obj` cannot be read.
+    #[error("cannot read OBJ file {} ({reason}); the path is relative to the scene file's directory", obj.display())]
+    ObjRead { obj: PathBuf, reason: String },
+    /// The OBJ file was read but is not a usable triangle mesh.
+    #[error("OBJ file {}: {reason}", obj.display())]
+    ObjInvalid { obj: PathBuf, reason: String },
+    /// A vertex whose normal is zero: it belongs to no triangle, or its faces' normals cancel.
+    #[error(
+        "vertex {vertex} has no normal ({reason}); remove unused or degenerate geometry, or choose another \
+         `mesh.normals` weighting"
+    )]
+    DegenerateNormal { vertex: usize, reason: String },
+    /// The mesh would have more vertices than [`crate::MAX_VERTICES`].
+    #[error("the mesh would have {vertices} vertices, more than the {max} allowed; lower its tessellation")]
+    MeshTooLarge { vertices: u64, max: usize },
+    /// A vertex lies outside the depth range (clip-space z outside [0, w]).
+    #[error(
+        "scene `{scene}`: vertex {vertex} is at eye-space depth {depth} (distance along the view direction), \
+         outside the depth range [{near}, {far}] so it crosses the near or far plane; move `camera.eye` \
+         back, or lower `camera.near` / raise `camera.far`"
+    )]
+    OutsideDepthRange { scene: String, vertex: usize, depth: f64, near: f64, far: f64 },
+    /// Two catalog scenes share a name.
+    #[error("scene name `{name}` is also used by {}; give every scene a unique `name`", other.display())]
+    DuplicateName { name: String, other: PathBuf },
+}
