@@ -70,15 +70,10 @@ pub fn perceptual(expected: &Image, actual: &Image, mask: &Mask) -> Result<Perce
     let pixels = colours
         .chunks_exact(3)
         .zip(&mask.flags)
-        .map(
-            |(rgb, &flags)| {
-                if flags != 0 {
-                    HEAT_EXEMPT
-                } else {
-                    [rgb[0], rgb[1], rgb[2], 255].map(|c| c as f32 / 255.0)
-                }
-            },
-        )
+        .map(|(rgb, &flags)| match flags {
+            0 => [rgb[0], rgb[1], rgb[2], 255].map(|c| c as f32 / 255.0),
+            _ => HEAT_EXEMPT,
+        })
         .collect();
     Ok(Perceptual { score, heat_map: Image { width, height, pixels } })
 }
@@ -140,6 +135,10 @@ mod tests {
         assert_eq!(p.score, PerceptualScore { mean: 0.0, p99: 0.0, max: 0.0, pixels: 64 * 64 });
         // Magma's first entry, for an error of 0, is the near-black (0, 0, 4).
         assert_eq!(p.heat_map.get(10, 10), [0.0, 0.0, 4.0 / 255.0, 1.0]);
+        // FLIP's filters clamp at the border, so even a single pixel works.
+        let (black, white) = (Image::new(1, 1, [0.0, 0.0, 0.0, 1.0]), Image::new(1, 1, [1.0; 4]));
+        let p = perceptual(&black, &white, &Mask::none(1, 1)).unwrap();
+        assert!(p.score.mean > 0.5 && p.score.pixels == 1, "{:?}", p.score);
     }
 
     #[test]

@@ -45,7 +45,7 @@ pub fn normal_matrix<M: Matrix3>(m: M) -> Result<M, SingularMatrix> {
     };
     let ratio = det.to_f64().abs() / (len(a) * len(b) * len(c));
     let eps = <M::Vector as Vector3>::Real::EPSILON.to_f64();
-    if !(ratio.is_finite() && ratio > SINGULARITY_THRESHOLD * eps) || !det.is_finite() {
+    if !det.is_finite() || !ratio.is_finite() || ratio <= SINGULARITY_THRESHOLD * eps {
         return Err(SingularMatrix { ratio: if ratio.is_nan() { 0.0 } else { ratio } });
     }
     let inv_det = inv_s / det;

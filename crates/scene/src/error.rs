@@ -48,14 +48,14 @@ pub struct SceneError {
     /// The offending field as a path: `camera.near`, `lights[4].kind` (light slots count from 0, as in the
     /// contract's `lights` array), `mesh.obj`.
     pub field: Option<String>,
-    /// What went wrong.
-    pub kind: ErrorKind,
+    /// What went wrong (boxed so that `Result<_, SceneError>` stays small).
+    pub kind: Box<ErrorKind>,
 }
 
 impl SceneError {
     /// An error about `file` with no position or field yet.
     pub fn new(file: impl Into<PathBuf>, kind: ErrorKind) -> Self {
-        SceneError { file: file.into(), position: None, field: None, kind }
+        SceneError { file: file.into(), position: None, field: None, kind: Box::new(kind) }
     }
 }
 
@@ -80,67 +80,139 @@ impl std::error::Error for SceneError {}
 pub enum ErrorKind {
     /// The scene file (or the catalog directory) could not be read.
     #[error("cannot read it ({reason}); check that the path exists and is readable")]
-    Read { reason: String },
+    Read {
+        /// The operating system's message.
+        reason: String,
+    },
     /// The text is not valid TOML.
     #[error("malformed TOML: {message}; fix the syntax here (see docs/SCENE_FORMAT.md for an example scene)")]
-    Syntax { message: String },
+    Syntax {
+        /// The TOML parser's message.
+        message: String,
+    },
     /// Valid TOML that does not fit the schema: an unknown field, a wrong type, a missing field, an
     /// unknown enum value.
     #[error("{message}; docs/SCENE_FORMAT.md lists every field, its type and its default")]
-    Schema { message: String },
+    Schema {
+        /// serde's message (names the field or the expected type).
+        message: String,
+    },
     /// `format = 1` is missing or names another version.
     #[error("{}", match found {
         None => "the file does not start with `format = 1`; add that line at the top".to_string(),
         Some(v) => format!("format {v} is not supported (this build reads format 1); write `format = 1`"),
     })]
-    Format { found: Option<String> },
+    Format {
+        /// The value written, or `None` when `format` is missing.
+        found: Option<String>,
+    },
     /// A NaN or infinite number (TOML allows `nan` and `inf` literals).
     #[error("{value} is not a finite number; TOML's nan and inf are not allowed in scenes, write a finite value")]
-    NotFinite { value: f64 },
+    NotFinite {
+        /// The NaN or infinity found.
+        value: f64,
+    },
     /// A number outside the range the field allows.
     #[error("{value} is out of range: {expected}")]
-    OutOfRange { value: f64, expected: String },
+    OutOfRange {
+        /// The value written.
+        value: f64,
+        /// The range allowed, in words.
+        expected: String,
+    },
     /// More than four `[[lights]]`.
     #[error("{count} lights, but the contract has 4 light slots; remove {} of them", count - 4)]
-    TooManyLights { count: usize },
+    TooManyLights {
+        /// How many `[[lights]]` the file has.
+        count: usize,
+    },
     /// A field that contradicts another, or does not apply here (e.g. `stacks` on a cube).
     #[error("{reason}")]
-    Conflict { reason: String },
+    Conflict {
+        /// What conflicts, and what to do.
+        reason: String,
+    },
     /// A required field for this kind of light or mesh is absent.
     #[error("{reason}")]
-    Missing { reason: String },
+    Missing {
+        /// What is missing, and how to write it.
+        reason: String,
+    },
     /// The camera cannot form a view: eye at the target, or `up` along the view direction.
     #[error("{reason}")]
-    Camera { reason: String },
+    Camera {
+        /// What is wrong with the camera, and what to do.
+        reason: String,
+    },
     /// The model-view matrix's 3×3 has no usable inverse, so there is no normal matrix K = (M⁻¹)ᵀ.
     #[error(
-        "the model-view matrix's 3×3 is singular or nearly so (|det| / product of column lengths = {ratio:e}), \
-         so the normal matrix K = (M⁻¹)ᵀ does not exist; make every `model.scale` component clearly non-zero"
+        "the model-view matrix's 3×3 is singular or nearly so ({detail}), so the normal matrix K = (M⁻¹)ᵀ \
+         does not exist or is useless in f32; make every `model.scale` component non-zero and within a \
+         factor 1e6 of the largest"
     )]
-    SingularModel { ratio: f64 },
+    SingularModel {
+        /// Which measure failed, with its value.
+        detail: String,
+    },
     /// The OBJ file named by `mesh.obj` cannot be read.
     #[error("cannot read OBJ file {} ({reason}); the path is relative to the scene file's directory", obj.display())]
-    ObjRead { obj: PathBuf, reason: String },
+    ObjRead {
+        /// The OBJ path, resolved against the scene file's directory.
+        obj: PathBuf,
+        /// The operating system's message.
+        reason: String,
+    },
     /// The OBJ file was read but is not a usable triangle mesh.
     #[error("OBJ file {}: {reason}", obj.display())]
-    ObjInvalid { obj: PathBuf, reason: String },
+    ObjInvalid {
+        /// The OBJ path.
+        obj: PathBuf,
+        /// What is wrong with it, and what to do.
+        reason: String,
+    },
     /// A vertex whose normal is zero: it belongs to no triangle, or its faces' normals cancel.
     #[error(
         "vertex {vertex} has no normal ({reason}); remove unused or degenerate geometry, or choose another \
          `mesh.normals` weighting"
     )]
-    DegenerateNormal { vertex: usize, reason: String },
+    DegenerateNormal {
+        /// The vertex index (after merging, for averaged normals).
+        vertex: usize,
+        /// Why its normal does not exist.
+        reason: String,
+    },
     /// The mesh would have more vertices than [`crate::MAX_VERTICES`].
     #[error("the mesh would have {vertices} vertices, more than the {max} allowed; lower its tessellation")]
-    MeshTooLarge { vertices: u64, max: usize },
+    MeshTooLarge {
+        /// The vertex count the parameters ask for.
+        vertices: u64,
+        /// The limit.
+        max: usize,
+    },
     /// A vertex lies outside the depth range (clip-space z outside [0, w]).
     #[error(
         "scene `{scene}`: vertex {vertex} is at eye-space depth {depth} (distance along the view direction), \
          outside the depth range [{near}, {far}] so it crosses the near or far plane; move `camera.eye` \
          back, or lower `camera.near` / raise `camera.far`"
     )]
-    OutsideDepthRange { scene: String, vertex: usize, depth: f64, near: f64, far: f64 },
+    OutsideDepthRange {
+        /// The scene's `name`.
+        scene: String,
+        /// The first offending vertex.
+        vertex: usize,
+        /// Its eye-space depth −z.
+        depth: f64,
+        /// `camera.near`.
+        near: f64,
+        /// `camera.far`.
+        far: f64,
+    },
     /// Two catalog scenes share a name.
     #[error("scene name `{name}` is also used by {}; give every scene a unique `name`", other.display())]
-    DuplicateName { name: String, other: PathBuf },
+    DuplicateName {
+        /// The shared name.
+        name: String,
+        /// The file that used it first.
+        other: PathBuf,
+    },
 }

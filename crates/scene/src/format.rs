@@ -26,7 +26,7 @@ pub(crate) struct RawScene {
     pub unused_slots: Option<Spanned<RawUnusedSlots>>,
     pub image: Option<RawImage>,
     pub camera: RawCamera,
-    pub mesh: RawMesh,
+    pub mesh: Spanned<RawMesh>,
     pub model: Option<RawModel>,
     #[serde(default)]
     pub lights: Vec<RawLight>,

@@ -77,6 +77,7 @@ pub struct Lighting {
     pub ambient: [f32; 3],
     /// Lights in use, 0..=4. Slots at index ≥ count hold decoys that a conforming shader never reads.
     pub count: u32,
+    /// The contract's 4 light slots; slots 0..count are the scene's lights, in eye space.
     pub lights: [Light; 4],
 }
 
@@ -96,8 +97,11 @@ pub struct Material {
 /// The three uniform blocks at `@group(0) @binding(0..=2)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Uniforms {
+    /// `@binding(0)`.
     pub transforms: Transforms,
+    /// `@binding(1)`.
     pub lighting: Lighting,
+    /// `@binding(2)`.
     pub material: Material,
 }
 
@@ -133,9 +137,13 @@ impl Specialisation {
 /// One draw, fully resolved: image size, vertex data and uniform values.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Frame {
+    /// Image width in pixels.
     pub width: u32,
+    /// Image height in pixels.
     pub height: u32,
+    /// The vertex and index buffers.
     pub mesh: MeshData,
+    /// The uniform blocks.
     pub uniforms: Uniforms,
 }
 

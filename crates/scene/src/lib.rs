@@ -1,7 +1,44 @@
 //! Scene description: what is drawn, from where, under which lights. A [`Scene`] is loaded from a
-//! versioned TOML file and validated; [`Scene::frame`] resolves it into a [`Frame`], the exact f32
-//! numbers a GPU receives, which both the CPU reference and the GPU renderer consume.
+//! versioned TOML file (docs/SCENE_FORMAT.md) and validated; [`Scene::frame`] resolves it into a
+//! [`Frame`], the exact f32 numbers a GPU receives, which both the CPU reference and the GPU renderer
+//! consume.
+//!
+//! # Data flow
+//! text → `format` (serde structs, spans) → `validate` (ranges, combinations; builds the [`Mesh`]) →
+//! [`Scene`] (f64, world space) → `resolve` ([`Scene::frame`]: eye space, f32) → [`Frame`] →
+//! [`Frame::content_hash`].
+//!
+//! # Conventions
+//! - World and eye space are right-handed; the eye looks down −z in eye space with +y up.
+//! - Meshes are in object space; front faces wind counter-clockwise seen from outside.
+//! - M_model = T · R · S; model_view = view · M_model; K = ((model_view's 3×3)⁻¹)ᵀ.
+//! - A directional light is given by the direction its light *travels*.
+//! - Colours are linear RGB; all scene numbers must be finite.
+//! - Everything is computed in f64 and rounded to f32 once, in [`Scene::frame`].
+//!
+//! # Non-goals
+//! No textures, no per-vertex colours, one mesh and one material per scene.
 
+#![warn(missing_docs)]
+
+mod camera;
+mod catalog;
+mod error;
+mod format;
 mod frame;
+mod hash;
+pub mod mesh;
+mod resolve;
+mod scene;
+mod source;
+mod validate;
 
+pub use camera::{Camera, ModelTransform};
+pub use catalog::catalog;
+pub use error::{ErrorKind, Position, SceneError};
+pub use format::FORMAT_VERSION;
 pub use frame::{Frame, Light, Lighting, Material, MeshData, ShadingModel, Specialisation, Transforms, Uniforms};
+pub use mesh::{Mesh, MeshSpec, NormalSource, Shape, MAX_VERTICES};
+pub use resolve::{DECOY_LIGHTS, DEPTH_MARGIN, MIN_SCALE_RATIO, ZERO_LIGHT};
+pub use scene::{LightKind, Scene, SceneLight, SceneMaterial, UnusedSlots};
+pub use validate::MAX_IMAGE_SIZE;

@@ -18,15 +18,7 @@ impl Source<'_> {
             file: self.path.to_path_buf(),
             position: Some(Position::of_offset(self.text, span.start)),
             field: Some(field.into()),
-            kind,
-        }
-    }
-
-    /// An error at an optional span (a defaulted field has none).
-    pub fn error_maybe_at(&self, span: Option<Range<usize>>, field: impl Into<String>, kind: ErrorKind) -> SceneError {
-        match span {
-            Some(span) => self.error(span, field, kind),
-            None => SceneError { file: self.path.to_path_buf(), position: None, field: Some(field.into()), kind },
+            kind: Box::new(kind),
         }
     }
 
@@ -34,20 +26,59 @@ impl Source<'_> {
     /// position comes from the error's span; the field from the message (`missing field`, `unknown field`)
     /// or from the key written at that position.
     pub fn toml_error(&self, error: &toml::de::Error, syntax: bool) -> SceneError {
-        let message = error.message().trim().to_string();
-        let position = error.span().map(|s| Position::of_offset(self.text, s.start));
-        let offset = error.span().map(|s| s.start);
+        let message = error.message().trim().replace('\n', ": ");
+        let mut offset = error.span().map(|s| s.start);
+        if syntax {
+            offset = offset.map(|o| unterminated_from(self.text, o));
+        }
+        let position = offset.map(|o| Position::of_offset(self.text, o));
         let table = offset.map(|o| table_at(self.text, o)).unwrap_or_default();
         let quoted = backquoted(&message);
         let field = if message.starts_with("missing field") || message.starts_with("unknown field") {
             quoted.map(|key| join(&table, key))
+        } else if let Some(header) = offset.and_then(|o| header_at(self.text, o)) {
+            Some(header)
         } else {
             offset.and_then(|o| key_at(self.text, o)).map(|key| join(&table, &key))
         }
         .or_else(|| (!table.is_empty()).then(|| table.clone()));
         let kind = if syntax { ErrorKind::Syntax { message } } else { ErrorKind::Schema { message } };
-        SceneError { file: PathBuf::from(self.path), position, field, kind }
+        SceneError { file: PathBuf::from(self.path), position, field, kind: Box::new(kind) }
     }
+}
+
+/// A syntax error reported at the start of a line (nothing but blanks before it) is nearly always an
+/// unterminated construct from above (`eye = [0, 0, 5` with no `]`): blame the end of the previous
+/// non-blank line instead. Other offsets are returned unchanged.
+fn unterminated_from(text: &str, offset: usize) -> usize {
+    let mut offset = offset.min(text.len());
+    while !text.is_char_boundary(offset) {
+        offset -= 1;
+    }
+    let line_start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
+    if line_start == 0 || !text[line_start..offset].trim().is_empty() {
+        return offset;
+    }
+    let before = text[..line_start].trim_end();
+    if before.is_empty() {
+        offset
+    } else {
+        before.len()
+    }
+}
+
+/// The table named on a `[name]` / `[[name]]` header line holding byte `offset`, even if the header is
+/// malformed (`[camera` names `camera`).
+fn header_at(text: &str, offset: usize) -> Option<String> {
+    let mut offset = offset.min(text.len());
+    while !text.is_char_boundary(offset) {
+        offset -= 1;
+    }
+    let start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
+    let end = text[offset..].find('\n').map_or(text.len(), |i| offset + i);
+    let line = text[start..end].trim();
+    let name = line.strip_prefix('[')?.split('#').next()?.trim_matches(['[', ']', ' ', '\t']);
+    (!name.is_empty()).then(|| name.to_string())
 }
 
 fn join(table: &str, key: &str) -> String {

@@ -122,7 +122,13 @@ fn type_name(module: &Module, ty: Handle<Type>) -> String {
     module.to_ctx().type_to_string(ty)
 }
 
-fn io(module: &Module, name: Option<&String>, ty: Handle<Type>, binding: Option<&naga::Binding>, out: &mut Vec<IoInfo>) {
+fn io(
+    module: &Module,
+    name: Option<&String>,
+    ty: Handle<Type>,
+    binding: Option<&naga::Binding>,
+    out: &mut Vec<IoInfo>,
+) {
     match binding {
         Some(naga::Binding::Location { location, .. }) => out.push(IoInfo {
             location: Some(*location),
@@ -346,7 +352,8 @@ fn layout_difference(expected: &BindingInfo, found: &BindingInfo) -> Option<Stri
     if let Some(extra) = found.members.get(expected.members.len()) {
         return Some(format!("{} is not in the contract", describe(extra)));
     }
-    (expected.size != found.size).then(|| format!("the block is {} bytes, the contract's is {}", found.size, expected.size))
+    (expected.size != found.size)
+        .then(|| format!("the block is {} bytes, the contract's is {}", found.size, expected.size))
 }
 
 /// The attribute types the renderer's `Float32x3` vertex buffers can be read as.
@@ -398,12 +405,15 @@ pub fn check_interface(found: &Interface) -> Vec<InterfaceProblem> {
         let read = |location: u32| vertex.inputs.iter().find(|i| i.location == Some(location));
         for (location, attribute) in &contract.attributes {
             match read(*location) {
-                None => problems.push(InterfaceProblem::MissingAttribute { location: *location, attribute: attribute.clone() }),
-                Some(got) if !readable_as_float3(&got.type_name) => problems.push(InterfaceProblem::WrongAttributeType {
-                    location: *location,
-                    attribute: attribute.clone(),
-                    found: got.type_name.clone(),
-                }),
+                None => problems
+                    .push(InterfaceProblem::MissingAttribute { location: *location, attribute: attribute.clone() }),
+                Some(got) if !readable_as_float3(&got.type_name) => {
+                    problems.push(InterfaceProblem::WrongAttributeType {
+                        location: *location,
+                        attribute: attribute.clone(),
+                        found: got.type_name.clone(),
+                    })
+                }
                 Some(_) => {}
             }
         }
@@ -493,15 +503,24 @@ mod tests {
     #[test]
     fn layout_and_binding_mistakes_are_named() {
         // Material's fields in another order: the layout differs.
-        let source = phong_with("    ambient: vec3<f32>,   // C\n    diffuse: vec3<f32>,   // C_m,d\n", "    shininess_first: f32,\n    ambient: vec3<f32>,   // C\n    diffuse: vec3<f32>,   // C_m,d\n");
+        let source = phong_with(
+            "    ambient: vec3<f32>,   // C\n    diffuse: vec3<f32>,   // C_m,d\n",
+            "    shininess_first: f32,\n    ambient: vec3<f32>,   // C\n    diffuse: vec3<f32>,   // C_m,d\n",
+        );
         let p = problems(&source);
         assert!(matches!(&p[..], [InterfaceProblem::WrongLayout { binding: 2, .. }]), "{p:#?}");
         println!("{}", p[0]);
 
         let source = phong_with("@group(0) @binding(2)", "@group(1) @binding(2)");
         let p = problems(&source);
-        assert!(p.contains(&InterfaceProblem::MissingUniform { group: 0, binding: 2, block: "Material".into() }), "{p:#?}");
-        assert!(p.iter().any(|x| matches!(x, InterfaceProblem::UnexpectedBinding { group: 1, binding: 2, .. })), "{p:#?}");
+        assert!(
+            p.contains(&InterfaceProblem::MissingUniform { group: 0, binding: 2, block: "Material".into() }),
+            "{p:#?}"
+        );
+        assert!(
+            p.iter().any(|x| matches!(x, InterfaceProblem::UnexpectedBinding { group: 1, binding: 2, .. })),
+            "{p:#?}"
+        );
     }
 
     #[test]

@@ -22,8 +22,11 @@ const COLUMN_STRIDE: usize = 16;
 /// The contents of the three uniform buffers at `@group(0) @binding(0..=2)`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct UniformBytes {
+    /// `@binding(0)`, [`TRANSFORMS_SIZE`] bytes.
     pub transforms: Vec<u8>,
+    /// `@binding(1)`, [`LIGHTING_SIZE`] bytes.
     pub lighting: Vec<u8>,
+    /// `@binding(2)`, [`MATERIAL_SIZE`] bytes.
     pub material: Vec<u8>,
 }
 
@@ -114,14 +117,24 @@ mod tests {
     /// Every scalar of type `ty` placed at `base`, keyed by a path such as `lights[2].diffuse[1]`.
     /// Offsets come from naga only: struct member offsets and array strides from the IR, matrix column
     /// strides and struct sizes from the [`Layouter`].
-    fn leaves(module: &naga::Module, layouter: &Layouter, ty: Handle<Type>, base: usize, path: String, out: &mut BTreeMap<String, Leaf>) {
+    fn leaves(
+        module: &naga::Module,
+        layouter: &Layouter,
+        ty: Handle<Type>,
+        base: usize,
+        path: String,
+        out: &mut BTreeMap<String, Leaf>,
+    ) {
         match &module.types[ty].inner {
             TypeInner::Scalar(s) => {
                 out.insert(path, Leaf { offset: base, is_u32: s.kind == naga::ScalarKind::Uint });
             }
             TypeInner::Vector { size, scalar } => {
                 for i in 0..*size as usize {
-                    let leaf = Leaf { offset: base + i * scalar.width as usize, is_u32: scalar.kind == naga::ScalarKind::Uint };
+                    let leaf = Leaf {
+                        offset: base + i * scalar.width as usize,
+                        is_u32: scalar.kind == naga::ScalarKind::Uint,
+                    };
                     out.insert(format!("{path}[{i}]"), leaf);
                 }
             }
@@ -238,7 +251,9 @@ mod tests {
     fn padding_is_zero() {
         let (uniforms, _) = distinct_uniforms();
         let bytes = pack(&uniforms);
-        for (block, packed) in [("Transforms", &bytes.transforms), ("Lighting", &bytes.lighting), ("Material", &bytes.material)] {
+        for (block, packed) in
+            [("Transforms", &bytes.transforms), ("Lighting", &bytes.lighting), ("Material", &bytes.material)]
+        {
             let (_, leaves) = contract_layout(block);
             let mut used = vec![false; packed.len()];
             for leaf in leaves.values() {

@@ -45,7 +45,7 @@ impl Validated {
 }
 
 /// Applies `constants` to the module with naga's `process_overrides`, as a backend does when it builds
-/// a pipeline, and returns the folded module (no `override`s left). Proves the constants have the
+/// a pipeline, and returns the folded module (every use of an `override` replaced by a constant of the same name). Proves the constants have the
 /// right names and types before a GPU sees them.
 pub fn fold_overrides(validated: &Validated, constants: &[(String, f64)]) -> Result<naga::Module, ShaderError> {
     let mut map = naga::back::PipelineConstants::default();
@@ -93,10 +93,19 @@ mod tests {
                         assert_eq!(constants.len(), 3);
                         let folded = fold_overrides(&shader, &constants)
                             .unwrap_or_else(|e| panic!("{}: {spec:?} does not fold: {e}", shader.path));
-                        assert!(folded.overrides.is_empty(), "{}: overrides left after folding", shader.path);
-                        // The folded module is still valid: it is what a backend compiles.
+                        // Every use of an override is now a constant with the value we set.
+                        let value = |name: &str| {
+                            let (_, c) =
+                                folded.constants.iter().find(|(_, c)| c.name.as_deref() == Some(name)).unwrap();
+                            folded.global_expressions[c.init].clone()
+                        };
+                        use naga::{Expression::Literal, Literal as L};
+                        assert_eq!(value(MAX_LIGHTS), Literal(L::U32(light_count.min(4))), "{}", shader.path);
+                        assert_eq!(value(SPECULAR), Literal(L::Bool(specular)), "{}", shader.path);
+                        assert_eq!(value(ATTENUATION), Literal(L::Bool(attenuation)), "{}", shader.path);
+                        // The folded module is what a backend compiles: no override may be left in it.
                         naga::valid::Validator::new(naga::valid::ValidationFlags::all(), Default::default())
-                            .validate(&folded)
+                            .validate_resolved_overrides(&folded)
                             .unwrap_or_else(|e| panic!("{}: folded {spec:?} is invalid: {e}", shader.path));
                     }
                 }

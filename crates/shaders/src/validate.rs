@@ -7,7 +7,9 @@ use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
 pub struct Validated {
     /// The path the source was attributed to (in diagnostics).
     pub path: String,
+    /// naga's IR of the module.
     pub module: naga::Module,
+    /// The validator's results (types of expressions, uniformity), needed to fold overrides.
     pub info: ModuleInfo,
 }
 
@@ -66,7 +68,8 @@ mod tests {
     #[test]
     fn a_syntax_error_names_file_line_column_and_shows_the_line() {
         // Line 3 misses the `;` after the `let`.
-        let source = "@fragment\nfn fs_main() -> @location(0) vec4<f32> {\n    let c = vec4<f32>(1.0)\n    return c;\n}\n";
+        let source =
+            "@fragment\nfn fs_main() -> @location(0) vec4<f32> {\n    let c = vec4<f32>(1.0)\n    return c;\n}\n";
         let err = validate(source, "student.wgsl").unwrap_err();
         let text = err.to_string();
         println!("{text}");

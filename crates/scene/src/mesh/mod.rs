@@ -43,19 +43,46 @@ pub struct Mesh {
 pub enum Shape {
     /// A UV sphere centred at the origin, poles on ±y: `stacks` bands from pole to pole (≥ 2), `slices`
     /// segments around the y axis (≥ 3).
-    Sphere { radius: f64, stacks: u32, slices: u32 },
+    Sphere {
+        /// Radius, > 0.
+        radius: f64,
+        /// Bands from pole to pole, ≥ 2.
+        stacks: u32,
+        /// Segments around the y axis, ≥ 3.
+        slices: u32,
+    },
     /// An axis-aligned cube centred at the origin with edge length `size`; 4 vertices per face so that
     /// its analytic normals are the flat face normals.
-    Cube { size: f64 },
+    Cube {
+        /// Edge length, > 0.
+        size: f64,
+    },
     /// A square in the y = 0 plane, centred at the origin, edge `size`, facing +y, split into
     /// `subdivisions` × `subdivisions` quads (2 triangles each).
-    Plane { size: f64, subdivisions: u32 },
+    Plane {
+        /// Edge length, > 0.
+        size: f64,
+        /// Quads along each edge, ≥ 1.
+        subdivisions: u32,
+    },
     /// A torus around the y axis: the tube's centre circle has radius `major_radius`, the tube radius
     /// `minor_radius` (< major); `rings` segments around y, `sides` around the tube.
-    Torus { major_radius: f64, minor_radius: f64, rings: u32, sides: u32 },
+    Torus {
+        /// Radius of the tube's centre circle, > minor_radius.
+        major_radius: f64,
+        /// Radius of the tube, > 0.
+        minor_radius: f64,
+        /// Segments around the y axis, ≥ 3.
+        rings: u32,
+        /// Segments around the tube, ≥ 3.
+        sides: u32,
+    },
     /// A Wavefront OBJ file (absolute path, resolved against the scene file's directory); triangulated,
     /// all objects in it concatenated.
-    Obj { path: PathBuf },
+    Obj {
+        /// The file.
+        path: PathBuf,
+    },
 }
 
 /// Where the vertex normals come from.
@@ -76,8 +103,10 @@ pub enum NormalSource {
 pub struct MeshSpec {
     /// The surface.
     pub shape: Shape,
-    /// Its vertex normals.
-    pub normals: NormalSource,
+    /// Its vertex normals; `None` is the shape's default: [`NormalSource::Analytic`] for a generated
+    /// shape; for an OBJ, [`NormalSource::File`] when the file has `vn` normals, else the lecture's
+    /// unweighted average.
+    pub normals: Option<NormalSource>,
 }
 
 impl MeshSpec {
@@ -97,10 +126,16 @@ impl MeshSpec {
             Shape::Obj { path } => load_obj(path)?,
         };
         let is_obj = matches!(self.shape, Shape::Obj { .. });
-        match self.normals {
-            NormalSource::Analytic if is_obj => {
-                Err(ErrorKind::Conflict { reason: "an OBJ mesh has no analytic normals; use \"file\" or a weighting".into() })
-            }
+        let normals = match self.normals {
+            Some(n) => n,
+            None if !is_obj => NormalSource::Analytic,
+            None if has_normals => NormalSource::File,
+            None => NormalSource::Averaged(NormalWeighting::Unweighted),
+        };
+        match normals {
+            NormalSource::Analytic if is_obj => Err(ErrorKind::Conflict {
+                reason: "an OBJ mesh has no analytic normals; use \"file\" or a weighting".into(),
+            }),
             NormalSource::File if !is_obj => Err(ErrorKind::Conflict {
                 reason: "a generated shape has no file normals; use \"analytic\" or a weighting".into(),
             }),

@@ -1,0 +1,46 @@
+//! Everything that can go wrong between a frame and its image, with what to do about it.
+
+/// A failed GPU operation. Each message names the adapter (as `AdapterDescription` displays it) or the
+/// shader file, and says what to do.
+#[derive(Debug, thiserror::Error)]
+pub enum GpuError {
+    /// The adapter description does not name an adapter this process sees.
+    #[error(
+        "no adapter #{index} ({name}) in this process; list them again with `gpu::adapters()` \
+         (`WGPU_BACKEND` and `WGPU_ADAPTER_NAME` filter the list)"
+    )]
+    NoSuchAdapter { index: usize, name: String },
+    /// The adapter refused to create a device.
+    #[error("{adapter}: could not create a device ({message}); try another adapter (`WGPU_BACKEND=vulkan` or `gl`)")]
+    Device { adapter: String, message: String },
+    /// The WGSL does not parse or validate; the message is naga's diagnostic with file:line:column.
+    #[error("{0}\nfix the shader at the place marked above and render again")]
+    Shader(#[from] shaders::ShaderError),
+    /// wgpu rejected the shader module or the pipeline (usually: the shader does not follow the
+    /// contract's bindings, attributes or entry points). `problems` lists what the interface check found.
+    #[error("{adapter}: {path}: the render pipeline could not be created:\n{message}{}", hints(problems))]
+    Pipeline { adapter: String, path: String, message: String, problems: Vec<shaders::InterfaceProblem> },
+    /// The frame itself cannot be drawn (size, mismatched vertex arrays, indices out of range).
+    #[error("the frame cannot be drawn: {0}; fix the scene (or the mesh) that produced it")]
+    Frame(String),
+    /// wgpu reported an error while drawing or reading back.
+    #[error("{adapter}: {path}: drawing failed:\n{message}")]
+    Draw { adapter: String, path: String, message: String },
+    /// The draw did not finish in time (a shader loop that never ends, or a hung driver).
+    #[error(
+        "{adapter}: {path}: the draw did not finish within {seconds} s; check the shader's loops end, \
+         then open the adapter again (this device may be unusable)"
+    )]
+    Timeout { adapter: String, path: String, seconds: u64 },
+    /// The device was lost (driver reset or crash); a new `Gpu` must be opened.
+    #[error("{adapter}: the device was lost ({message}); open the adapter again with `Gpu::open`")]
+    DeviceLost { adapter: String, message: String },
+}
+
+fn hints(problems: &[shaders::InterfaceProblem]) -> String {
+    if problems.is_empty() {
+        return String::new();
+    }
+    let list: Vec<String> = problems.iter().map(|p| format!("  - {p}")).collect();
+    format!("\nthe shader does not follow shaders/contract.wgsl:\n{}", list.join("\n"))
+}

@@ -1,0 +1,147 @@
+//! The conformance run: every case rendered on one GPU with a pair of shaders, compared with the CPU
+//! reference and the golden, and judged.
+
+use std::path::{Path, PathBuf};
+
+use framebuffer::{Image, Mask};
+use golden::Case;
+use gpu::Gpu;
+use reference::{Options, Render};
+use scene::ShadingModel;
+
+use crate::{golden_tolerance, tolerance_for, CaseResult, Verdict};
+
+/// What a case must look like: the live reference render and, where committed, the golden.
+pub struct Expected {
+    pub case: Case,
+    pub reference: Render,
+    /// The golden image and mask from disk (16-bit codes back to floats).
+    pub golden: Option<(Image, Mask)>,
+}
+
+impl Expected {
+    /// Renders the reference for every case and loads its golden from `golden_dir` (if given and present).
+    /// Renders once, so a run over several adapters shares them.
+    pub fn prepare(cases: Vec<Case>, golden_dir: Option<&Path>) -> Result<Vec<Expected>, String> {
+        cases
+            .into_iter()
+            .map(|case| {
+                let reference = reference::render(&case.frame, &Options::new(case.model))
+                    .map_err(|e| format!("{}: the reference could not render it: {e}", case.stem()))?;
+                let golden = match golden_dir {
+                    Some(dir) if case.image_path(dir).exists() => {
+                        let (w, h, codes) = framebuffer::read_rgba16_png(&case.image_path(dir)).map_err(|e| e.to_string())?;
+                        let mask = framebuffer::read_mask_png(&case.mask_path(dir)).map_err(|e| e.to_string())?;
+                        Some((Image::from_unorm16(w, h, &codes), mask))
+                    }
+                    _ => None,
+                };
+                Ok(Expected { case, reference, golden })
+            })
+            .collect()
+    }
+}
+
+/// The WGSL rendered for each shading model.
+#[derive(Clone, Debug)]
+pub struct ShaderPair {
+    /// (path, source) of the Gouraud shader.
+    pub gouraud: (String, String),
+    /// (path, source) of the Phong shader.
+    pub phong: (String, String),
+}
+
+impl ShaderPair {
+    /// The project's own shaders, `shaders/gouraud.wgsl` and `shaders/phong.wgsl`.
+    pub fn project() -> Self {
+        let own = |m| {
+            let (path, source) = shaders::reference(m);
+            (path.to_string(), source.to_string())
+        };
+        ShaderPair { gouraud: own(ShadingModel::Gouraud), phong: own(ShadingModel::Phong) }
+    }
+
+    /// The (path, source) for `model`.
+    pub fn for_model(&self, model: ShadingModel) -> (&str, &str) {
+        let (path, source) = match model {
+            ShadingModel::Gouraud => &self.gouraud,
+            ShadingModel::Phong => &self.phong,
+        };
+        (path, source)
+    }
+}
+
+/// A file-name-safe form of an adapter description.
+fn slug(text: &str) -> String {
+    let s: String = text.chars().map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '-' }).collect();
+    s.split('-').filter(|p| !p.is_empty()).collect::<Vec<_>>().join("-")
+}
+
+/// Renders every expected case on `gpu` with `shaders` (specialised to each scene's needs, where the
+/// shader declares the overrides), compares with the reference and the golden, and judges each case.
+/// Failures leave expected/actual/diff PNGs under `artifacts_dir/<adapter>/`.
+pub fn conform(expected: &[Expected], gpu: &Gpu, shaders: &ShaderPair, artifacts_dir: &Path) -> Vec<CaseResult> {
+    let adapter = gpu.adapter().to_string();
+    let dir: PathBuf = artifacts_dir.join(slug(&adapter));
+    expected.iter().map(|e| judge(e, gpu, shaders, &adapter, &dir)).collect()
+}
+
+fn judge(e: &Expected, gpu: &Gpu, shaders: &ShaderPair, adapter: &str, dir: &Path) -> CaseResult {
+    let (path, source) = shaders.for_model(e.case.model);
+    let mut result = CaseResult {
+        scene: e.case.scene.clone(),
+        model: e.case.model.name().to_string(),
+        adapter: adapter.to_string(),
+        format: gpu.format().name().to_string(),
+        shader: path.to_string(),
+        reference: None,
+        golden: None,
+        verdict: Verdict::Pass,
+        artifacts: None,
+    };
+    let render = match gpu.render(&e.case.frame, source, path, Some(e.case.frame.specialisation())) {
+        Ok(r) => r,
+        Err(err) => {
+            result.verdict = Verdict::Error { message: err.to_string() };
+            return result;
+        }
+    };
+    let against_reference = compare::compare(
+        &e.reference.image,
+        &render.image,
+        &e.reference.mask,
+        &tolerance_for(render.format),
+    );
+    let against_golden = e
+        .golden
+        .as_ref()
+        .map(|(image, mask)| compare::compare(image, &render.image, mask, &golden_tolerance(render.format)));
+    let (reference, golden) = match (against_reference, against_golden.transpose()) {
+        (Ok(r), Ok(g)) => (r, g),
+        (Err(err), _) | (_, Err(err)) => {
+            result.verdict = Verdict::Error { message: err.to_string() };
+            return result;
+        }
+    };
+    let mut reasons = Vec::new();
+    if !reference.passed() {
+        reasons.push(format!("against the CPU reference: {reference}"));
+    }
+    if let Some(g) = golden.as_ref().filter(|g| !g.passed()) {
+        reasons.push(format!("against the golden: {g}"));
+    }
+    if !reasons.is_empty() {
+        result.verdict = Verdict::Fail { reason: reasons.join("\n") };
+        let stem = e.case.stem();
+        match compare::write_failure_artifacts(dir, &stem, &e.reference.image, &render.image, &e.reference.mask, &reference)
+        {
+            Ok(a) => result.artifacts = Some(a),
+            Err(err) => {
+                result.verdict = Verdict::Fail { reason: format!("{}\n(could not write the failure images: {err})", reasons.join("\n")) }
+            }
+        }
+    }
+    result.reference = Some(reference);
+    result.golden = golden;
+    result
+}

@@ -1,0 +1,13 @@
+//! Verdicts: a shader's GPU renders held to the CPU reference (and the goldens) within tolerances that
+//! were measured, per scene, shading model and adapter. The conformance run of the project's own
+//! shaders ([`conform`]) is the same pipeline a student's submission will go through.
+//!
+//! Everything it returns ([`CaseResult`], [`Verdict`], [`Report`]) is plain serializable data.
+
+mod conformance;
+mod tolerance;
+mod verdict;
+
+pub use conformance::{conform, Expected, ShaderPair};
+pub use tolerance::{golden_tolerance, tolerance_for, F16_TARGET_MAX_ABS, F32_TARGET_MAX_ABS};
+pub use verdict::{CaseResult, Report, Verdict};

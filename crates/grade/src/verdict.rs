@@ -1,0 +1,117 @@
+//! Verdicts as plain data: what was compared, the numbers, and the outcome.
+
+use compare::{Artifacts, Comparison};
+use serde::{Deserialize, Serialize};
+
+/// The outcome of one case (scene × model × adapter).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "verdict", rename_all = "lowercase")]
+pub enum Verdict {
+    /// Within tolerance of the reference and the golden.
+    Pass,
+    /// Rendered, but over tolerance; `reason` says against what and by how much.
+    Fail { reason: String },
+    /// Could not be rendered or compared at all (shader error, device error); `message` says what to do.
+    Error { message: String },
+}
+
+impl Verdict {
+    pub fn passed(&self) -> bool {
+        matches!(self, Verdict::Pass)
+    }
+
+    /// `PASS`, `FAIL`, `ERROR`: for tables.
+    pub fn label(&self) -> &'static str {
+        match self {
+            Verdict::Pass => "PASS",
+            Verdict::Fail { .. } => "FAIL",
+            Verdict::Error { .. } => "ERROR",
+        }
+    }
+}
+
+/// One case's result: what ran where, both comparisons, the verdict, and the files a failure left.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CaseResult {
+    /// The scene's file stem, e.g. `directional`.
+    pub scene: String,
+    /// `gouraud` or `phong`.
+    pub model: String,
+    /// The adapter, as `backend/name/driver version`.
+    pub adapter: String,
+    /// The colour target format the GPU rendered into.
+    pub format: String,
+    /// The shader file that was rendered.
+    pub shader: String,
+    /// GPU render vs the live CPU reference, under the reference's mask.
+    pub reference: Option<Comparison>,
+    /// GPU render vs the committed golden, under the golden's mask (absent if no golden was given).
+    pub golden: Option<Comparison>,
+    pub verdict: Verdict,
+    /// Expected/actual/diff images written on failure.
+    pub artifacts: Option<Artifacts>,
+}
+
+/// Every case of a run.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Report {
+    pub results: Vec<CaseResult>,
+}
+
+impl Report {
+    /// True when every case passed (and there was at least one).
+    pub fn passed(&self) -> bool {
+        !self.results.is_empty() && self.results.iter().all(|r| r.verdict.passed())
+    }
+
+    /// The results as a fixed-width table: scene, model, adapter, max error, RMSE, exempt pixels,
+    /// tolerance, verdict. Errors and failures are explained below the table.
+    pub fn table(&self) -> String {
+        let mut out = format!(
+            "{:<26} {:<8} {:<44} {:>10} {:>10} {:>7} {:>9}  {}\n",
+            "scene", "model", "adapter", "max err", "rmse", "exempt", "tolerance", "verdict"
+        );
+        for r in &self.results {
+            let (max, rmse, exempt, tol) = match &r.reference {
+                Some(c) => (
+                    format!("{:.2e}", c.max_error()),
+                    format!("{:.2e}", c.max_rmse()),
+                    c.exempt.total.to_string(),
+                    format!("{:.1e}", c.tolerance.max_abs),
+                ),
+                None => ("-".into(), "-".into(), "-".into(), "-".into()),
+            };
+            let adapter: String = r.adapter.chars().take(44).collect();
+            out += &format!(
+                "{:<26} {:<8} {:<44} {:>10} {:>10} {:>7} {:>9}  {}\n",
+                r.scene,
+                r.model,
+                adapter,
+                max,
+                rmse,
+                exempt,
+                tol,
+                r.verdict.label()
+            );
+        }
+        for r in self.results.iter().filter(|r| !r.verdict.passed()) {
+            let why = match &r.verdict {
+                Verdict::Fail { reason } => reason.clone(),
+                Verdict::Error { message } => message.clone(),
+                Verdict::Pass => unreachable!(),
+            };
+            out += &format!("\n{} {} on {}: {}\n", r.scene, r.model, r.adapter, why);
+            if let Some(a) = &r.artifacts {
+                out += &format!(
+                    "  expected: {}\n  actual:   {}\n  diff:     {}\n",
+                    a.expected.display(),
+                    a.actual.display(),
+                    a.diff.display()
+                );
+            }
+        }
+        let passed = self.results.iter().filter(|r| r.verdict.passed()).count();
+        out += &format!("\n{passed} of {} cases passed\n", self.results.len());
+        out
+    }
+}

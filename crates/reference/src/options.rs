@@ -1,0 +1,63 @@
+//! What a render is asked to do: the shading model and the reading of the contract it follows, the
+//! precision of the shading arithmetic, and how many threads to use.
+
+use scene::ShadingModel;
+
+/// Which vertex-stage normal the Phong model interpolates. The contract accepts all three; they agree
+/// exactly under a rigid or uniformly scaled model-view and differ by a few 1e-3 under non-uniform scale.
+/// Gouraud ignores this: it always lights the vertex with n = normalize(K·normal).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum PhongNormal {
+    /// The vertex stage passes normalize(K·normal); the fragment renormalizes the interpolated vector.
+    /// The project's own shader does this.
+    #[default]
+    NormalizedPerVertex,
+    /// The vertex stage passes K·normal as it is; the fragment normalizes the interpolated vector.
+    Unnormalized,
+    /// The vertex stage passes the object-space normal; the fragment computes normalize(K·interpolated).
+    ObjectSpace,
+}
+
+/// The arithmetic of the shading stage: `lighting` instantiated with glam's `DVec3` (f64) or `Vec3`
+/// (f32), per-vertex values and interpolation included. Rasterization (vertex positions, coverage,
+/// depth, barycentrics) is always f64, so both precisions pick the same pixels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Precision {
+    /// f64: the reference.
+    #[default]
+    F64,
+    /// f32, like a GPU's shader arithmetic (without its fused multiply-adds): for the time-vs-error study.
+    F32,
+}
+
+/// The options of [`crate::render`]. [`Options::new`] gives the defaults.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Options {
+    /// Gouraud (light per vertex) or Phong (light per fragment).
+    pub model: ShadingModel,
+    /// The Phong reading (ignored for Gouraud).
+    pub phong_normal: PhongNormal,
+    /// The shading arithmetic's precision.
+    pub precision: Precision,
+    /// Evaluate every term of the colour equation even where the frame's [`scene::Specialisation`] says
+    /// it is exactly zero (specular) or one (attenuation). The image is bit-identical either way; this
+    /// exists to measure the saving and to test that claim.
+    pub all_terms: bool,
+    /// `Some(n)`: render on a rayon pool of n threads (pools are built once per size and kept for the
+    /// process); `None`: rayon's global pool. The result does not depend on the thread count.
+    pub threads: Option<usize>,
+}
+
+impl Options {
+    /// `model` with the defaults: [`PhongNormal::NormalizedPerVertex`], [`Precision::F64`], specialised
+    /// terms, the global thread pool.
+    pub fn new(model: ShadingModel) -> Self {
+        Options {
+            model,
+            phong_normal: PhongNormal::default(),
+            precision: Precision::default(),
+            all_terms: false,
+            threads: None,
+        }
+    }
+}

@@ -1,0 +1,78 @@
+//! The f32 uniform blocks converted to `lighting`'s types at the shading precision.
+
+use lighting::{Light, LightSource, Material, Real, Terms, Vector3};
+use scene::{Frame, Uniforms};
+
+use crate::RenderError;
+
+/// Everything `lighting::shade` needs besides the point and normal, plus the normal matrix K.
+#[derive(Clone, Debug)]
+pub(crate) struct ShadeInputs<V: Vector3> {
+    /// I_a.
+    pub ambient_light: V,
+    /// The first `Lighting::count` slots only (the rest are decoys a conforming shader never reads).
+    pub lights: Vec<Light<V>>,
+    pub material: Material<V>,
+    /// The frame's specialisation, or [`Terms::ALL`] when forced.
+    pub terms: Terms,
+    /// Columns of K = (M⁻¹)ᵀ, as the uniform block holds it.
+    pub normal_matrix: [V; 3],
+}
+
+fn vec3<V: Vector3>(v: [f32; 3]) -> V {
+    V::from_f64s(v.map(f64::from))
+}
+
+impl<V: Vector3> ShadeInputs<V> {
+    /// Converts `frame`'s uniforms. A directional light (w = 0) becomes
+    /// `LightSource::Directional { direction: xyz }` (its attenuation field ignored), any other w a
+    /// `Positional` light at xyz with (kc, kl, kq).
+    pub fn new(frame: &Frame, all_terms: bool) -> Result<Self, RenderError> {
+        let Uniforms { transforms, lighting, material } = &frame.uniforms;
+        if lighting.count > 4 {
+            return Err(RenderError::LightCount { count: lighting.count });
+        }
+        let lights = lighting.lights[..lighting.count as usize]
+            .iter()
+            .map(|l| {
+                let xyz = [l.position[0], l.position[1], l.position[2]];
+                let source = if l.position[3] == 0.0 {
+                    LightSource::Directional { direction: vec3(xyz) }
+                } else {
+                    LightSource::Positional {
+                        position: vec3(xyz),
+                        attenuation: l.attenuation.map(|k| V::Real::from_f64(f64::from(k))),
+                    }
+                };
+                Light { source, diffuse: vec3(l.diffuse), specular: vec3(l.specular) }
+            })
+            .collect();
+        let spec = frame.specialisation();
+        let terms =
+            if all_terms { Terms::ALL } else { Terms { specular: spec.specular, attenuation: spec.attenuation } };
+        Ok(ShadeInputs {
+            ambient_light: vec3(lighting.ambient),
+            lights,
+            material: Material {
+                ambient: vec3(material.ambient),
+                diffuse: vec3(material.diffuse),
+                specular: vec3(material.specular),
+                shininess: V::Real::from_f64(f64::from(material.shininess)),
+            },
+            terms,
+            normal_matrix: transforms.normal_matrix.map(vec3),
+        })
+    }
+
+    /// K·v, column by column as a GPU's mat3 × vec3: k₀ vₓ + k₁ v_y + k₂ v_z.
+    pub fn transform_normal(&self, v: V) -> V {
+        let [x, y, z] = v.to_array();
+        let [k0, k1, k2] = self.normal_matrix;
+        k0 * x + k1 * y + k2 * z
+    }
+
+    /// `lighting::shade` at eye-space point `p` with unit (or zero) normal `n`.
+    pub fn shade(&self, p: V, n: V) -> V {
+        lighting::shade(p, n, self.ambient_light, &self.lights, &self.material, self.terms)
+    }
+}

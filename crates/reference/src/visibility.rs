@@ -1,0 +1,168 @@
+//! Stage 3, the visibility pass: per band of rows, which fragment wins each pixel.
+//!
+//! Input: the [`Triangle`]s (draw order) and the band's bin. Output: a [`Visibility`] buffer for the
+//! band — per pixel the winning triangle, and the depths the mask needs. Colour is not computed here;
+//! the shading pass runs once per pixel on the winner only, so overdraw costs no shading.
+//!
+//! The depth test is Depth32Float with `CompareFunction::Less` against a buffer cleared to 1.0: a
+//! fragment wins if its f32 depth is strictly less than the stored one, so at equal depth the earlier
+//! triangle (in index order) keeps the pixel. Applying the fragments in draw order and keeping the
+//! nearest is exactly what a GPU's depth-tested, unblended colour writes leave behind.
+
+use crate::mask::PixelRecord;
+use crate::setup::{ceil_div, floor_div, sample, Triangle, SUBPIXELS};
+
+/// Rows per band, the unit of parallel work of [`crate::render`]. 16 rows of a 512-wide image is 32 bands, enough to
+/// balance two to four threads, and a band's buffers (≈160 KiB) stay in L2.
+pub const BAND_ROWS: u32 = 16;
+
+/// "No triangle" in [`Visibility::winner`].
+pub(crate) const NONE: u32 = u32::MAX;
+
+/// The triangle positions (into the triangle list) touching each band, in draw order, flattened:
+/// band b's are `tris[start[b]..start[b + 1]]`.
+pub(crate) struct Bins {
+    start: Vec<u32>,
+    tris: Vec<u32>,
+}
+
+impl Bins {
+    /// Bins every triangle with a non-empty bounding box into the bands its rows touch.
+    pub fn new(tris: &[Triangle], bands: usize) -> Self {
+        let rows = |t: &Triangle| {
+            let visible = t.x0 <= t.x1 && t.y0 <= t.y1;
+            let (first, last) = ((t.y0 / i64::from(BAND_ROWS)) as usize, (t.y1 / i64::from(BAND_ROWS)) as usize);
+            if visible { first..last + 1 } else { 0..0 }
+        };
+        let mut start = vec![0u32; bands + 1];
+        for t in tris {
+            for b in rows(t) {
+                start[b + 1] += 1;
+            }
+        }
+        for b in 0..bands {
+            start[b + 1] += start[b];
+        }
+        let mut fill = start.clone();
+        let mut list = vec![0u32; start[bands] as usize];
+        for (n, t) in tris.iter().enumerate() {
+            for b in rows(t) {
+                list[fill[b] as usize] = n as u32;
+                fill[b] += 1;
+            }
+        }
+        Bins { start, tris: list }
+    }
+
+    /// Band `b`'s triangles, in draw order.
+    pub fn band(&self, b: usize) -> &[u32] {
+        &self.tris[self.start[b] as usize..self.start[b + 1] as usize]
+    }
+}
+
+/// The per-pixel result of the visibility pass over one band (row-major within the band).
+#[derive(Default)]
+pub(crate) struct Visibility {
+    /// The winning triangle's position in the triangle list, or [`NONE`].
+    pub winner: Vec<u32>,
+    /// See [`PixelRecord`].
+    pub best: Vec<f32>,
+    pub second: Vec<f32>,
+    pub near_edge: Vec<f32>,
+    /// Covering fragments (each depth test counts one).
+    pub fragments: u64,
+}
+
+impl Visibility {
+    /// Clears the buffers for `len` pixels: no winner, depth 1.0, no competitor.
+    pub fn reset(&mut self, len: usize) {
+        for (v, x) in [(&mut self.best, 1.0), (&mut self.second, f32::INFINITY), (&mut self.near_edge, f32::INFINITY)] {
+            v.clear();
+            v.resize(len, x);
+        }
+        self.winner.clear();
+        self.winner.resize(len, NONE);
+        self.fragments = 0;
+    }
+
+    /// Pixel `i`'s record for the mask.
+    pub fn record(&self, i: usize) -> PixelRecord {
+        PixelRecord { best: self.best[i], second: self.second[i], near_edge: self.near_edge[i] }
+    }
+
+    #[inline]
+    fn depth_test(&mut self, i: usize, n: u32, z: f32) {
+        self.fragments += 1;
+        if z < self.best[i] {
+            // The previous holder (a fragment, or the clear value) is now the nearest competitor.
+            self.second[i] = self.best[i];
+            self.best[i] = z;
+            self.winner[i] = n;
+        } else {
+            self.second[i] = self.second[i].min(z);
+        }
+    }
+}
+
+/// Rasterizes the band of rows `y0..y0 + rows` (of an image `width` pixels wide) into `vis`, which the
+/// caller has reset. `bin` lists the positions in `tris` to draw, in draw order.
+pub(crate) fn rasterize_band(tris: &[Triangle], bin: &[u32], y0: i64, rows: i64, width: usize, vis: &mut Visibility) {
+    for &n in bin {
+        let t = &tris[n as usize];
+        let margin = t.needs_margin();
+        // Row spans are solved for E_k ≥ span_min[k]: the covered samples, or with the margin the samples
+        // of the triangle grown by it (those within the margin of an edge, and the covered ones).
+        let span_min: [i64; 3] = std::array::from_fn(|k| if margin { -t.margin[k] } else { t.cover_min[k] });
+        let sx0 = sample(t.x0);
+        'rows: for py in t.y0.max(y0)..=t.y1.min(y0 + rows - 1) {
+            let sy = sample(py);
+            let (mut lo, mut hi) = (t.x0, t.x1);
+            let mut e = [0i64; 3];
+            for k in 0..3 {
+                e[k] = t.a[k] * sx0 + t.b[k] * sy + t.c[k];
+                let step = t.a[k] * SUBPIXELS;
+                // E_k(x0 + d) = e + step · d ≥ span_min.
+                if step > 0 {
+                    lo = lo.max(t.x0 + ceil_div(span_min[k] - e[k], step));
+                } else if step < 0 {
+                    hi = hi.min(t.x0 + floor_div(e[k] - span_min[k], -step));
+                } else if e[k] < span_min[k] {
+                    continue 'rows;
+                }
+            }
+            if lo > hi {
+                continue;
+            }
+            let row = (py - y0) as usize * width;
+            let yc = py as f64 + 0.5;
+            if !margin {
+                // Every sample in the span is covered.
+                for px in lo..=hi {
+                    vis.depth_test(row + px as usize, n, t.depth.at(px as f64 + 0.5, yc));
+                }
+                continue;
+            }
+            let steps: [i64; 3] = std::array::from_fn(|k| t.a[k] * SUBPIXELS);
+            for k in 0..3 {
+                e[k] += steps[k] * (lo - t.x0);
+            }
+            for px in lo..=hi {
+                let covered = t.drawn && (0..3).all(|k| e[k] >= t.cover_min[k]);
+                let near = t.unstable_facing || (0..3).any(|k| t.discontinuous[k] && e[k] <= t.margin[k]);
+                if covered || near {
+                    let i = row + px as usize;
+                    let z = if t.drawn { t.depth.at(px as f64 + 0.5, yc) } else { t.depth.z_min };
+                    if covered {
+                        vis.depth_test(i, n, z);
+                    }
+                    if near {
+                        vis.near_edge[i] = vis.near_edge[i].min(z);
+                    }
+                }
+                for k in 0..3 {
+                    e[k] += steps[k];
+                }
+            }
+        }
+    }
+}

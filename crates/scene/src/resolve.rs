@@ -1,0 +1,149 @@
+//! A validated [`Scene`] → the [`Frame`] a GPU receives: f64 math, rounded once to f32 at the end.
+
+use glam::{DMat3, DMat4, DVec3, DVec4};
+
+use crate::error::{ErrorKind, SceneError};
+use crate::frame::{Frame, Light, Lighting, Material, MeshData, Transforms, Uniforms};
+use crate::scene::{LightKind, Scene, UnusedSlots};
+
+/// How far inside [0, w] every vertex's clip-space z must stay, relative to w. The GPU computes clip
+/// coordinates in f32, whose rounding moves z/w by a few units of 2⁻²⁴ ≈ 6e-8; 1e-6 (≈ 16 ulp of 1.0)
+/// keeps a vertex that we accept from being clipped by rounding.
+pub const DEPTH_MARGIN: f64 = 1e-6;
+
+/// What fills light slot i ≥ `count` under [`UnusedSlots::Decoy`]: directional lights travelling along
+/// eye-space −z, i.e. shining from the camera onto every surface it sees, in bright distinct colours
+/// (magenta, cyan, yellow, white), with attenuation (1, 0, 0). A shader that reads a slot at or past
+/// `count` adds a large, visible contribution; the colour tells which slot it read.
+pub const DECOY_LIGHTS: [Light; 4] =
+    [decoy([1.0, 0.0, 1.0]), decoy([0.0, 1.0, 1.0]), decoy([1.0, 1.0, 0.0]), decoy([1.0, 1.0, 1.0])];
+
+const fn decoy(colour: [f32; 3]) -> Light {
+    Light { position: [0.0, 0.0, -1.0, 0.0], diffuse: colour, specular: colour, attenuation: [1.0, 0.0, 0.0] }
+}
+
+/// An all-zero slot, for [`UnusedSlots::Zero`].
+pub const ZERO_LIGHT: Light =
+    Light { position: [0.0; 4], diffuse: [0.0; 3], specular: [0.0; 3], attenuation: [0.0; 3] };
+
+/// The smallest allowed ratio of the smallest to the largest |scale| component. A model flattened more
+/// than this has K entries over 10⁶ times its others: normals survive in f64, but in f32 the flattened
+/// axis's positions are within a few ulps of rounding noise, and at ~1e-38 K overflows f32 altogether.
+pub const MIN_SCALE_RATIO: f64 = 1e-6;
+
+/// K = ((model_view's 3×3)⁻¹)ᵀ via `lighting::normal_matrix`, refused (with the failing measure) when
+/// that reports a singular matrix, when the scale is flatter than [`MIN_SCALE_RATIO`], or when K does
+/// not fit in f32.
+fn normal_matrix(scale: DVec3, model_view: DMat4) -> Result<DMat3, String> {
+    let k = lighting::normal_matrix(DMat3::from_mat4(model_view))
+        .map_err(|e| format!("|det| / product of column lengths = {:e}", e.ratio))?;
+    let s = scale.abs();
+    let ratio = s.min_element() / s.max_element();
+    if ratio.is_nan() || ratio < MIN_SCALE_RATIO {
+        return Err(format!("smallest / largest |scale| = {ratio:e}, below {MIN_SCALE_RATIO:e}"));
+    }
+    if !k.to_cols_array().iter().all(|x| (*x as f32).is_finite()) {
+        return Err("K overflows f32".into());
+    }
+    Ok(k)
+}
+
+fn f32s<const N: usize>(v: [f64; N]) -> [f32; N] {
+    v.map(|x| x as f32)
+}
+
+fn mat4(m: DMat4) -> [[f32; 4]; 4] {
+    m.to_cols_array_2d().map(f32s)
+}
+
+impl Scene {
+    /// Resolves the scene into the numbers a GPU receives, all computed in f64 and rounded to f32 once:
+    /// - mesh positions and unit normals in object space;
+    /// - `model_view` = view · M_model, `projection` (wgpu depth: clip z in [0, w]);
+    /// - `normal_matrix` K = ((model_view's 3×3)⁻¹)ᵀ, from `lighting::normal_matrix`;
+    /// - lights in eye space: positions transformed by the view (w = 1), directions by the view's 3×3
+    ///   (w = 0) and *not* normalized (the shader does that); attenuation passed through;
+    /// - slots at index ≥ count filled per [`Scene::unused_slots`] ([`DECOY_LIGHTS`] by default);
+    /// - the material.
+    ///
+    /// Errors: [`ErrorKind::SingularModel`] when K does not exist; [`ErrorKind::OutsideDepthRange`] when a
+    /// vertex's clip-space z (from the f32 matrices) is not inside [0, w] by [`DEPTH_MARGIN`], i.e. the
+    /// geometry crosses the near or far plane (renderers may reject or clip such scenes differently).
+    pub fn frame(&self) -> Result<Frame, SceneError> {
+        let view = self.camera.view();
+        let model_view = view * self.model.matrix();
+        let k = normal_matrix(self.model.scale, model_view).map_err(|detail| SceneError {
+            file: self.file.clone(),
+            position: self.positions.scale,
+            field: Some("model.scale".into()),
+            kind: Box::new(ErrorKind::SingularModel { detail }),
+        })?;
+        let transforms = Transforms {
+            model_view: mat4(model_view),
+            projection: mat4(self.camera.projection(self.aspect())),
+            normal_matrix: k.to_cols_array_2d().map(f32s),
+        };
+        let mesh = MeshData {
+            positions: self.mesh.positions.iter().map(|p| f32s(p.to_array())).collect(),
+            normals: self.mesh.normals.iter().map(|n| f32s(n.to_array())).collect(),
+            indices: self.mesh.triangles.iter().flatten().copied().collect(),
+        };
+        self.check_depth(&transforms, &mesh)?;
+
+        let mut lights = match self.unused_slots {
+            UnusedSlots::Decoy => DECOY_LIGHTS,
+            UnusedSlots::Zero => [ZERO_LIGHT; 4],
+        };
+        for (slot, light) in lights.iter_mut().zip(&self.lights) {
+            let position = match light.kind {
+                LightKind::Directional { direction } => (DMat3::from_mat4(view) * direction).extend(0.0),
+                LightKind::Positional { position } => view.transform_point3(position).extend(1.0),
+            };
+            *slot = Light {
+                position: f32s(position.to_array()),
+                diffuse: f32s(light.diffuse.to_array()),
+                specular: f32s(light.specular.to_array()),
+                attenuation: f32s(light.attenuation.to_array()),
+            };
+        }
+        let m = &self.material;
+        let uniforms = Uniforms {
+            transforms,
+            lighting: Lighting { ambient: f32s(self.ambient.to_array()), count: self.lights.len() as u32, lights },
+            material: Material {
+                ambient: f32s(m.ambient.to_array()),
+                diffuse: f32s(m.diffuse.to_array()),
+                specular: f32s(m.specular.to_array()),
+                shininess: m.shininess as f32,
+            },
+        };
+        Ok(Frame { width: self.width, height: self.height, mesh, uniforms })
+    }
+
+    /// Every vertex must have DEPTH_MARGIN · w ≤ z ≤ (1 − DEPTH_MARGIN) · w in clip space, computed
+    /// from the f32 matrices and positions the GPU gets (in f64 arithmetic).
+    fn check_depth(&self, t: &Transforms, mesh: &MeshData) -> Result<(), SceneError> {
+        let to_d = |m: &[[f32; 4]; 4]| DMat4::from_cols_array_2d(&m.map(|c| c.map(f64::from)));
+        let (mv, p) = (to_d(&t.model_view), to_d(&t.projection));
+        for (vertex, q) in mesh.positions.iter().enumerate() {
+            let eye = mv * DVec4::from((DVec3::from_array(q.map(f64::from)), 1.0));
+            let clip = p * eye;
+            let inside = clip.w > 0.0 && clip.z >= DEPTH_MARGIN * clip.w && clip.z <= (1.0 - DEPTH_MARGIN) * clip.w;
+            if !inside {
+                return Err(SceneError {
+                    file: self.file.clone(),
+                    position: self.positions.near,
+                    field: Some("camera.near".into()),
+                    kind: Box::new(ErrorKind::OutsideDepthRange {
+                        scene: self.name.clone(),
+                        vertex,
+                        depth: -eye.z,
+                        near: self.camera.near,
+                        far: self.camera.far,
+                    }),
+                });
+            }
+        }
+        Ok(())
+    }
+}
