@@ -39,7 +39,7 @@ fn scratch(name: &str) -> (PathBuf, PathBuf) {
     let _ = std::fs::remove_dir_all(&dir);
     let scenes = dir.join("scenes");
     std::fs::create_dir_all(&scenes).unwrap();
-    for file in ["ambient_only.toml", "directional.toml"] {
+    for file in ["ambient-only.toml", "directional-one.toml"] {
         std::fs::copy(root().join("scenes").join(file), scenes.join(file)).unwrap();
     }
     (scenes, dir.join("golden"))
@@ -68,7 +68,7 @@ fn bless_rewrites_only_what_changed_and_a_changed_scene_is_named() {
     assert_eq!(again.unchanged.len(), 4);
 
     // Change what one scene draws: only its two goldens are stale, and the message says what to run.
-    let path = scenes.join("directional.toml");
+    let path = scenes.join("directional-one.toml");
     let mut doc: toml::Table = std::fs::read_to_string(&path).unwrap().parse().unwrap();
     let material = doc["material"].as_table_mut().unwrap();
     let shininess = material["shininess"].as_float().or(material["shininess"].as_integer().map(|i| i as f64)).unwrap();
@@ -78,13 +78,13 @@ fn bless_rewrites_only_what_changed_and_a_changed_scene_is_named() {
     let cases = catalog_cases(&scenes).unwrap();
     let problems = check(&goldens, &cases).unwrap();
     assert_eq!(problems.len(), 2, "{problems:?}");
-    assert!(problems.iter().all(|p| p.status == Status::SceneChanged && p.stem.starts_with("directional.")));
+    assert!(problems.iter().all(|p| p.status == Status::SceneChanged && p.stem.starts_with("directional-one.")));
     let message = problems[0].to_string();
-    assert!(message.contains("directional.") && message.contains("scene changed") && message.contains("bless"), "{message}");
+    assert!(message.contains("directional-one.") && message.contains("scene changed") && message.contains("bless"), "{message}");
 
     let third = bless(&goldens, &cases, Policy::Write).unwrap();
     let written: Vec<&str> = third.written.iter().map(|(s, _)| s.as_str()).collect();
-    assert_eq!(written, ["directional.gouraud", "directional.phong"]);
+    assert_eq!(written, ["directional-one.gouraud", "directional-one.phong"]);
     let _ = std::fs::remove_dir_all(goldens.parent().unwrap());
 }
 

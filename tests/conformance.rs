@@ -1,0 +1,124 @@
+//! Conformance on every adapter present: for every catalog scene × {Gouraud, Phong}, the GPU render of
+//! the project's shader matches the CPU reference and the golden within the measured tolerance. And the
+//! suite can fail: shaders with the classic mistakes are rejected on the scenes built to expose them.
+//!
+//! Every line printed and every failure names the adapter. Without an adapter the tests print one line
+//! saying they were skipped and why, and pass — unless `SHADECHECK_REQUIRE_GPU=1` (set in CI).
+
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+use grade::{conform, Expected, Report, ShaderPair, Verdict};
+use scene::ShadingModel;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The adapters to test on, or `None` after printing why the GPU tests are skipped.
+fn adapters() -> Option<Vec<gpu::AdapterDescription>> {
+    let list = gpu::adapters();
+    if list.is_empty() {
+        let why = "no wgpu adapter found (install mesa-vulkan-drivers for Vulkan lavapipe; check WGPU_BACKEND / WGPU_ADAPTER_NAME)";
+        if std::env::var("SHADECHECK_REQUIRE_GPU").is_ok_and(|v| v == "1") {
+            panic!("SHADECHECK_REQUIRE_GPU=1 but {why}");
+        }
+        println!("GPU tests skipped: {why}");
+        return None;
+    }
+    Some(list)
+}
+
+/// The reference renders and goldens of the whole catalog, rendered once for all tests of this file.
+fn expected() -> &'static [Expected] {
+    static EXPECTED: OnceLock<Vec<Expected>> = OnceLock::new();
+    EXPECTED.get_or_init(|| {
+        let cases = golden::catalog_cases(&root().join("scenes")).expect("the catalog loads");
+        Expected::prepare(cases, Some(&root().join("golden"))).expect("the reference renders the catalog")
+    })
+}
+
+fn artifacts() -> PathBuf {
+    root().join("target").join("shadecheck")
+}
+
+#[test]
+fn project_shaders_conform_on_every_adapter() {
+    let Some(adapters) = adapters() else { return };
+    let expected = expected();
+    assert!(expected.iter().all(|e| e.golden.is_some()), "every case has a golden (run `cargo run --release -- bless`)");
+    let mut report = Report::default();
+    for adapter in &adapters {
+        let gpu = gpu::Gpu::open(adapter).unwrap_or_else(|e| panic!("{adapter}: cannot open: {e}"));
+        report.results.extend(conform(expected, &gpu, &ShaderPair::project(), &artifacts()));
+    }
+    print!("{}", report.table());
+    for r in &report.results {
+        if let (Some(reference), Some(golden)) = (&r.reference, &r.golden) {
+            println!(
+                "{} {} on {} ({}): max error {:.3e} vs reference, {:.3e} vs golden; {} exempt pixels",
+                r.scene,
+                r.model,
+                r.adapter,
+                r.format,
+                reference.max_error(),
+                golden.max_error(),
+                reference.exempt.total
+            );
+        }
+    }
+    assert!(report.passed(), "conformance failed:\n{}", report.table());
+}
+
+/// A shader with a known mistake, made from the project's own by one textual change.
+struct Mistake {
+    name: &'static str,
+    model: ShadingModel,
+    from: &'static str,
+    to: &'static str,
+    /// The scene built to expose it.
+    scene: &'static str,
+}
+
+const MISTAKES: &[Mistake] = &[
+    Mistake {
+        name: "normal transformed by the modelview instead of K = (M⁻¹)ᵀ",
+        model: ShadingModel::Phong,
+        from: "transforms.normal_matrix * vertex.normal",
+        to: "(transforms.model_view * vec4<f32>(vertex.normal, 0.0)).xyz",
+        scene: "non-uniform-scale",
+    },
+];
+
+#[test]
+fn a_wrong_shader_is_rejected() {
+    let Some(adapters) = adapters() else { return };
+    for mistake in MISTAKES {
+        let (path, source) = shaders::reference(mistake.model);
+        assert!(source.contains(mistake.from), "{path} no longer contains `{}`", mistake.from);
+        let wrong = source.replace(mistake.from, mistake.to);
+        let mut pair = ShaderPair::project();
+        let slot = match mistake.model {
+            ShadingModel::Gouraud => &mut pair.gouraud,
+            ShadingModel::Phong => &mut pair.phong,
+        };
+        *slot = (format!("{path} with {}", mistake.name), wrong);
+        let cases: Vec<&Expected> =
+            expected().iter().filter(|e| e.case.scene == mistake.scene && e.case.model == mistake.model).collect();
+        assert_eq!(cases.len(), 1, "scene {} is in the catalog", mistake.scene);
+        for adapter in &adapters {
+            let gpu = gpu::Gpu::open(adapter).unwrap();
+            let one = Expected { case: cases[0].case.clone(), reference: cases[0].reference.clone(), golden: None };
+            let result = conform(std::slice::from_ref(&one), &gpu, &pair, &artifacts().join("mistakes")).remove(0);
+            let error = result.reference.as_ref().map_or(f32::NAN, |c| c.max_error());
+            println!("{} on {} ({}): {} with max error {error:.3e}", mistake.name, adapter, mistake.scene, result.verdict.label());
+            assert!(
+                matches!(result.verdict, Verdict::Fail { .. }),
+                "{adapter}: the shader with '{}' was not rejected on {}: {:?}",
+                mistake.name,
+                mistake.scene,
+                result.verdict
+            );
+        }
+    }
+}
