@@ -186,7 +186,7 @@ fn status_of(case: &Case, dir: &Path, manifest: &Manifest) -> Result<(Status, Op
     Ok((status, Some(render)))
 }
 
-fn orphans(dir: &Path, manifest: &Manifest, cases: &[Case]) -> Vec<String> {
+fn orphans(manifest: &Manifest, cases: &[Case]) -> Vec<String> {
     manifest.golden.keys().filter(|stem| !cases.iter().any(|c| &c.stem() == *stem)).cloned().collect()
 }
 
@@ -201,7 +201,7 @@ pub fn check(dir: &Path, cases: &[Case]) -> Result<Vec<Problem>, GoldenError> {
             problems.push(Problem { stem: case.stem(), status, path: case.image_path(dir) });
         }
     }
-    for stem in orphans(dir, &manifest, cases) {
+    for stem in orphans(&manifest, cases) {
         problems.push(Problem { path: dir.join(format!("{stem}.png")), stem, status: Status::Orphan });
     }
     Ok(problems)
@@ -239,7 +239,7 @@ pub fn bless(dir: &Path, cases: &[Case], policy: Policy) -> Result<BlessReport, 
         manifest.save(dir)?;
         report.written.push((stem, status));
     }
-    for stem in orphans(dir, &manifest, cases) {
+    for stem in orphans(&manifest, cases) {
         if policy == Policy::CheckOnly {
             problems.push(Problem { path: dir.join(format!("{stem}.png")), stem, status: Status::Orphan });
             continue;

@@ -12,9 +12,11 @@
 //! | setup | `setup.rs` | three vertices | a `Triangle`: integer edge functions with the top-left rule, culling, depth plane, float edges |
 //! | edge sharing | `mask.rs` | drawn triangles' vertex indices | which edges are discontinuous |
 //! | binning | `visibility.rs` | triangle bounding boxes | per band of [`BAND_ROWS`] rows: triangles in draw order |
-//! | visibility | `visibility.rs` | a band's triangles | per pixel: winning triangle, its depth, competitors' depths |
-//! | shading | `shade_pass.rs` | the winner, varyings | RGBA for the pixel |
+//! | visibility | `visibility.rs` | a band's triangles | per pixel: winning triangle and depth; lists of competing and near-edge fragments |
+//! | shading | `shade_pass.rs` | the winner, varyings | RGBA for the pixel (one `shade()` per pixel at most) |
 //! | mask | `mask.rs` | the visibility record | exemption flags |
+//!
+//! `pipeline.rs` runs them in order; `uniforms.rs` converts the f32 uniform blocks to `lighting`'s types.
 //!
 //! Bands run in parallel on rayon; each band draws its triangles in index order, so the image and mask
 //! do not depend on the thread count.
@@ -31,6 +33,14 @@
 //!   buffer cleared to 1.0; at equal depth the earlier triangle keeps the pixel.
 //! - Varyings: perspective-correct from the unsnapped positions (λ_k / w_k, renormalized).
 //! - Output: alpha 1 where a fragment was written, (0, 0, 0, 0) elsewhere; colour not clamped.
+//!
+//! # Mask
+//! - [`framebuffer::Exemption::Coverage`]: the centre lies within [`COVERAGE_MARGIN_SUBPIXELS`] of an edge
+//!   across which the image is discontinuous (one not shared, by the same two vertex indices, by two
+//!   drawn triangles: boundaries, silhouettes, creases), of a fragment not behind the winner; or in a
+//!   triangle whose facing a one-subpixel change could flip.
+//! - [`framebuffer::Exemption::Depth`]: the winner's f32 depth and a competitor's (a losing covering
+//!   fragment, or the clear value) are within [`DEPTH_MARGIN_ULPS`].
 //!
 //! # Non-goals
 //! No clipping (a vertex outside 0 ≤ z ≤ w, or w ≤ 0, is an error; x and y need no clipping within
@@ -57,6 +67,10 @@ pub use options::{Options, PhongNormal, Precision};
 pub use output::{Render, Stats};
 pub use setup::COVERAGE_MARGIN_SUBPIXELS;
 pub use visibility::BAND_ROWS;
+
+/// The revision of the reference's rules (rasterization, interpolation, shading, masks). Goldens record
+/// it; bump it whenever a change alters any rendered bit, then re-bless (`cargo run --release -- bless`).
+pub const VERSION: u32 = 1;
 
 /// The largest image side accepted: 16384, the largest `max_texture_dimension_2d` wgpu adapters
 /// commonly offer. It also bounds the edge-function arithmetic (see [`GUARD_BAND_PIXELS`]).

@@ -1,8 +1,8 @@
 //! The mask: which pixels a conforming GPU may legitimately decide differently.
 //!
-//! Two inputs: the edge-sharing analysis ([`mark_discontinuous_edges`], after setup), and the
-//! per-pixel record the visibility pass keeps (winning depth, the nearest losing depth, the nearest
-//! depth of a fragment near a discontinuous edge). Output: one [`framebuffer::Mask`] flag per pixel.
+//! Two inputs: the edge-sharing analysis ([`mark_discontinuous_edges`], after setup), and what the
+//! visibility pass records (per pixel the winning depth; as sparse lists, the depths of competing
+//! fragments and of fragments near a discontinuous edge). Output: [`framebuffer::Mask`] flags.
 //!
 //! - [`Exemption::Coverage`]: a fragment whose sample lies within [`crate::COVERAGE_MARGIN_SUBPIXELS`] of
 //!   an edge across which the image is discontinuous could be covered or not on a GPU, and it would
@@ -84,31 +84,24 @@ pub(crate) fn mark_discontinuous_edges(tris: &mut [Triangle], vertex_count: usiz
     counts
 }
 
-/// What the visibility pass knows about one pixel when it is done.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct PixelRecord {
-    /// The winner's depth, or 1.0 (the clear value) if nothing was drawn.
-    pub best: f32,
-    /// The nearest other competitor: a losing covering fragment, or 1.0 when a fragment won; +∞ if none.
-    pub second: f32,
-    /// The smallest depth of a fragment (covered or not) within the margin of a discontinuous edge, or of
-    /// a triangle with unstable facing; +∞ if none.
-    pub near_edge: f32,
+/// The depth buffer's clear value: a competitor of every fragment.
+pub(crate) const CLEAR_DEPTH: f32 = 1.0;
+
+/// Whether a fragment at depth `near_edge`, within the margin of a discontinuous edge (covered or not),
+/// makes a pixel whose final depth is `best` (the winner's, or [`CLEAR_DEPTH`]) a coverage exemption:
+/// it does unless it is behind the winner. If it is the winner, losing its coverage changes the pixel;
+/// if it is in front, gaining coverage does.
+#[inline]
+pub(crate) fn coverage_exempt(near_edge: f32, best: f32) -> bool {
+    near_edge <= best
 }
 
-/// The exemption flags (as [`framebuffer::Mask::flags`] bits) of a pixel.
-pub(crate) fn flags(r: &PixelRecord) -> u8 {
-    let mut f = 0;
-    // A fragment near a discontinuous edge matters if it is not behind the winner: if it is the
-    // winner, losing its coverage changes the pixel; if it is in front, gaining coverage does.
-    if r.near_edge <= r.best {
-        f |= bit(Exemption::Coverage);
-    }
-    // Depths are ≥ +0 (see DepthPlane::at), where f32 bits order like the values.
-    if r.second.to_bits().saturating_sub(r.best.to_bits()) <= DEPTH_MARGIN_ULPS {
-        f |= bit(Exemption::Depth);
-    }
-    f
+/// Whether a competitor at depth `other` (a losing or displaced fragment, or the clear value) is so
+/// close behind the winning depth `best` that a GPU could order them the other way. Depths are ≥ +0
+/// (see `DepthPlane::at`), where f32 bits order like the values, and `other ≥ best`.
+#[inline]
+pub(crate) fn depth_exempt(best: f32, other: f32) -> bool {
+    other.to_bits().saturating_sub(best.to_bits()) <= DEPTH_MARGIN_ULPS
 }
 
 /// The flag bit of `why`, as [`framebuffer::Mask::flags`] documents it.
@@ -124,16 +117,15 @@ mod tests {
     use super::*;
 
     #[test]
-    fn flag_rules() {
-        let r = |best, second, near_edge| flags(&PixelRecord { best, second, near_edge });
-        assert_eq!(r(0.5, f32::INFINITY, f32::INFINITY), 0);
-        assert_eq!(r(0.5, 1.0, 0.5), bit(Exemption::Coverage));
-        assert_eq!(r(0.5, 1.0, 0.6), 0);
-        assert_eq!(r(1.0, f32::INFINITY, 0.9), bit(Exemption::Coverage));
+    fn exemption_rules() {
+        assert!(coverage_exempt(0.5, 0.5) && coverage_exempt(0.4, 0.5) && !coverage_exempt(0.6, 0.5));
+        assert!(coverage_exempt(0.9, CLEAR_DEPTH) && !coverage_exempt(f32::INFINITY, CLEAR_DEPTH));
         let close = f32::from_bits(0.5f32.to_bits() + DEPTH_MARGIN_ULPS);
-        assert_eq!(r(0.5, close, f32::INFINITY), bit(Exemption::Depth));
         let far = f32::from_bits(0.5f32.to_bits() + DEPTH_MARGIN_ULPS + 1);
-        assert_eq!(r(0.5, far, f32::INFINITY), 0);
+        assert!(depth_exempt(0.5, 0.5) && depth_exempt(0.5, close) && !depth_exempt(0.5, far));
+        assert!(
+            !depth_exempt(0.5, CLEAR_DEPTH) && depth_exempt(f32::from_bits(CLEAR_DEPTH.to_bits() - 3), CLEAR_DEPTH)
+        );
         for why in [Exemption::Coverage, Exemption::Depth] {
             let mut m = framebuffer::Mask::none(1, 1);
             m.exempt(0, 0, why);

@@ -1,17 +1,20 @@
 //! The stages in order, at one shading precision: vertex → setup → edge sharing → binning →
 //! per band (visibility, shading, mask).
 
-use framebuffer::{Image, Mask};
+use framebuffer::{Exemption, Image, Mask};
 use lighting::Vector3;
 use rayon::prelude::*;
 use scene::Frame;
 
-use crate::setup::{setup, Facing};
-use crate::shade_pass::Shader;
+use crate::setup::{classify, setup, Class, Facing, Triangle};
+use crate::shade_pass::{Shader, Surface};
 use crate::uniforms::ShadeInputs;
 use crate::vertex::{self, VertexFault};
-use crate::visibility::{rasterize_band, Bins, Visibility, BAND_ROWS, NONE};
+use crate::visibility::{rasterize_band, Bins, Visibility, BAND_ROWS, NONE, SCRATCH};
 use crate::{mask, Options, Render, RenderError, Stats, GUARD_BAND_PIXELS};
+
+/// Fragments interpolated before any is lit (see `draw_band`).
+const SHADE_BATCH: usize = 16;
 
 /// Triangles per rayon task in setup.
 const TRIANGLES_PER_TASK: usize = 256;
@@ -20,7 +23,7 @@ const TRIANGLES_PER_TASK: usize = 256;
 /// problem in index order is the error.
 fn validate(frame: &Frame, verts: &[vertex::ScreenVertex]) -> Result<(), RenderError> {
     let indices = &frame.mesh.indices;
-    if indices.len() % 3 != 0 {
+    if !indices.chunks_exact(3).remainder().is_empty() {
         return Err(RenderError::IndexCount { len: indices.len() });
     }
     for (triangle, tri) in indices.chunks_exact(3).enumerate() {
@@ -54,57 +57,51 @@ pub(crate) fn run<V: Vector3>(frame: &Frame, options: &Options) -> Result<Render
     let (verts, varyings) = vertex::run(frame, &inputs, options.model, options.phong_normal);
     validate(frame, &verts)?;
 
-    let set_up: Vec<_> = mesh
-        .indices
-        .par_chunks_exact(3)
-        .with_min_len(TRIANGLES_PER_TASK)
-        .map(|v| setup([v[0], v[1], v[2]], &verts, width, height))
-        .collect();
-    let mut stats = Stats { triangles: set_up.len(), ..Stats::default() };
-    for (facing, _) in &set_up {
-        match facing {
+    let triangle = |n: usize| [mesh.indices[3 * n], mesh.indices[3 * n + 1], mesh.indices[3 * n + 2]];
+    let count = mesh.indices.len() / 3;
+    let classes: Vec<Class> =
+        (0..count).into_par_iter().with_min_len(TRIANGLES_PER_TASK).map(|n| classify(triangle(n), &verts)).collect();
+    let mut stats = Stats { triangles: count, ..Stats::default() };
+    let mut kept = Vec::new();
+    for (n, class) in classes.iter().enumerate() {
+        match class.facing {
             Facing::Front => stats.front += 1,
             Facing::Back => stats.back += 1,
             Facing::Degenerate => stats.degenerate += 1,
         }
+        if class.needs_setup() {
+            kept.push(n);
+        }
     }
-    let mut tris: Vec<_> = set_up.into_iter().filter_map(|(_, t)| t).collect();
+    let mut tris: Vec<Triangle> = kept
+        .par_iter()
+        .with_min_len(TRIANGLES_PER_TASK)
+        .map(|&n| setup(triangle(n), classes[n], &verts, width, height))
+        .collect();
     stats.unstable_facing = tris.iter().filter(|t| t.unstable_facing).count();
     let edges = mask::mark_discontinuous_edges(&mut tris, verts.len());
     (stats.shared_edges, stats.discontinuous_edges) = (edges.shared, edges.discontinuous);
 
-    let mut image = Image::new(width, height, [0.0; 4]);
-    let mut mask = Mask::none(width, height);
+    // Cleared in parallel (rayon writes straight into the new buffers), rather than by one thread.
+    let len = width as usize * height as usize;
+    let mut image = Image { width, height, pixels: Vec::with_capacity(len) };
+    image.pixels.par_extend(rayon::iter::repeat_n([0.0; 4], len));
+    let mut mask = Mask { width, height, flags: Vec::with_capacity(len) };
+    mask.flags.par_extend(rayon::iter::repeat_n(0, len));
     if width == 0 || height == 0 {
         return Ok(Render { image, mask, stats });
     }
     let band_len = BAND_ROWS as usize * width as usize;
     let bins = Bins::new(&tris, height.div_ceil(BAND_ROWS) as usize);
-    let shader = Shader { inputs: &inputs, varyings: &varyings, model: options.model, phong_normal: options.phong_normal };
+    let shader =
+        Shader { inputs: &inputs, varyings: &varyings, model: options.model, phong_normal: options.phong_normal };
+    let draw = Draw { tris: &tris, bins: &bins, shader: &shader, width };
     let bands: Vec<Stats> = image
         .pixels
         .par_chunks_mut(band_len)
         .zip(mask.flags.par_chunks_mut(band_len))
         .enumerate()
-        .map_init(Visibility::default, |vis, (b, (pixels, flags))| {
-            let y0 = b as u32 * BAND_ROWS;
-            vis.reset(pixels.len());
-            let rows = (pixels.len() / width as usize) as i64;
-            rasterize_band(&tris, bins.band(b), i64::from(y0), rows, width as usize, vis);
-            let mut s = Stats { fragments: vis.fragments, ..Stats::default() };
-            for (i, (pixel, flag)) in pixels.iter_mut().zip(flags.iter_mut()).enumerate() {
-                let n = vis.winner[i];
-                if n != NONE {
-                    let (x, y) = (i as u32 % width, y0 + i as u32 / width);
-                    *pixel = shader.colour(&tris[n as usize], x, y);
-                    s.pixels += 1;
-                }
-                *flag = mask::flags(&vis.record(i));
-                s.coverage_exempt += usize::from(*flag & mask::bit(framebuffer::Exemption::Coverage) != 0);
-                s.depth_exempt += usize::from(*flag & mask::bit(framebuffer::Exemption::Depth) != 0);
-            }
-            s
-        })
+        .map(|(b, (pixels, flags))| SCRATCH.with_borrow_mut(|vis| draw.band(b, pixels, flags, vis)))
         .collect();
     for s in bands {
         stats.fragments += s.fragments;
@@ -113,4 +110,70 @@ pub(crate) fn run<V: Vector3>(frame: &Frame, options: &Options) -> Result<Render
         stats.depth_exempt += s.depth_exempt;
     }
     Ok(Render { image, mask, stats })
+}
+
+/// What every band reads: the set-up triangles, the bins, the shader, the image width.
+struct Draw<'a, V: Vector3> {
+    tris: &'a [Triangle],
+    bins: &'a Bins,
+    shader: &'a Shader<'a, V>,
+    width: u32,
+}
+
+impl<V: Vector3> Draw<'_, V> {
+    /// Band `b` from start to finish: visibility, then one shade per pixel with a winner, then the
+    /// mask. `pixels` and `flags` are the band's rows of the image and mask, `vis` scratch space.
+    fn band(&self, b: usize, pixels: &mut [[f32; 4]], flags: &mut [u8], vis: &mut Visibility) -> Stats {
+        let (tris, shader, width) = (self.tris, self.shader, self.width);
+        let y0 = b as u32 * BAND_ROWS;
+        vis.reset(pixels.len());
+        let rows = pixels.len() / width as usize;
+        rasterize_band(tris, self.bins.band(b), i64::from(y0), rows as i64, width as usize, vis);
+        let mut s = Stats { fragments: vis.fragments, ..Stats::default() };
+        let (coverage, depth) = (mask::bit(Exemption::Coverage), mask::bit(Exemption::Depth));
+        let w = width as usize;
+        // Fragments are interpolated a batch at a time, then lit: the batch's interpolations are
+        // independent, so the CPU overlaps their division and square-root latencies.
+        let mut batch = [(0usize, Surface { p: V::ZERO, n: V::ZERO }); SHADE_BATCH];
+        let mut len = 0;
+        let flush = |batch: &[(usize, Surface<V>)], pixels: &mut [[f32; 4]]| {
+            for &(i, surface) in batch {
+                pixels[i] = shader.colour(surface);
+            }
+        };
+        for (r, row) in vis.winner.chunks_exact(w).enumerate() {
+            for (x, &n) in row.iter().enumerate() {
+                if n != NONE {
+                    let i = r * w + x;
+                    batch[len] = (i, shader.interpolate(&tris[n as usize], x as u32, y0 + r as u32));
+                    len += 1;
+                    if len == SHADE_BATCH {
+                        flush(&batch, pixels);
+                        len = 0;
+                    }
+                    s.pixels += 1;
+                    // The clear value competes with every winner.
+                    if mask::depth_exempt(vis.best[i], mask::CLEAR_DEPTH) {
+                        flags[i] |= depth;
+                    }
+                }
+            }
+        }
+        flush(&batch[..len], pixels);
+        for &(i, z) in &vis.competitors {
+            if mask::depth_exempt(vis.best[i as usize], z) {
+                flags[i as usize] |= depth;
+            }
+        }
+        for &(i, z) in &vis.near_edge {
+            if mask::coverage_exempt(z, vis.best[i as usize]) {
+                flags[i as usize] |= coverage;
+            }
+        }
+        for &f in flags.iter() {
+            s.coverage_exempt += usize::from(f & coverage != 0);
+            s.depth_exempt += usize::from(f & depth != 0);
+        }
+        s
+    }
 }

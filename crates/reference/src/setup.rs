@@ -1,8 +1,8 @@
 //! Stage 2, triangle setup: snapping, back-face culling, the integer edge functions with the top-left
 //! fill rule, the depth plane, and the float edge functions for attribute interpolation.
 //!
-//! Input: three [`ScreenVertex`]es in index order. Output: one [`Triangle`] (or nothing, for a
-//! culled or zero-area triangle whose facing is stable).
+//! Input: three [`ScreenVertex`]es in index order. Output: its [`Class`] (facing), and for a drawn
+//! triangle or one whose facing is unstable a [`Triangle`].
 //!
 //! # Conventions
 //! Window space: x right, y **down**, in pixels; pixel (px, py) has its centre at (px + ½, py + ½).
@@ -81,12 +81,11 @@ pub(crate) struct Triangle {
     pub y1: i64,
     /// The depth plane from the unsnapped positions: z(x, y) = z_0 + z_x (x − x_0) + z_y (y − y_0).
     pub depth: DepthPlane,
-    /// Float window positions (unsnapped) in raster order, 1/w, and 1/(float area): the float edge
-    /// functions for perspective-correct barycentrics.
+    /// Float window positions (unsnapped) in raster order and 1/w: the float edge functions for
+    /// perspective-correct barycentrics.
     pub fx: [f64; 3],
     pub fy: [f64; 3],
     pub inv_w: [f64; 3],
-    pub inv_area: f64,
 }
 
 /// A depth plane z(x, y) = z₀ + z_x (x − x₀) + z_y (y − y₀): screen-space linear interpolation of the
@@ -158,30 +157,52 @@ fn snapped_area(p: [(i64, i64); 3]) -> i64 {
     (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1)
 }
 
-/// Sets up the triangle with vertex indices `v` (index order). Returns its facing and, if it is
-/// drawn or its facing is unstable, the [`Triangle`]. The vertices must be fault-free.
-pub(crate) fn setup(v: [u32; 3], verts: &[ScreenVertex], width: u32, height: u32) -> (Facing, Option<Triangle>) {
-    let snapped = v.map(|i| (verts[i as usize].sx, verts[i as usize].sy));
-    let area = snapped_area(snapped);
+/// How setup classifies a triangle before doing any work on it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Class {
+    pub facing: Facing,
+    /// See [`Triangle::unstable_facing`].
+    pub unstable_facing: bool,
+}
+
+impl Class {
+    /// Whether the triangle needs a [`Triangle`]: it is drawn, or it is a mask candidate.
+    pub fn needs_setup(self) -> bool {
+        self.facing == Facing::Front || self.unstable_facing
+    }
+}
+
+/// The snapped positions of `v` in index order.
+fn snapped(v: [u32; 3], verts: &[ScreenVertex]) -> [(i64, i64); 3] {
+    v.map(|i| (verts[i as usize].sx, verts[i as usize].sy))
+}
+
+/// Classifies the triangle with vertex indices `v` (index order) by its snapped area A: front if
+/// A < 0, back if A > 0, degenerate if 0; and whether a one-subpixel change of any vertex coordinate
+/// could change the sign of A. That changes A by at most 2 (|ΔX₁| + |ΔY₁| + |ΔX₂| + |ΔY₂|) + 8 (the
+/// differences from vertex 0 each move by up to 2).
+pub(crate) fn classify(v: [u32; 3], verts: &[ScreenVertex]) -> Class {
+    let s = snapped(v, verts);
+    let area = snapped_area(s);
     let facing = match area {
         a if a < 0 => Facing::Front,
         a if a > 0 => Facing::Back,
         _ => Facing::Degenerate,
     };
+    let (d1x, d1y, d2x, d2y) = (s[1].0 - s[0].0, s[1].1 - s[0].1, s[2].0 - s[0].0, s[2].1 - s[0].1);
+    let flip_bound = 2 * (d1x.abs() + d1y.abs() + d2x.abs() + d2y.abs()) + 8;
+    Class { facing, unstable_facing: area.abs() <= flip_bound }
+}
+
+/// Sets up the triangle with vertex indices `v` (index order), classified as `class`. The vertices
+/// must be fault-free.
+pub(crate) fn setup(v: [u32; 3], class: Class, verts: &[ScreenVertex], width: u32, height: u32) -> Triangle {
+    let drawn = class.facing == Facing::Front;
     // Raster order: non-negative area.
-    let order = if area < 0 { [v[0], v[2], v[1]] } else { v };
+    let order = if drawn { [v[0], v[2], v[1]] } else { v };
     let p = order.map(|i| &verts[i as usize]);
     let (sx, sy) = (p.map(|q| q.sx), p.map(|q| q.sy));
-
-    // One subpixel of movement per coordinate per vertex changes A by at most
-    // 2 (|ΔX₁| + |ΔY₁| + |ΔX₂| + |ΔY₂|) + 8 (the differences from vertex 0 each move by up to 2).
-    let (d1x, d1y, d2x, d2y) = (sx[1] - sx[0], sy[1] - sy[0], sx[2] - sx[0], sy[2] - sy[0]);
-    let flip_bound = 2 * (d1x.abs() + d1y.abs() + d2x.abs() + d2y.abs()) + 8;
-    let unstable_facing = area.abs() <= flip_bound;
-    let drawn = facing == Facing::Front;
-    if !drawn && !unstable_facing {
-        return (facing, None);
-    }
+    let area = snapped_area(snapped(order, verts));
 
     let mut t = Triangle {
         drawn,
@@ -192,7 +213,7 @@ pub(crate) fn setup(v: [u32; 3], verts: &[ScreenVertex], width: u32, height: u32
         cover_min: [0; 3],
         margin: [0; 3],
         discontinuous: [false; 3],
-        unstable_facing,
+        unstable_facing: class.unstable_facing,
         x0: 0,
         x1: -1,
         y0: 0,
@@ -201,7 +222,6 @@ pub(crate) fn setup(v: [u32; 3], verts: &[ScreenVertex], width: u32, height: u32
         fx: p.map(|q| q.x),
         fy: p.map(|q| q.y),
         inv_w: p.map(|q| q.inv_w),
-        inv_area: 0.0,
     };
     for k in 0..3 {
         let (i, j) = ((k + 1) % 3, (k + 2) % 3);
@@ -225,14 +245,15 @@ pub(crate) fn setup(v: [u32; 3], verts: &[ScreenVertex], width: u32, height: u32
 
     // Float area; if the unsnapped positions are degenerate although the snapped ones are not, fall
     // back to the snapped positions so the barycentrics stay finite.
-    let float_area = |fx: &[f64; 3], fy: &[f64; 3]| (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
+    let float_area =
+        |fx: &[f64; 3], fy: &[f64; 3]| (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
     let mut fa = float_area(&t.fx, &t.fy);
     if !(fa.is_finite() && fa != 0.0) && area != 0 {
         t.fx = sx.map(|s| s as f64 / SUBPIXELS as f64);
         t.fy = sy.map(|s| s as f64 / SUBPIXELS as f64);
         fa = float_area(&t.fx, &t.fy);
     }
-    t.inv_area = 1.0 / fa;
+    let inv_area = 1.0 / fa;
     let z = p.map(|q| q.z);
     let (e1x, e1y, e1z) = (t.fx[1] - t.fx[0], t.fy[1] - t.fy[0], z[1] - z[0]);
     let (e2x, e2y, e2z) = (t.fx[2] - t.fx[0], t.fy[2] - t.fy[0], z[2] - z[0]);
@@ -240,11 +261,11 @@ pub(crate) fn setup(v: [u32; 3], verts: &[ScreenVertex], width: u32, height: u32
         x0: t.fx[0],
         y0: t.fy[0],
         z0: z[0],
-        zx: (e1z * e2y - e2z * e1y) * t.inv_area,
-        zy: (e2z * e1x - e1z * e2x) * t.inv_area,
+        zx: (e1z * e2y - e2z * e1y) * inv_area,
+        zy: (e2z * e1x - e1z * e2x) * inv_area,
         z_min: z.iter().fold(f64::INFINITY, |m, &v| m.min(v)) as f32,
     };
-    (facing, Some(t))
+    t
 }
 
 #[cfg(test)]
@@ -255,7 +276,7 @@ mod tests {
 
     /// A vertex at window position (x, y) (pixels, y down) and depth z in an 8×8 framebuffer.
     fn at(x: f64, y: f64, z: f64) -> ScreenVertex {
-        screen_vertex(DVec4::new(x / 4.0 - 1.0, 1.0 - y / 4.0, z, 1.0), 8, 8)
+        screen_vertex([x, y, z], DVec4::new(x / 4.0 - 1.0, 1.0 - y / 4.0, z, 1.0), 8, 8)
     }
 
     fn covered(t: &Triangle, px: i64, py: i64) -> bool {
@@ -266,15 +287,17 @@ mod tests {
     fn ccw_in_ndc_is_front_and_gets_raster_order() {
         // Window (y down): (1,1) → (1,7) → (7,1) is counter-clockwise in NDC (y up).
         let verts = [at(1.0, 1.0, 0.5), at(1.0, 7.0, 0.5), at(7.0, 1.0, 0.5)];
-        let (facing, t) = setup([0, 1, 2], &verts, 8, 8);
-        assert_eq!(facing, Facing::Front);
-        let t = t.unwrap();
+        let class = classify([0, 1, 2], &verts);
+        assert_eq!(class, Class { facing: Facing::Front, unstable_facing: false });
+        let t = setup([0, 1, 2], class, &verts, 8, 8);
         assert_eq!(t.vertices, [0, 2, 1]);
         assert!(covered(&t, 2, 2));
         assert!(!covered(&t, 6, 6));
-        let (facing, t) = setup([0, 2, 1], &verts, 8, 8);
-        assert_eq!(facing, Facing::Back);
-        assert!(t.is_none());
+        assert!(!classify([0, 2, 1], &verts).needs_setup());
+        // A sliver: vertex 2 lies one subpixel off the line through vertices 0 and 1.
+        let sliver = [at(1.0, 1.0, 0.5), at(7.0, 7.0, 0.5), at(4.0 + 1.0 / 256.0, 4.0, 0.5)];
+        let class = classify([0, 1, 2], &sliver);
+        assert!(class.unstable_facing && class.needs_setup());
     }
 
     #[test]
@@ -282,7 +305,7 @@ mod tests {
         // Right triangle with a horizontal top edge y = 1.5, a vertical left edge x = 1.5 and the
         // hypotenuse on the bottom right.
         let verts = [at(1.5, 1.5, 0.5), at(1.5, 6.5, 0.5), at(6.5, 1.5, 0.5)];
-        let t = setup([0, 1, 2], &verts, 8, 8).1.unwrap();
+        let t = setup([0, 1, 2], classify([0, 1, 2], &verts), &verts, 8, 8);
         // Corner pixel (1, 1): on the top and on the left edge — covered.
         assert!(covered(&t, 1, 1));
         // On the hypotenuse x + y = 8 (centres (k + ½, 7 − k − ½)): a right/bottom edge — not covered.

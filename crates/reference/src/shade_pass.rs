@@ -4,8 +4,9 @@
 //! [`Varyings`] and the [`ShadeInputs`]. Output: the pixel's RGBA (alpha 1, colour unclamped).
 //!
 //! Perspective-correct interpolation at the pixel centre (x, y): the screen-space barycentrics
-//! λ_k = e_k(x, y) / A from the float edge functions of the unsnapped window positions, then
-//! w_k = (λ_k / w_k) / Σ_j (λ_j / w_j), and a varying is Σ_k w_k · v_k. Snapping decides coverage only.
+//! λ_k = e_k(x, y) / A from the float edge functions e_k of the unsnapped window positions (A = Σ e_k),
+//! then w_k = (λ_k / w_k) / Σ_j (λ_j / w_j), and a varying is Σ_k w_k · v_k. Snapping decides coverage
+//! only.
 
 use lighting::{normalize_or_zero, Real, Vector3};
 use scene::ShadingModel;
@@ -24,31 +25,50 @@ pub(crate) struct Shader<'a, V: Vector3> {
     pub phong_normal: PhongNormal,
 }
 
-/// Perspective-correct weights of `t`'s raster-order vertices at window position (x, y).
+/// Perspective-correct weights of `t`'s raster-order vertices at window position (x, y):
+/// w_k = (λ_k / w_k) / Σ_j (λ_j / w_j) with λ_k = e_k / A. The common factor 1/A cancels in the
+/// renormalization, so it is not applied: w_k = (e_k / w_k) / Σ_j (e_j / w_j).
 #[inline]
 pub(crate) fn weights(t: &Triangle, x: f64, y: f64) -> [f64; 3] {
-    let mu: [f64; 3] = std::array::from_fn(|k| t.float_edge(k, x, y) * t.inv_area * t.inv_w[k]);
-    let sum = mu[0] + mu[1] + mu[2];
-    mu.map(|m| m / sum)
+    let mu: [f64; 3] = std::array::from_fn(|k| t.float_edge(k, x, y) * t.inv_w[k]);
+    let r = 1.0 / (mu[0] + mu[1] + mu[2]);
+    mu.map(|m| m * r)
+}
+
+/// A fragment between interpolation and lighting: for Phong the eye-space point and unit normal, for
+/// Gouraud the interpolated colour (in `p`; `n` unused).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Surface<V> {
+    pub p: V,
+    pub n: V,
 }
 
 impl<V: Vector3> Shader<'_, V> {
-    /// The colour of triangle `t`'s fragment at pixel (px, py).
+    /// Interpolates triangle `t`'s varyings at pixel (px, py): Phong p and n = normalize(interpolated
+    /// normal, with K applied first for [`PhongNormal::ObjectSpace`]); Gouraud the colour.
     #[inline]
-    pub fn colour(&self, t: &Triangle, px: u32, py: u32) -> [f32; 4] {
+    pub fn interpolate(&self, t: &Triangle, px: u32, py: u32) -> Surface<V> {
         let w = weights(t, f64::from(px) + 0.5, f64::from(py) + 0.5).map(V::Real::from_f64);
         let [i0, i1, i2] = t.vertices.map(|v| v as usize);
         let lerp = |v: &[V]| v[i0] * w[0] + v[i1] * w[1] + v[i2] * w[2];
-        let c = match self.model {
-            ShadingModel::Gouraud => lerp(&self.varyings.colour),
+        match self.model {
+            ShadingModel::Gouraud => Surface { p: lerp(&self.varyings.colour), n: V::ZERO },
             ShadingModel::Phong => {
-                let p = lerp(&self.varyings.position);
                 let mut n = lerp(&self.varyings.normal);
                 if self.phong_normal == PhongNormal::ObjectSpace {
                     n = self.inputs.transform_normal(n);
                 }
-                self.inputs.shade(p, normalize_or_zero(n))
+                Surface { p: lerp(&self.varyings.position), n: normalize_or_zero(n) }
             }
+        }
+    }
+
+    /// The pixel's RGBA: Phong lights the surface (`lighting::shade`), Gouraud passes the colour on.
+    #[inline]
+    pub fn colour(&self, s: Surface<V>) -> [f32; 4] {
+        let c = match self.model {
+            ShadingModel::Gouraud => s.p,
+            ShadingModel::Phong => self.inputs.shade(s.p, s.n),
         };
         let [r, g, b] = c.to_array().map(|v| v.to_f64() as f32);
         [r, g, b, 1.0]

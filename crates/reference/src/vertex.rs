@@ -30,6 +30,8 @@ pub(crate) enum VertexFault {
 /// A vertex after the vertex stage.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct ScreenVertex {
+    /// Eye-space position M·(pos, 1).xyz.
+    pub eye: [f64; 3],
     /// Clip position P·M·(pos, 1).
     pub clip: [f64; 4],
     /// Window position in pixels (x right, y down, pixel centres at +0.5) and depth z/w.
@@ -65,9 +67,9 @@ fn mat4(m: &[[f32; 4]; 4]) -> DMat4 {
     DMat4::from_cols_array_2d(&m.map(|c| c.map(f64::from)))
 }
 
-/// Window coordinates of clip position `c` in a `width × height` framebuffer:
-/// x = (x/w · ½ + ½) · W, y = (½ − y/w · ½) · H, z = z/w.
-pub(crate) fn screen_vertex(c: DVec4, width: u32, height: u32) -> ScreenVertex {
+/// Window coordinates of clip position `c` (of the eye-space point `eye`) in a `width × height`
+/// framebuffer: x = (x/w · ½ + ½) · W, y = (½ − y/w · ½) · H, z = z/w.
+pub(crate) fn screen_vertex(eye: [f64; 3], c: DVec4, width: u32, height: u32) -> ScreenVertex {
     let clip = c.to_array();
     let inv_w = 1.0 / c.w;
     let x = (c.x / c.w * 0.5 + 0.5) * f64::from(width);
@@ -84,7 +86,7 @@ pub(crate) fn screen_vertex(c: DVec4, width: u32, height: u32) -> ScreenVertex {
         None
     };
     let (sx, sy) = if fault.is_none() { (fsx as i64, fsy as i64) } else { (0, 0) };
-    ScreenVertex { clip, x, y, z, inv_w, sx, sy, fault }
+    ScreenVertex { eye, clip, x, y, z, inv_w, sx, sy, fault }
 }
 
 /// Runs the vertex stage over every vertex (`positions.len() == normals.len()` is checked by the
@@ -98,17 +100,18 @@ pub(crate) fn run<V: Vector3>(
     let m = mat4(&frame.uniforms.transforms.model_view);
     let p = mat4(&frame.uniforms.transforms.projection);
     let mesh = &frame.mesh;
-    let eye = |i: usize| {
-        let [x, y, z] = mesh.positions[i].map(f64::from);
-        m * DVec4::new(x, y, z, 1.0)
-    };
-    let screen = (0..mesh.positions.len())
-        .into_par_iter()
+    let screen: Vec<ScreenVertex> = mesh
+        .positions
+        .par_iter()
         .with_min_len(VERTICES_PER_TASK)
-        .map(|i| screen_vertex(p * eye(i), frame.width, frame.height))
+        .map(|pos| {
+            let [x, y, z] = pos.map(f64::from);
+            let eye = m * DVec4::new(x, y, z, 1.0);
+            screen_vertex(eye.truncate().to_array(), p * eye, frame.width, frame.height)
+        })
         .collect();
 
-    let position_of = |i: usize| V::from_f64s(eye(i).truncate().to_array());
+    let position_of = |i: usize| V::from_f64s(screen[i].eye);
     let normal_of = |i: usize| V::from_f64s(mesh.normals[i].map(f64::from));
     let table = |f: &(dyn Fn(usize) -> V + Sync)| -> Vec<V> {
         (0..mesh.positions.len()).into_par_iter().with_min_len(VERTICES_PER_TASK).map(f).collect()
@@ -140,9 +143,9 @@ mod tests {
     #[test]
     fn window_mapping_is_wgpu_framebuffer_space() {
         // NDC (−1, 1) is the top-left corner, (1, −1) the bottom-right; y grows downwards.
-        let v = screen_vertex(DVec4::new(-2.0, 2.0, 1.0, 2.0), 8, 4);
+        let v = screen_vertex([0.0; 3], DVec4::new(-2.0, 2.0, 1.0, 2.0), 8, 4);
         assert_eq!((v.x, v.y, v.z, v.inv_w), (0.0, 0.0, 0.5, 0.5));
-        let v = screen_vertex(DVec4::new(0.25, -0.5, 0.0, 1.0), 8, 4);
+        let v = screen_vertex([0.0; 3], DVec4::new(0.25, -0.5, 0.0, 1.0), 8, 4);
         assert_eq!((v.x, v.y), (5.0, 3.0));
         assert_eq!((v.sx, v.sy), (5 * 256, 3 * 256));
         assert_eq!(v.fault, None);
@@ -150,7 +153,7 @@ mod tests {
 
     #[test]
     fn faults() {
-        let f = |c: DVec4| screen_vertex(c, 8, 8).fault;
+        let f = |c: DVec4| screen_vertex([0.0; 3], c, 8, 8).fault;
         assert_eq!(f(DVec4::new(0.0, 0.0, 0.5, 0.0)), Some(VertexFault::DepthRange));
         assert_eq!(f(DVec4::new(0.0, 0.0, -0.1, 1.0)), Some(VertexFault::DepthRange));
         assert_eq!(f(DVec4::new(0.0, 0.0, 1.1, 1.0)), Some(VertexFault::DepthRange));

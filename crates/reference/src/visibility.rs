@@ -9,11 +9,12 @@
 //! triangle (in index order) keeps the pixel. Applying the fragments in draw order and keeping the
 //! nearest is exactly what a GPU's depth-tested, unblended colour writes leave behind.
 
-use crate::mask::PixelRecord;
+use crate::mask::CLEAR_DEPTH;
 use crate::setup::{ceil_div, floor_div, sample, Triangle, SUBPIXELS};
 
-/// Rows per band, the unit of parallel work of [`crate::render`]. 16 rows of a 512-wide image is 32 bands, enough to
-/// balance two to four threads, and a band's buffers (≈160 KiB) stay in L2.
+/// Rows per band, the unit of parallel work of [`crate::render`]. A 512-row image is 32 bands, enough
+/// to balance a few threads by work stealing, and at 512 wide a band's image rows, mask rows and
+/// visibility buffers (≈200 KiB) stay in L2.
 pub const BAND_ROWS: u32 = 16;
 
 /// "No triangle" in [`Visibility::winner`].
@@ -22,19 +23,22 @@ pub(crate) const NONE: u32 = u32::MAX;
 /// The triangle positions (into the triangle list) touching each band, in draw order, flattened:
 /// band b's are `tris[start[b]..start[b + 1]]`.
 pub(crate) struct Bins {
-    start: Vec<u32>,
+    start: Vec<usize>,
     tris: Vec<u32>,
 }
 
 impl Bins {
     /// Bins every triangle with a non-empty bounding box into the bands its rows touch.
     pub fn new(tris: &[Triangle], bands: usize) -> Self {
+        let band_of = |y: i64| (y / i64::from(BAND_ROWS)) as usize;
         let rows = |t: &Triangle| {
-            let visible = t.x0 <= t.x1 && t.y0 <= t.y1;
-            let (first, last) = ((t.y0 / i64::from(BAND_ROWS)) as usize, (t.y1 / i64::from(BAND_ROWS)) as usize);
-            if visible { first..last + 1 } else { 0..0 }
+            if t.x0 <= t.x1 && t.y0 <= t.y1 {
+                band_of(t.y0)..band_of(t.y1) + 1
+            } else {
+                0..0
+            }
         };
-        let mut start = vec![0u32; bands + 1];
+        let mut start = vec![0usize; bands + 1];
         for t in tris {
             for b in rows(t) {
                 start[b + 1] += 1;
@@ -44,10 +48,10 @@ impl Bins {
             start[b + 1] += start[b];
         }
         let mut fill = start.clone();
-        let mut list = vec![0u32; start[bands] as usize];
+        let mut list = vec![0u32; start[bands]];
         for (n, t) in tris.iter().enumerate() {
             for b in rows(t) {
-                list[fill[b] as usize] = n as u32;
+                list[fill[b]] = n as u32;
                 fill[b] += 1;
             }
         }
@@ -56,19 +60,28 @@ impl Bins {
 
     /// Band `b`'s triangles, in draw order.
     pub fn band(&self, b: usize) -> &[u32] {
-        &self.tris[self.start[b] as usize..self.start[b + 1] as usize]
+        &self.tris[self.start[b]..self.start[b + 1]]
     }
 }
 
-/// The per-pixel result of the visibility pass over one band (row-major within the band).
+thread_local! {
+    /// Each worker thread's band buffers, reused across bands and renders (no allocation per band).
+    pub(crate) static SCRATCH: std::cell::RefCell<Visibility> = std::cell::RefCell::default();
+}
+
+/// The result of the visibility pass over one band: per pixel (row-major within the band) the winner
+/// and its depth; as sparse lists, what the mask needs.
 #[derive(Default)]
 pub(crate) struct Visibility {
     /// The winning triangle's position in the triangle list, or [`NONE`].
     pub winner: Vec<u32>,
-    /// See [`PixelRecord`].
+    /// The winner's depth, or the clear value 1.0.
     pub best: Vec<f32>,
-    pub second: Vec<f32>,
-    pub near_edge: Vec<f32>,
+    /// (pixel, depth) of every fragment that lost the depth test or was displaced by a nearer one.
+    pub competitors: Vec<(u32, f32)>,
+    /// (pixel, depth) of every fragment, covered or not, within the margin of a discontinuous edge or
+    /// of a triangle with unstable facing.
+    pub near_edge: Vec<(u32, f32)>,
     /// Covering fragments (each depth test counts one).
     pub fragments: u64,
 }
@@ -76,30 +89,26 @@ pub(crate) struct Visibility {
 impl Visibility {
     /// Clears the buffers for `len` pixels: no winner, depth 1.0, no competitor.
     pub fn reset(&mut self, len: usize) {
-        for (v, x) in [(&mut self.best, 1.0), (&mut self.second, f32::INFINITY), (&mut self.near_edge, f32::INFINITY)] {
-            v.clear();
-            v.resize(len, x);
-        }
         self.winner.clear();
         self.winner.resize(len, NONE);
+        self.best.clear();
+        self.best.resize(len, CLEAR_DEPTH);
+        self.competitors.clear();
+        self.near_edge.clear();
         self.fragments = 0;
-    }
-
-    /// Pixel `i`'s record for the mask.
-    pub fn record(&self, i: usize) -> PixelRecord {
-        PixelRecord { best: self.best[i], second: self.second[i], near_edge: self.near_edge[i] }
     }
 
     #[inline]
     fn depth_test(&mut self, i: usize, n: u32, z: f32) {
         self.fragments += 1;
         if z < self.best[i] {
-            // The previous holder (a fragment, or the clear value) is now the nearest competitor.
-            self.second[i] = self.best[i];
+            if self.winner[i] != NONE {
+                self.competitors.push((i as u32, self.best[i]));
+            }
             self.best[i] = z;
             self.winner[i] = n;
         } else {
-            self.second[i] = self.second[i].min(z);
+            self.competitors.push((i as u32, z));
         }
     }
 }
@@ -156,7 +165,7 @@ pub(crate) fn rasterize_band(tris: &[Triangle], bin: &[u32], y0: i64, rows: i64,
                         vis.depth_test(i, n, z);
                     }
                     if near {
-                        vis.near_edge[i] = vis.near_edge[i].min(z);
+                        vis.near_edge.push((i as u32, z));
                     }
                 }
                 for k in 0..3 {

@@ -3,8 +3,8 @@
 mod common;
 
 use common::{directional, window_frame, written};
-use shadecheck_reference::{render, Options, Render, RenderError};
 use scene::ShadingModel;
+use shadecheck_reference::{render, Options, Render, RenderError};
 
 fn draw(frame: &scene::Frame) -> Render {
     render(frame, &Options::new(ShadingModel::Gouraud)).expect("renders")
@@ -156,7 +156,8 @@ fn attributes_are_interpolated_perspective_correctly() {
     let mut u = common::uniforms([0.0; 3], [0.0; 3], &[directional([0.0, 0.0, -1.0], [1.0; 3], [0.0; 3])]);
     // Columns: x → x, y → y, z → (0, 0, a, −1), 1 → (0, 0, b, 0) with a = −0.5, b = −0.25: z_clip =
     // −0.5 z − 0.25 ∈ [0, w] for z ∈ [−3, −1].
-    u.transforms.projection = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, -0.5, -1.0], [0.0, 0.0, -0.25, 0.0]];
+    u.transforms.projection =
+        [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, -0.5, -1.0], [0.0, 0.0, -0.25, 0.0]];
     let frame = scene::Frame {
         width: 8,
         height: 8,

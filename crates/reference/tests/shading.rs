@@ -13,7 +13,12 @@ fn opts(model: ShadingModel) -> Options {
 }
 
 fn max_diff(a: &Render, b: &Render) -> f32 {
-    a.image.pixels.iter().zip(&b.image.pixels).flat_map(|(p, q)| (0..4).map(move |c| (p[c] - q[c]).abs())).fold(0.0, f32::max)
+    a.image
+        .pixels
+        .iter()
+        .zip(&b.image.pixels)
+        .flat_map(|(p, q)| (0..4).map(move |c| (p[c] - q[c]).abs()))
+        .fold(0.0, f32::max)
 }
 
 #[test]
@@ -79,7 +84,12 @@ fn gouraud_equals_phong_on_a_flat_plane_under_a_directional_diffuse_light() {
 fn skipping_terms_a_scene_does_not_need_changes_no_bit() {
     // A positional light with attenuation (1, 0, 0) and no specular colour: Specialisation says
     // specular = false, attenuation = false. Slot 1 holds a decoy that must not be read.
-    let light = Light { position: [1.0, 2.0, 0.5, 1.0], diffuse: [0.9, 0.8, 0.7], specular: [0.0; 3], attenuation: [1.0, 0.0, 0.0] };
+    let light = Light {
+        position: [1.0, 2.0, 0.5, 1.0],
+        diffuse: [0.9, 0.8, 0.7],
+        specular: [0.0; 3],
+        attenuation: [1.0, 0.0, 0.0],
+    };
     let mut f = sphere_frame(64, 48, 24, 16);
     f.uniforms.lighting.lights[0] = light;
     let spec = f.specialisation();
@@ -97,7 +107,9 @@ fn skipping_terms_a_scene_does_not_need_changes_no_bit() {
 fn the_phong_readings_agree_under_a_rigid_transform_and_differ_under_non_uniform_scale() {
     let mut f = sphere_frame(64, 64, 32, 24);
     let readings = [PhongNormal::NormalizedPerVertex, PhongNormal::Unnormalized, PhongNormal::ObjectSpace];
-    let run = |f: &scene::Frame| readings.map(|phong_normal| render(f, &Options { phong_normal, ..opts(ShadingModel::Phong) }).unwrap());
+    let run = |f: &scene::Frame| {
+        readings.map(|phong_normal| render(f, &Options { phong_normal, ..opts(ShadingModel::Phong) }).unwrap())
+    };
     let [a, b, c] = run(&f);
     // Unit normals, K a pure translation's (identity): all three interpolate the same vectors up to
     // rounding (the normalize of an already unit vector).
@@ -131,4 +143,91 @@ fn colours_are_not_clamped() {
     let r = render(&f, &opts(ShadingModel::Phong)).unwrap();
     assert!(written(&r.image, 0, 0));
     assert_eq!(r.image.get(0, 0), [3.0, 2.0, 1.5, 1.0]);
+}
+
+/// An independent check of perspective-correct interpolation and of both models: a ray through the
+/// pixel centre meets the triangle at the eye-space point p whose 3D barycentrics are exactly the
+/// perspective-correct weights; shading p by hand must give the rendered colour.
+#[test]
+fn both_models_match_a_ray_cast_through_the_pixel_centre() {
+    use glam::DVec3;
+    use lighting::{normalize_or_zero, shade, Light as L, LightSource, Material as M, Terms};
+
+    let model_view = Mat4::from_translation(Vec3::new(0.3, -0.2, -3.0)) * Mat4::from_rotation_y(0.5);
+    let projection = Mat4::perspective_rh(50f32.to_radians(), 1.25, 0.5, 20.0);
+    let positions = [[-1.5f32, -1.0, 0.0], [1.5, -1.2, -0.5], [0.2, 1.4, 0.3]];
+    let normals = [[0.0f32, 0.0, 1.0], [0.6, 0.0, 0.8], [0.0, 0.28, 0.96]];
+    let light = Light {
+        position: [1.0, 2.0, 0.0, 1.0],
+        diffuse: [0.9, 0.8, 0.7],
+        specular: [1.0, 0.9, 0.8],
+        attenuation: [1.0, 0.1, 0.02],
+    };
+    let mut f = sphere_frame(40, 32, 4, 3);
+    f.uniforms.transforms.model_view = model_view.to_cols_array_2d();
+    f.uniforms.transforms.projection = projection.to_cols_array_2d();
+    f.uniforms.transforms.normal_matrix = Mat3::from_mat4(model_view).inverse().transpose().to_cols_array_2d();
+    f.uniforms.lighting.lights[0] = light;
+    f.uniforms.material.shininess = 20.0;
+    f.mesh = scene::MeshData { positions: positions.to_vec(), normals: normals.to_vec(), indices: vec![0, 1, 2] };
+
+    // The same inputs, in f64, by hand.
+    let d3 = |v: [f32; 3]| DVec3::from(v.map(f64::from));
+    let m = glam::DMat4::from_cols_array_2d(&f.uniforms.transforms.model_view.map(|c| c.map(f64::from)));
+    let k = glam::DMat3::from_cols_array_2d(&f.uniforms.transforms.normal_matrix.map(|c| c.map(f64::from)));
+    let eye = positions.map(|p| m.transform_point3(d3(p)));
+    let unit_normals = normals.map(|n| normalize_or_zero(k * d3(n)));
+    let u = &f.uniforms;
+    let lights = [L {
+        source: LightSource::Positional {
+            position: d3([1.0, 2.0, 0.0]),
+            attenuation: light.attenuation.map(f64::from),
+        },
+        diffuse: d3(light.diffuse),
+        specular: d3(light.specular),
+    }];
+    let material = M {
+        ambient: d3(u.material.ambient),
+        diffuse: d3(u.material.diffuse),
+        specular: d3(u.material.specular),
+        shininess: 20.0,
+    };
+    let lit = |p: DVec3, n: DVec3| shade(p, n, d3(u.lighting.ambient), &lights, &material, Terms::ALL);
+    let vertex_colours = [0, 1, 2].map(|i| lit(eye[i], unit_normals[i]));
+    let p00 = f64::from(u.transforms.projection[0][0]);
+    let p11 = f64::from(u.transforms.projection[1][1]);
+
+    let gouraud = render(&f, &opts(ShadingModel::Gouraud)).unwrap();
+    let phong = render(&f, &opts(ShadingModel::Phong)).unwrap();
+    let mut checked = 0;
+    for py in 0..f.height {
+        for px in 0..f.width {
+            if phong.image.get(px, py)[3] != 1.0 || phong.mask.is_exempt(px, py) {
+                continue;
+            }
+            // Ray from the eye through the pixel centre (perspective_rh: x_ndc = P00 x / −z).
+            let ndc_x = (px as f64 + 0.5) / f.width as f64 * 2.0 - 1.0;
+            let ndc_y = 1.0 - (py as f64 + 0.5) / f.height as f64 * 2.0;
+            let dir = DVec3::new(ndc_x / p00, ndc_y / p11, -1.0);
+            let normal = (eye[1] - eye[0]).cross(eye[2] - eye[0]);
+            let p = dir * (normal.dot(eye[0]) / normal.dot(dir));
+            let area = |a: DVec3, b: DVec3, c: DVec3| (b - a).cross(c - a).dot(normal);
+            let total = area(eye[0], eye[1], eye[2]);
+            let w = [area(p, eye[1], eye[2]) / total, area(eye[0], p, eye[2]) / total, area(eye[0], eye[1], p) / total];
+            let n = unit_normals[0] * w[0] + unit_normals[1] * w[1] + unit_normals[2] * w[2];
+            let expected_phong = lit(p, normalize_or_zero(n));
+            let expected_gouraud = vertex_colours[0] * w[0] + vertex_colours[1] * w[1] + vertex_colours[2] * w[2];
+            for (img, expected, what) in [(&phong, expected_phong, "phong"), (&gouraud, expected_gouraud, "gouraud")] {
+                let got = img.image.get(px, py);
+                for c in 0..3 {
+                    // The render rounds its f64 result to f32 (half an ulp: ≤ 6e-8 below 1); the ray
+                    // cast starts from the same f32 inputs. 1.2e-7 leaves room for f64 rounding only.
+                    let diff = (f64::from(got[c]) - expected[c]).abs();
+                    assert!(diff < 1.2e-7 * expected[c].abs().max(1.0), "{what} ({px}, {py}): {got:?} vs {expected}");
+                }
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked > 200, "{checked} pixels checked");
 }

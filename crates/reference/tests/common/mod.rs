@@ -5,7 +5,8 @@
 use glam::{Mat4, Vec3};
 use scene::{Frame, Light, Lighting, Material, MeshData, Transforms, Uniforms};
 
-pub const IDENTITY4: [[f32; 4]; 4] = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+pub const IDENTITY4: [[f32; 4]; 4] =
+    [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
 pub const IDENTITY3: [[f32; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
 /// An unused light slot holding garbage a conforming renderer never reads.
@@ -57,7 +58,8 @@ pub fn written(image: &framebuffer::Image, x: u32, y: u32) -> bool {
 /// counter-clockwise seen from outside.
 pub fn sphere(segments: u32, rings: u32) -> MeshData {
     let point = |i: u32, j: u32| {
-        let (theta, phi) = (std::f32::consts::PI * i as f32 / rings as f32, std::f32::consts::TAU * j as f32 / segments as f32);
+        let (theta, phi) =
+            (std::f32::consts::PI * i as f32 / rings as f32, std::f32::consts::TAU * j as f32 / segments as f32);
         [theta.sin() * phi.sin(), theta.cos(), -theta.sin() * phi.cos()]
     };
     let mut positions = vec![[0.0, 1.0, 0.0]];
@@ -94,6 +96,7 @@ pub fn sphere_frame(width: u32, height: u32, segments: u32, rings: u32) -> Frame
     u.transforms.model_view = Mat4::from_translation(Vec3::new(0.0, 0.0, -3.0)).to_cols_array_2d();
     u.transforms.projection =
         Mat4::perspective_rh(45f32.to_radians(), width as f32 / height as f32, 0.1, 100.0).to_cols_array_2d();
-    u.material = Material { ambient: [0.3, 0.2, 0.1], diffuse: [0.6, 0.5, 0.4], specular: [0.5, 0.5, 0.5], shininess: 40.0 };
+    u.material =
+        Material { ambient: [0.3, 0.2, 0.1], diffuse: [0.6, 0.5, 0.4], specular: [0.5, 0.5, 0.5], shininess: 40.0 };
     Frame { width, height, mesh: sphere(segments, rings), uniforms: u }
 }

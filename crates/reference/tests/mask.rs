@@ -1,0 +1,101 @@
+//! The mask: coverage exemptions exactly along discontinuous edges, none along shared ones; depth
+//! exemptions only where depths tie.
+
+mod common;
+
+use common::{sphere_frame, window_frame};
+use framebuffer::{Exemption, Mask};
+use scene::ShadingModel;
+use shadecheck_reference::{render, Options, Render};
+
+const SQUARE: [[f32; 3]; 4] = [[0.5, 0.5, 0.5], [0.5, 6.5, 0.5], [6.5, 6.5, 0.5], [6.5, 0.5, 0.5]];
+
+fn draw(frame: &scene::Frame) -> Render {
+    render(frame, &Options::new(ShadingModel::Phong)).unwrap()
+}
+
+fn exempt(mask: &Mask, why: Exemption) -> Vec<(u32, u32)> {
+    (0..mask.height)
+        .flat_map(|y| (0..mask.width).map(move |x| (x, y)))
+        .filter(|&(x, y)| mask.has((y * mask.width + x) as usize, why))
+        .collect()
+}
+
+#[test]
+fn a_lone_triangle_is_exempt_along_its_border_only() {
+    // The upper-right half of the square: top side y = ½, right side x = 6½, diagonal x = y, all
+    // through pixel centres. Exactly the 18 pixels on them are exempt.
+    let r = draw(&window_frame(8, 8, &SQUARE, &[0, 2, 3]));
+    let on_border = |(x, y): (u32, u32)| y == 0 || x == 6 || x == y;
+    let ex = exempt(&r.mask, Exemption::Coverage);
+    println!("lone triangle: {}", r.stats);
+    assert!(ex.iter().all(|&p| on_border(p)), "{ex:?}");
+    assert_eq!(ex.len(), 18);
+    assert_eq!(r.stats.coverage_exempt, 18);
+    assert_eq!(r.stats.depth_exempt, 0);
+}
+
+#[test]
+fn a_quad_is_not_exempt_along_its_shared_diagonal_but_a_crease_is() {
+    let quad = draw(&window_frame(8, 8, &SQUARE, &[0, 1, 2, 0, 2, 3]));
+    println!("quad: {}", quad.stats);
+    let on_border = |(x, y): (u32, u32)| x == 0 || y == 0 || x == 6 || y == 6;
+    let ex = exempt(&quad.mask, Exemption::Coverage);
+    assert!(ex.iter().all(|&p| on_border(p)), "{ex:?}");
+    assert_eq!(ex.len(), 24);
+    assert_eq!((quad.stats.shared_edges, quad.stats.discontinuous_edges), (1, 4));
+    for k in 1..6 {
+        assert!(!quad.mask.is_exempt(k, k));
+    }
+
+    // The same square with the lower triangle on its own copies of the vertices (a crease: the
+    // normals could differ across it): the diagonal is exempt too.
+    let crease = draw(&window_frame(8, 8, &[SQUARE, SQUARE].concat(), &[4, 5, 6, 0, 2, 3]));
+    println!("crease: {}", crease.stats);
+    assert_eq!(crease.stats.coverage_exempt, 24 + 5);
+    assert!((1..6).all(|k| crease.mask.is_exempt(k, k)));
+    assert_eq!(crease.image, quad.image);
+}
+
+#[test]
+fn an_occluded_edge_is_not_exempt() {
+    // The lone triangle behind a nearer screen-filling one: its border is hidden, nothing is exempt
+    // except where the front triangle's own border lies (outside the image).
+    let mut verts = SQUARE.map(|[x, y, _]| [x, y, 0.75]).to_vec();
+    verts.extend([[-1.0, -1.0, 0.25], [-1.0, 20.0, 0.25], [20.0, -1.0, 0.25]]);
+    let r = draw(&window_frame(8, 8, &verts, &[0, 2, 3, 4, 5, 6]));
+    assert_eq!(r.stats.pixels, 64);
+    assert_eq!(r.mask.count(), 0, "{}", r.stats);
+    // Drawn in the other order, the same.
+    let r2 = draw(&window_frame(8, 8, &verts, &[4, 5, 6, 0, 2, 3]));
+    assert_eq!((r2.image, r2.mask), (r.image, r.mask));
+}
+
+#[test]
+fn coplanar_overlap_is_a_depth_exemption() {
+    // Two different triangles in the same plane z = 0.5 overlap in the square's upper-right half.
+    let mut verts = SQUARE.to_vec();
+    verts.extend([[-1.0, 0.5, 0.5], [6.5, 8.0, 0.5], [6.5, 0.5, 0.5]]);
+    let r = draw(&window_frame(8, 8, &verts, &[0, 2, 3, 4, 5, 6]));
+    println!("coplanar: {}", r.stats);
+    let overlap = r.stats.fragments as usize - r.stats.pixels;
+    assert!(overlap > 10);
+    assert_eq!(r.stats.depth_exempt, overlap);
+}
+
+#[test]
+fn a_sphere_is_exempt_along_its_silhouette_only() {
+    let f = sphere_frame(128, 128, 64, 48);
+    let r = draw(&f);
+    println!("sphere 128²: {}", r.stats);
+    // Silhouette: a circle of angular radius asin(1/3) about the view axis; in NDC its radius is
+    // tan(asin(1/3)) / tan(22.5°).
+    let radius = (1.0f64 / 3.0).asin().tan() / 22.5f64.to_radians().tan() * 64.0;
+    for (x, y) in exempt(&r.mask, Exemption::Coverage) {
+        let d = ((x as f64 + 0.5 - 64.0).powi(2) + (y as f64 + 0.5 - 64.0).powi(2)).sqrt();
+        assert!((d - radius).abs() < 1.0, "pixel ({x}, {y}) at {d} px from the centre, silhouette at {radius}");
+    }
+    assert!(r.stats.coverage_exempt > 0);
+    assert_eq!(r.stats.depth_exempt, 0);
+    assert_eq!(r.stats.fragments as usize, r.stats.pixels, "front faces of a sphere do not overlap");
+}
