@@ -42,7 +42,7 @@ fn gpu_vs_cpu(c: &mut Criterion) {
     let cases: Vec<golden::Case> = catalog().into_iter().filter(|c| c.scene == ONE_SCENE).collect();
     let mut group = c.benchmark_group("gpu");
     group.sample_size(20).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2));
-    let gpus: Vec<gpu::Gpu> = gpu::adapters().iter().filter_map(|a| gpu::Gpu::open(a).ok()).collect();
+    let gpus: Vec<std::sync::Arc<gpu::Gpu>> = gpu::adapters().iter().filter_map(|a| gpu::Gpu::open(a).ok()).collect();
     if gpus.is_empty() {
         eprintln!("gpu benchmarks skipped: no adapter");
     }

@@ -12,7 +12,11 @@ use scene::{Scene, ShadingModel};
 const REPO: &str = env!("CARGO_MANIFEST_DIR");
 
 #[derive(Parser)]
-#[command(name = "shadecheck", version, about = "Conformance suite for classic lighting shaders (Gouraud, Phong) in WGSL")]
+#[command(
+    name = "shadecheck",
+    version,
+    about = "Conformance suite for classic lighting shaders (Gouraud, Phong) in WGSL"
+)]
 pub struct Args {
     #[command(subcommand)]
     command: Command,
@@ -103,7 +107,9 @@ pub fn run(args: Args) -> Result<ExitCode> {
             if all {
                 render_all(&scenes, model.map(Into::into), gpu, &out_dir)
             } else {
-                let Some(scene) = scene else { bail!("name a scene file (e.g. scenes/directional.toml), or pass --all") };
+                let Some(scene) = scene else {
+                    bail!("name a scene file (e.g. scenes/directional.toml), or pass --all")
+                };
                 let out = out.unwrap_or_else(|| PathBuf::from(format!("{}.png", file_stem(&scene))));
                 render_one(&scene, model.map_or(ShadingModel::Phong, Into::into), gpu, shader.as_deref(), &out)
             }
@@ -143,17 +149,24 @@ fn filter_note() -> String {
 }
 
 /// Opens the first adapter the environment selects.
-fn first_gpu() -> Result<gpu::Gpu> {
+fn first_gpu() -> Result<std::sync::Arc<gpu::Gpu>> {
     let Some(adapter) = gpu::adapters().into_iter().next() else { bail!("no GPU adapter found{}", filter_note()) };
     Ok(gpu::Gpu::open(&adapter)?)
 }
 
 fn read_shader(path: &Path) -> Result<(String, String)> {
-    let source = std::fs::read_to_string(path).with_context(|| format!("{}: cannot read the shader", path.display()))?;
+    let source =
+        std::fs::read_to_string(path).with_context(|| format!("{}: cannot read the shader", path.display()))?;
     Ok((path.display().to_string(), source))
 }
 
-fn render_one(scene_path: &Path, model: ShadingModel, on_gpu: bool, shader: Option<&Path>, out: &Path) -> Result<ExitCode> {
+fn render_one(
+    scene_path: &Path,
+    model: ShadingModel,
+    on_gpu: bool,
+    shader: Option<&Path>,
+    out: &Path,
+) -> Result<ExitCode> {
     let frame = Scene::load(scene_path)?.frame()?;
     let started = Instant::now();
     let image = if on_gpu {
@@ -166,7 +179,12 @@ fn render_one(scene_path: &Path, model: ShadingModel, on_gpu: bool, shader: Opti
             }
         };
         let render = gpu.render(&frame, &source, &path, Some(frame.specialisation()))?;
-        println!("rendered {} ({model}) with {path} on {} into {}", scene_path.display(), render.adapter, render.format);
+        println!(
+            "rendered {} ({model}) with {path} on {} into {}",
+            scene_path.display(),
+            render.adapter,
+            render.format
+        );
         render.image
     } else {
         let render = reference::render(&frame, &reference::Options::new(model))?;

@@ -46,7 +46,10 @@ fn artifacts() -> PathBuf {
 fn project_shaders_conform_on_every_adapter() {
     let Some(adapters) = adapters() else { return };
     let expected = expected();
-    assert!(expected.iter().all(|e| e.golden.is_some()), "every case has a golden (run `cargo run --release -- bless`)");
+    assert!(
+        expected.iter().all(|e| e.golden.is_some()),
+        "every case has a golden (run `cargo run --release -- bless`)"
+    );
     let mut report = Report::default();
     for adapter in &adapters {
         let gpu = gpu::Gpu::open(adapter).unwrap_or_else(|e| panic!("{adapter}: cannot open: {e}"));
@@ -88,6 +91,48 @@ const MISTAKES: &[Mistake] = &[
         to: "(transforms.model_view * vec4<f32>(vertex.normal, 0.0)).xyz",
         scene: "non-uniform-scale",
     },
+    Mistake {
+        name: "all four light slots lit, ignoring lighting.count",
+        model: ShadingModel::Gouraud,
+        from: "j < min(lighting.count, MAX_LIGHTS)",
+        to: "j < 4u",
+        scene: "ambient-only",
+    },
+    Mistake {
+        name: "specular not guarded by n·l > 0",
+        model: ShadingModel::Phong,
+        from: "if SPECULAR && n_dot_l > 0.0 {",
+        to: "if SPECULAR {",
+        scene: "behind-light-grazing-view",
+    },
+    Mistake {
+        name: "shininess exponent off by one",
+        model: ShadingModel::Phong,
+        from: "material.shininess)",
+        to: "material.shininess + 1.0)",
+        scene: "low-shininess",
+    },
+    Mistake {
+        name: "directional light taken as pointing towards the light",
+        model: ShadingModel::Gouraud,
+        from: "l = normalize(-light.position.xyz);",
+        to: "l = normalize(light.position.xyz);",
+        scene: "directional-one",
+    },
+    Mistake {
+        name: "directional light attenuated",
+        model: ShadingModel::Phong,
+        from: "l = normalize(-light.position.xyz);",
+        to: "l = normalize(-light.position.xyz); att = 1.0 / dot(light.attenuation, vec3<f32>(1.0));",
+        scene: "directional-one",
+    },
+    Mistake {
+        name: "normal not renormalized per fragment (Phong)",
+        model: ShadingModel::Phong,
+        from: "shade(in.eye_position, normalize(in.normal))",
+        to: "shade(in.eye_position, in.normal)",
+        scene: "tessellation-coarse",
+    },
 ];
 
 #[test]
@@ -111,7 +156,13 @@ fn a_wrong_shader_is_rejected() {
             let one = Expected { case: cases[0].case.clone(), reference: cases[0].reference.clone(), golden: None };
             let result = conform(std::slice::from_ref(&one), &gpu, &pair, &artifacts().join("mistakes")).remove(0);
             let error = result.reference.as_ref().map_or(f32::NAN, |c| c.max_error());
-            println!("{} on {} ({}): {} with max error {error:.3e}", mistake.name, adapter, mistake.scene, result.verdict.label());
+            println!(
+                "{} on {} ({}): {} with max error {error:.3e}",
+                mistake.name,
+                adapter,
+                mistake.scene,
+                result.verdict.label()
+            );
             assert!(
                 matches!(result.verdict, Verdict::Fail { .. }),
                 "{adapter}: the shader with '{}' was not rejected on {}: {:?}",
@@ -121,4 +172,20 @@ fn a_wrong_shader_is_rejected() {
             );
         }
     }
+}
+
+/// The two model answers must light identically: their `shade` functions are the same text, so a fix
+/// to one cannot silently miss the other.
+#[test]
+fn both_shaders_share_one_colour_equation() {
+    let shade_fn = |source: &str| {
+        let start = source.find("fn shade(").expect("a shade function");
+        let end = source[start..].find("\n}\n").expect("its end") + start;
+        source[start..end].to_string()
+    };
+    assert_eq!(
+        shade_fn(shaders::GOURAUD_WGSL),
+        shade_fn(shaders::PHONG_WGSL),
+        "shaders/gouraud.wgsl and shaders/phong.wgsl differ in fn shade"
+    );
 }

@@ -80,7 +80,10 @@ fn bless_rewrites_only_what_changed_and_a_changed_scene_is_named() {
     assert_eq!(problems.len(), 2, "{problems:?}");
     assert!(problems.iter().all(|p| p.status == Status::SceneChanged && p.stem.starts_with("directional-one.")));
     let message = problems[0].to_string();
-    assert!(message.contains("directional-one.") && message.contains("scene changed") && message.contains("bless"), "{message}");
+    assert!(
+        message.contains("directional-one.") && message.contains("scene changed") && message.contains("bless"),
+        "{message}"
+    );
 
     let third = bless(&goldens, &cases, Policy::Write).unwrap();
     let written: Vec<&str> = third.written.iter().map(|(s, _)| s.as_str()).collect();

@@ -39,7 +39,13 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
     result.map_err(io)
 }
 
-fn encode_png(path: &Path, width: u32, height: u32, raw: &[u8], color: image::ExtendedColorType) -> Result<Vec<u8>, IoError> {
+fn encode_png(
+    path: &Path,
+    width: u32,
+    height: u32,
+    raw: &[u8],
+    color: image::ExtendedColorType,
+) -> Result<Vec<u8>, IoError> {
     use image::ImageEncoder;
     let mut out = Vec::new();
     image::codecs::png::PngEncoder::new(&mut out)

@@ -5,7 +5,7 @@ use std::collections::HashMap;
 use std::hash::{Hash, Hasher};
 use std::num::NonZeroU64;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::{mpsc, Arc, Mutex};
+use std::sync::{mpsc, Arc, Mutex, OnceLock};
 use std::time::Duration;
 
 use framebuffer::Image;
@@ -102,10 +102,14 @@ struct CachedPipeline {
     pipeline: wgpu::RenderPipeline,
 }
 
-/// An open device on one adapter, with its pipeline cache. Open one per adapter and reuse it: a
-/// catalog run then costs little more than its draws.
+/// An open device on one adapter, with its pipeline cache. [`Gpu::open`] hands out one shared device
+/// per adapter per process, so a catalog run costs little more than its draws — and so two users of the
+/// same adapter never hold separate devices (on the GL backend those share one EGL context and
+/// clobber each other's state; seen as garbage renders when two tests ran at once).
 pub struct Gpu {
     adapter: AdapterDescription,
+    /// Serializes draws: error scopes and the readback are per draw, and GL wants one user at a time.
+    draw: Mutex<()>,
     device: wgpu::Device,
     queue: wgpu::Queue,
     format: TargetFormat,
@@ -134,8 +138,20 @@ fn scoped<T>(device: &wgpu::Device, f: impl FnOnce() -> T) -> (T, Vec<String>) {
 }
 
 impl Gpu {
-    /// Opens a device on `adapter` (one of [`crate::adapters`]), with the adapter's own limits.
-    pub fn open(adapter: &AdapterDescription) -> Result<Gpu, GpuError> {
+    /// The process's device on `adapter` (one of [`crate::adapters`]), opened on first use with the
+    /// adapter's own limits and shared afterwards.
+    pub fn open(adapter: &AdapterDescription) -> Result<Arc<Gpu>, GpuError> {
+        static DEVICES: OnceLock<Mutex<HashMap<usize, Arc<Gpu>>>> = OnceLock::new();
+        let mut devices = DEVICES.get_or_init(Default::default).lock().unwrap_or_else(|p| p.into_inner());
+        if let Some(gpu) = devices.get(&adapter.index).filter(|g| g.adapter == *adapter && g.check_alive().is_ok()) {
+            return Ok(Arc::clone(gpu));
+        }
+        let gpu = Arc::new(Gpu::create(adapter)?);
+        devices.insert(adapter.index, Arc::clone(&gpu));
+        Ok(gpu)
+    }
+
+    fn create(adapter: &AdapterDescription) -> Result<Gpu, GpuError> {
         let (wgpu_adapter, description) = runtime()
             .adapters
             .get(adapter.index)
@@ -199,6 +215,7 @@ impl Gpu {
 
         Ok(Gpu {
             adapter: description.clone(),
+            draw: Mutex::new(()),
             device,
             queue,
             format,
@@ -372,6 +389,7 @@ impl Gpu {
         shader_path: &str,
         specialisation: Option<Specialisation>,
     ) -> Result<GpuRender, GpuError> {
+        let _one_draw_at_a_time = self.draw.lock().unwrap_or_else(|p| p.into_inner());
         self.check_alive()?;
         self.check_frame(frame)?;
         let pipeline = self.pipeline(shader_source, shader_path, specialisation.as_ref())?;

@@ -30,7 +30,8 @@ impl Expected {
                     .map_err(|e| format!("{}: the reference could not render it: {e}", case.stem()))?;
                 let golden = match golden_dir {
                     Some(dir) if case.image_path(dir).exists() => {
-                        let (w, h, codes) = framebuffer::read_rgba16_png(&case.image_path(dir)).map_err(|e| e.to_string())?;
+                        let (w, h, codes) =
+                            framebuffer::read_rgba16_png(&case.image_path(dir)).map_err(|e| e.to_string())?;
                         let mask = framebuffer::read_mask_png(&case.mask_path(dir)).map_err(|e| e.to_string())?;
                         Some((Image::from_unorm16(w, h, &codes), mask))
                     }
@@ -73,7 +74,8 @@ impl ShaderPair {
 
 /// A file-name-safe form of an adapter description.
 fn slug(text: &str) -> String {
-    let s: String = text.chars().map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '-' }).collect();
+    let s: String =
+        text.chars().map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '-' }).collect();
     s.split('-').filter(|p| !p.is_empty()).collect::<Vec<_>>().join("-")
 }
 
@@ -106,12 +108,8 @@ fn judge(e: &Expected, gpu: &Gpu, shaders: &ShaderPair, adapter: &str, dir: &Pat
             return result;
         }
     };
-    let against_reference = compare::compare(
-        &e.reference.image,
-        &render.image,
-        &e.reference.mask,
-        &tolerance_for(render.format),
-    );
+    let against_reference =
+        compare::compare(&e.reference.image, &render.image, &e.reference.mask, &tolerance_for(render.format));
     let against_golden = e
         .golden
         .as_ref()
@@ -133,11 +131,19 @@ fn judge(e: &Expected, gpu: &Gpu, shaders: &ShaderPair, adapter: &str, dir: &Pat
     if !reasons.is_empty() {
         result.verdict = Verdict::Fail { reason: reasons.join("\n") };
         let stem = e.case.stem();
-        match compare::write_failure_artifacts(dir, &stem, &e.reference.image, &render.image, &e.reference.mask, &reference)
-        {
+        match compare::write_failure_artifacts(
+            dir,
+            &stem,
+            &e.reference.image,
+            &render.image,
+            &e.reference.mask,
+            &reference,
+        ) {
             Ok(a) => result.artifacts = Some(a),
             Err(err) => {
-                result.verdict = Verdict::Fail { reason: format!("{}\n(could not write the failure images: {err})", reasons.join("\n")) }
+                result.verdict = Verdict::Fail {
+                    reason: format!("{}\n(could not write the failure images: {err})", reasons.join("\n")),
+                }
             }
         }
     }

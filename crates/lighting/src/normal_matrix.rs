@@ -29,7 +29,8 @@ pub struct SingularMatrix {
 pub fn normal_matrix<M: Matrix3>(m: M) -> Result<M, SingularMatrix> {
     // K(sM) = K(M)/s, so M is first divided by its largest entry s: the cofactors and determinant of
     // M/s can neither overflow nor underflow, and K(M) = K(M/s) / s.
-    let s = (0..3).flat_map(|i| m.col(i).to_array()).fold(<M::Vector as Vector3>::Real::ZERO, |acc, x| acc.max(x.abs()));
+    let s =
+        (0..3).flat_map(|i| m.col(i).to_array()).fold(<M::Vector as Vector3>::Real::ZERO, |acc, x| acc.max(x.abs()));
     if !(s.is_finite() && s > <M::Vector as Vector3>::Real::ZERO) {
         return Err(SingularMatrix { ratio: 0.0 });
     }

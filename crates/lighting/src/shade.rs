@@ -29,14 +29,7 @@ impl Terms {
 /// with r = 2 (n·l) n − l. `lights` are the lights in use (the contract's `count` first slots). A
 /// degenerate direction (zero `n`, or the light exactly at `p`) is taken as zero, so the terms that need
 /// it vanish and the result stays finite.
-pub fn shade<V: Vector3>(
-    p: V,
-    n: V,
-    ambient_light: V,
-    lights: &[Light<V>],
-    material: &Material<V>,
-    terms: Terms,
-) -> V {
+pub fn shade<V: Vector3>(p: V, n: V, ambient_light: V, lights: &[Light<V>], material: &Material<V>, terms: Terms) -> V {
     let e = normalize_or_zero(-p);
     let mut colour = ambient(material.ambient, ambient_light);
     for light in lights {
