@@ -96,6 +96,9 @@ enum Command {
         /// Where failures leave their expected/actual/diff images.
         #[arg(long, default_value = "target/shadecheck")]
         artifacts: PathBuf,
+        /// Compute the FLIP perceptual score for every case, not only for failures (~0.25 s per case).
+        #[arg(long)]
+        flip: bool,
     },
     /// List the adapters wgpu sees (after WGPU_BACKEND / WGPU_ADAPTER_NAME filtering).
     Adapters,
@@ -115,8 +118,9 @@ pub fn run(args: Args) -> Result<ExitCode> {
             }
         }
         Command::Bless { scenes, golden, check } => bless(&scenes, &golden, check),
-        Command::Conform { scenes, golden, gouraud, phong, model, json, artifacts } => {
-            conform(&scenes, &golden, gouraud, phong, model.map(Into::into), json.as_deref(), &artifacts)
+        Command::Conform { scenes, golden, gouraud, phong, model, json, artifacts, flip } => {
+            let perceptual = if flip { grade::Perceptual::Always } else { grade::Perceptual::OnFailure };
+            conform(&scenes, &golden, gouraud, phong, model.map(Into::into), json.as_deref(), &artifacts, perceptual)
         }
         Command::Adapters => {
             let list = gpu::adapters();
@@ -268,6 +272,7 @@ fn conform(
     model: Option<ShadingModel>,
     json: Option<&Path>,
     artifacts: &Path,
+    perceptual: grade::Perceptual,
 ) -> Result<ExitCode> {
     let adapters = gpu::adapters();
     if adapters.is_empty() {
@@ -289,7 +294,7 @@ fn conform(
     for adapter in &adapters {
         let t = Instant::now();
         match gpu::Gpu::open(adapter) {
-            Ok(g) => report.results.extend(grade::conform(&expected, &g, &shaders, artifacts)),
+            Ok(g) => report.results.extend(grade::conform(&expected, &g, &shaders, artifacts, perceptual)),
             Err(e) => println!("{adapter}: could not open: {e}"),
         }
         println!("{adapter}: {:.2} s", t.elapsed().as_secs_f64());

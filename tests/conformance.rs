@@ -8,7 +8,7 @@
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
-use grade::{conform, Expected, Report, ShaderPair, Verdict};
+use grade::{conform, Expected, Perceptual, Report, ShaderPair, Verdict};
 use scene::ShadingModel;
 
 fn root() -> PathBuf {
@@ -53,7 +53,7 @@ fn project_shaders_conform_on_every_adapter() {
     let mut report = Report::default();
     for adapter in &adapters {
         let gpu = gpu::Gpu::open(adapter).unwrap_or_else(|e| panic!("{adapter}: cannot open: {e}"));
-        report.results.extend(conform(expected, &gpu, &ShaderPair::project(), &artifacts()));
+        report.results.extend(conform(expected, &gpu, &ShaderPair::project(), &artifacts(), Perceptual::OnFailure));
     }
     print!("{}", report.table());
     for r in &report.results {
@@ -67,6 +67,21 @@ fn project_shaders_conform_on_every_adapter() {
                 reference.max_error(),
                 golden.max_error(),
                 reference.exempt.total
+            );
+        }
+    }
+    // The margin each tolerance keeps over the worst error observed on this run (README records it).
+    for adapter in &adapters {
+        let name = adapter.to_string();
+        let ours: Vec<_> =
+            report.results.iter().filter(|r| r.adapter == name).filter_map(|r| r.reference.as_ref()).collect();
+        if let Some(worst) = ours.iter().max_by(|a, b| a.max_error().total_cmp(&b.max_error())) {
+            println!(
+                "{name}: worst max error {:.3e}; tolerance {} = {:.1e} is {:.1}x above it",
+                worst.max_error(),
+                worst.tolerance.name,
+                worst.tolerance.max_abs,
+                worst.tolerance.max_abs / worst.max_error().max(f32::MIN_POSITIVE)
             );
         }
     }
@@ -154,10 +169,13 @@ fn a_wrong_shader_is_rejected() {
         for adapter in &adapters {
             let gpu = gpu::Gpu::open(adapter).unwrap();
             let one = Expected { case: cases[0].case.clone(), reference: cases[0].reference.clone(), golden: None };
-            let result = conform(std::slice::from_ref(&one), &gpu, &pair, &artifacts().join("mistakes")).remove(0);
+            let result =
+                conform(std::slice::from_ref(&one), &gpu, &pair, &artifacts().join("mistakes"), Perceptual::OnFailure)
+                    .remove(0);
             let error = result.reference.as_ref().map_or(f32::NAN, |c| c.max_error());
+            let flip = result.perceptual.as_ref().map_or(f32::NAN, |p| p.mean);
             println!(
-                "{} on {} ({}): {} with max error {error:.3e}",
+                "{} on {} ({}): {} with max error {error:.3e}, FLIP mean {flip:.4}",
                 mistake.name,
                 adapter,
                 mistake.scene,

@@ -72,6 +72,15 @@ impl ShaderPair {
     }
 }
 
+/// When to compute the perceptual (FLIP) score of a case.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Perceptual {
+    /// Only for cases that fail: the score and heat map help a reader judge how visible the error is.
+    OnFailure,
+    /// For every case (reports, the time-vs-error study).
+    Always,
+}
+
 /// A file-name-safe form of an adapter description.
 fn slug(text: &str) -> String {
     let s: String =
@@ -82,13 +91,26 @@ fn slug(text: &str) -> String {
 /// Renders every expected case on `gpu` with `shaders` (specialised to each scene's needs, where the
 /// shader declares the overrides), compares with the reference and the golden, and judges each case.
 /// Failures leave expected/actual/diff PNGs under `artifacts_dir/<adapter>/`.
-pub fn conform(expected: &[Expected], gpu: &Gpu, shaders: &ShaderPair, artifacts_dir: &Path) -> Vec<CaseResult> {
+pub fn conform(
+    expected: &[Expected],
+    gpu: &Gpu,
+    shaders: &ShaderPair,
+    artifacts_dir: &Path,
+    perceptual: Perceptual,
+) -> Vec<CaseResult> {
     let adapter = gpu.adapter().to_string();
     let dir: PathBuf = artifacts_dir.join(slug(&adapter));
-    expected.iter().map(|e| judge(e, gpu, shaders, &adapter, &dir)).collect()
+    expected.iter().map(|e| judge(e, gpu, shaders, &adapter, &dir, perceptual)).collect()
 }
 
-fn judge(e: &Expected, gpu: &Gpu, shaders: &ShaderPair, adapter: &str, dir: &Path) -> CaseResult {
+fn judge(
+    e: &Expected,
+    gpu: &Gpu,
+    shaders: &ShaderPair,
+    adapter: &str,
+    dir: &Path,
+    perceptual: Perceptual,
+) -> CaseResult {
     let (path, source) = shaders.for_model(e.case.model);
     let mut result = CaseResult {
         scene: e.case.scene.clone(),
@@ -99,7 +121,9 @@ fn judge(e: &Expected, gpu: &Gpu, shaders: &ShaderPair, adapter: &str, dir: &Pat
         reference: None,
         golden: None,
         verdict: Verdict::Pass,
+        perceptual: None,
         artifacts: None,
+        flip_map: None,
     };
     let render = match gpu.render(&e.case.frame, source, path, Some(e.case.frame.specialisation())) {
         Ok(r) => r,
@@ -143,6 +167,17 @@ fn judge(e: &Expected, gpu: &Gpu, shaders: &ShaderPair, adapter: &str, dir: &Pat
             Err(err) => {
                 result.verdict = Verdict::Fail {
                     reason: format!("{}\n(could not write the failure images: {err})", reasons.join("\n")),
+                }
+            }
+        }
+    }
+    if perceptual == Perceptual::Always || !result.verdict.passed() {
+        if let Ok(flip) = compare::perceptual(&e.reference.image, &render.image, &e.reference.mask) {
+            result.perceptual = Some(flip.score);
+            if !result.verdict.passed() {
+                let path = dir.join(format!("{}.flip.png", e.case.stem()));
+                if framebuffer::write_rgba16_png(&path, &flip.heat_map).is_ok() {
+                    result.flip_map = Some(path);
                 }
             }
         }

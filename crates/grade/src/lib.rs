@@ -8,6 +8,6 @@ mod conformance;
 mod tolerance;
 mod verdict;
 
-pub use conformance::{conform, Expected, ShaderPair};
+pub use conformance::{conform, Expected, Perceptual, ShaderPair};
 pub use tolerance::{golden_tolerance, tolerance_for, F16_TARGET_MAX_ABS, F32_TARGET_MAX_ABS};
 pub use verdict::{CaseResult, Report, Verdict};

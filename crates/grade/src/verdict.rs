@@ -1,6 +1,8 @@
 //! Verdicts as plain data: what was compared, the numbers, and the outcome.
 
-use compare::{Artifacts, Comparison};
+use std::path::PathBuf;
+
+use compare::{Artifacts, Comparison, PerceptualScore};
 use serde::{Deserialize, Serialize};
 
 /// The outcome of one case (scene × model × adapter).
@@ -48,8 +50,14 @@ pub struct CaseResult {
     /// GPU render vs the committed golden, under the golden's mask (absent if no golden was given).
     pub golden: Option<Comparison>,
     pub verdict: Verdict,
+    /// NVIDIA FLIP of the GPU render against the reference (mean, 99th percentile), computed for
+    /// failures and on request ([`crate::Perceptual`]): at ~0.25 s per 256² image it would dominate
+    /// a conformance run of cases that pass.
+    pub perceptual: Option<PerceptualScore>,
     /// Expected/actual/diff images written on failure.
     pub artifacts: Option<Artifacts>,
+    /// FLIP's heat map, written beside the other artifacts when FLIP was computed for a failure.
+    pub flip_map: Option<PathBuf>,
 }
 
 /// Every case of a run.
@@ -101,6 +109,9 @@ impl Report {
                 Verdict::Pass => unreachable!(),
             };
             out += &format!("\n{} {} on {}: {}\n", r.scene, r.model, r.adapter, why);
+            if let Some(p) = &r.perceptual {
+                out += &format!("  FLIP: mean {:.4}, 99th percentile {:.4}\n", p.mean, p.p99);
+            }
             if let Some(a) = &r.artifacts {
                 out += &format!(
                     "  expected: {}\n  actual:   {}\n  diff:     {}\n",
@@ -108,6 +119,9 @@ impl Report {
                     a.actual.display(),
                     a.diff.display()
                 );
+            }
+            if let Some(flip) = &r.flip_map {
+                out += &format!("  FLIP map: {}\n", flip.display());
             }
         }
         let passed = self.results.iter().filter(|r| r.verdict.passed()).count();
