@@ -37,6 +37,32 @@ impl From<Model> for ShadingModel {
     }
 }
 
+#[derive(clap::Args)]
+struct ConformArgs {
+    #[arg(long, default_value_os_t = Path::new(REPO).join("scenes"))]
+    scenes: PathBuf,
+    #[arg(long, default_value_os_t = Path::new(REPO).join("golden"))]
+    golden: PathBuf,
+    /// The Gouraud shader to judge (default: shaders/gouraud.wgsl).
+    #[arg(long)]
+    gouraud: Option<PathBuf>,
+    /// The Phong shader to judge (default: shaders/phong.wgsl).
+    #[arg(long)]
+    phong: Option<PathBuf>,
+    /// Only the given shading model.
+    #[arg(long, value_enum)]
+    model: Option<Model>,
+    /// Also write the results as JSON to this file.
+    #[arg(long)]
+    json: Option<PathBuf>,
+    /// Where failures leave their expected/actual/diff images.
+    #[arg(long, default_value = "target/shadecheck")]
+    artifacts: PathBuf,
+    /// Compute the FLIP perceptual score for every case, not only for failures (~0.25 s per case).
+    #[arg(long)]
+    flip: bool,
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Render one scene (or the whole catalog) with the CPU reference, or with `--gpu` on an adapter.
@@ -76,30 +102,7 @@ enum Command {
         check: bool,
     },
     /// Run the project's shaders (or --gouraud/--phong) over the catalog on every adapter and judge them.
-    Conform {
-        #[arg(long, default_value_os_t = Path::new(REPO).join("scenes"))]
-        scenes: PathBuf,
-        #[arg(long, default_value_os_t = Path::new(REPO).join("golden"))]
-        golden: PathBuf,
-        /// The Gouraud shader to judge (default: shaders/gouraud.wgsl).
-        #[arg(long)]
-        gouraud: Option<PathBuf>,
-        /// The Phong shader to judge (default: shaders/phong.wgsl).
-        #[arg(long)]
-        phong: Option<PathBuf>,
-        /// Only the given shading model.
-        #[arg(long, value_enum)]
-        model: Option<Model>,
-        /// Also write the results as JSON to this file.
-        #[arg(long)]
-        json: Option<PathBuf>,
-        /// Where failures leave their expected/actual/diff images.
-        #[arg(long, default_value = "target/shadecheck")]
-        artifacts: PathBuf,
-        /// Compute the FLIP perceptual score for every case, not only for failures (~0.25 s per case).
-        #[arg(long)]
-        flip: bool,
-    },
+    Conform(ConformArgs),
     /// List the adapters wgpu sees (after WGPU_BACKEND / WGPU_ADAPTER_NAME filtering).
     Adapters,
 }
@@ -118,10 +121,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
             }
         }
         Command::Bless { scenes, golden, check } => bless(&scenes, &golden, check),
-        Command::Conform { scenes, golden, gouraud, phong, model, json, artifacts, flip } => {
-            let perceptual = if flip { grade::Perceptual::Always } else { grade::Perceptual::OnFailure };
-            conform(&scenes, &golden, gouraud, phong, model.map(Into::into), json.as_deref(), &artifacts, perceptual)
-        }
+        Command::Conform(args) => conform(args),
         Command::Adapters => {
             let list = gpu::adapters();
             if list.is_empty() {
@@ -264,21 +264,16 @@ fn bless(scenes: &Path, golden_dir: &Path, check_only: bool) -> Result<ExitCode>
     Ok(ExitCode::SUCCESS)
 }
 
-fn conform(
-    scenes: &Path,
-    golden_dir: &Path,
-    gouraud: Option<PathBuf>,
-    phong: Option<PathBuf>,
-    model: Option<ShadingModel>,
-    json: Option<&Path>,
-    artifacts: &Path,
-    perceptual: grade::Perceptual,
-) -> Result<ExitCode> {
+fn conform(args: ConformArgs) -> Result<ExitCode> {
     let adapters = gpu::adapters();
     if adapters.is_empty() {
         println!("no GPU adapter found{}: nothing to conform", filter_note());
         return Ok(ExitCode::FAILURE);
     }
+    let ConformArgs { scenes, golden, gouraud, phong, model, json, artifacts, flip } = args;
+    let (scenes, golden_dir, artifacts) = (scenes.as_path(), golden.as_path(), artifacts.as_path());
+    let model: Option<ShadingModel> = model.map(Into::into);
+    let perceptual = if flip { grade::Perceptual::Always } else { grade::Perceptual::OnFailure };
     let mut shaders = grade::ShaderPair::project();
     if let Some(p) = gouraud {
         shaders.gouraud = read_shader(&p)?;
@@ -300,7 +295,7 @@ fn conform(
         println!("{adapter}: {:.2} s", t.elapsed().as_secs_f64());
     }
     print!("{}", report.table());
-    if let Some(path) = json {
+    if let Some(path) = json.as_deref() {
         let text = serde_json::to_string_pretty(&report)?;
         framebuffer::write_atomic(path, text.as_bytes())?;
         println!("wrote {}", path.display());
