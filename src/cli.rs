@@ -39,8 +39,10 @@ impl From<Model> for ShadingModel {
 
 #[derive(clap::Args)]
 struct ConformArgs {
+    /// The scene catalog: every *.toml in it, with both models.
     #[arg(long, default_value_os_t = Path::new(REPO).join("scenes"))]
     scenes: PathBuf,
+    /// The goldens each render is also held to.
     #[arg(long, default_value_os_t = Path::new(REPO).join("golden"))]
     golden: PathBuf,
     /// The Gouraud shader to judge (default: shaders/gouraud.wgsl).
@@ -93,8 +95,10 @@ enum Command {
     },
     /// Regenerate the golden images that are not current (rewrites only what changed, atomically).
     Bless {
+        /// The scene catalog: every *.toml in it, with both models.
         #[arg(long, default_value_os_t = Path::new(REPO).join("scenes"))]
         scenes: PathBuf,
+        /// The golden directory (PNGs, masks, manifest.toml).
         #[arg(long, default_value_os_t = Path::new(REPO).join("golden"))]
         golden: PathBuf,
         /// Only report what is not current; write nothing (implied when CI is set).
