@@ -23,7 +23,8 @@ fn adapters() -> Option<Vec<gpu::AdapterDescription>> {
         if std::env::var("SHADECHECK_REQUIRE_GPU").is_ok_and(|v| v == "1") {
             panic!("SHADECHECK_REQUIRE_GPU=1 but {why}");
         }
-        println!("GPU tests skipped: {why}");
+        static ONCE: std::sync::Once = std::sync::Once::new();
+        ONCE.call_once(|| println!("GPU tests skipped: {why}"));
         return None;
     }
     Some(list)

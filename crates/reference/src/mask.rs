@@ -1,6 +1,6 @@
 //! The mask: which pixels a conforming GPU may legitimately decide differently.
 //!
-//! Two inputs: the edge-sharing analysis ([`mark_discontinuous_edges`], after setup), and what the
+//! Two inputs: the edge-sharing analysis ([`discontinuous_edges`], after setup), and what the
 //! visibility pass records (per pixel the winning depth; as sparse lists, the depths of competing
 //! fragments and of fragments near a discontinuous edge). Output: [`framebuffer::Mask`] flags.
 //!
@@ -33,12 +33,12 @@ pub(crate) struct EdgeCounts {
     pub discontinuous: usize,
 }
 
-/// Sets [`Triangle::discontinuous`] for every drawn triangle's edges. An edge {i, j} is continuous iff
+/// The [`Triangle::discontinuous`] flags of every triangle's edges. An edge {i, j} is continuous iff
 /// exactly two drawn triangles have it, once as i→j and once as j→i (raster order flips every drawn
 /// triangle the same way, so opposite directions put them on opposite sides of the edge). Triangles
 /// that are not drawn keep all edges discontinuous. Linear time: edges are bucketed by their smaller
 /// vertex index.
-pub(crate) fn mark_discontinuous_edges(tris: &mut [Triangle], vertex_count: usize) -> EdgeCounts {
+pub(crate) fn discontinuous_edges(tris: &[Triangle], vertex_count: usize) -> (Vec<[bool; 3]>, EdgeCounts) {
     let edge = |t: &Triangle, k: usize| (t.vertices[(k + 1) % 3], t.vertices[(k + 2) % 3]);
     let mut start = vec![0u32; vertex_count + 1];
     for t in tris.iter().filter(|t| t.drawn) {
@@ -61,9 +61,7 @@ pub(crate) fn mark_discontinuous_edges(tris: &mut [Triangle], vertex_count: usiz
             *slot += 1;
         }
     }
-    for t in tris.iter_mut() {
-        t.discontinuous = [true; 3];
-    }
+    let mut discontinuous = vec![[true; 3]; tris.len()];
     let mut counts = EdgeCounts::default();
     for v in 0..vertex_count {
         let bucket = &mut entries[start[v] as usize..start[v + 1] as usize];
@@ -72,7 +70,7 @@ pub(crate) fn mark_discontinuous_edges(tris: &mut [Triangle], vertex_count: usiz
             let forward = group.iter().filter(|e| e.1).count();
             let continuous = group.len() == 2 && forward == 1;
             for &(_, _, n, k) in group {
-                tris[n as usize].discontinuous[k as usize] = !continuous;
+                discontinuous[n as usize][k as usize] = !continuous;
             }
             if continuous {
                 counts.shared += 1;
@@ -81,7 +79,7 @@ pub(crate) fn mark_discontinuous_edges(tris: &mut [Triangle], vertex_count: usiz
             }
         }
     }
-    counts
+    (discontinuous, counts)
 }
 
 /// The depth buffer's clear value: a competitor of every fragment.

@@ -1,5 +1,7 @@
-//! The stages in order, at one shading precision: vertex → setup → edge sharing → binning →
+//! The stages in order, at one shading precision: vertex → setup → edge sharing and binning →
 //! per band (visibility, shading, mask).
+
+use std::mem::MaybeUninit;
 
 use framebuffer::{Exemption, Image, Mask};
 use lighting::Vector3;
@@ -9,41 +11,51 @@ use scene::Frame;
 use crate::setup::{classify, setup, Class, Facing, Triangle};
 use crate::shade_pass::{Shader, Surface};
 use crate::uniforms::ShadeInputs;
-use crate::vertex::{self, VertexFault};
+use crate::vertex::{self, ScreenVertex, VertexFault};
 use crate::visibility::{rasterize_band, Bins, Visibility, BAND_ROWS, NONE, SCRATCH};
 use crate::{mask, Options, Render, RenderError, Stats, GUARD_BAND_PIXELS};
 
-/// Fragments interpolated before any is lit (see `draw_band`).
+/// Fragments interpolated before any is lit (see [`Draw::band`]).
 const SHADE_BATCH: usize = 16;
 
-/// Triangles per rayon task in setup.
+/// Triangles per rayon task in validation, classification and setup.
 const TRIANGLES_PER_TASK: usize = 256;
+
+/// The first problem of triangle `triangle` (vertex indices `tri`): an index out of range, or a vertex
+/// the vertex stage could not place.
+fn check(triangle: usize, tri: &[u32], verts: &[ScreenVertex]) -> Option<RenderError> {
+    tri.iter().find_map(|&vertex| {
+        let Some(v) = verts.get(vertex as usize) else {
+            return Some(RenderError::IndexOutOfRange { triangle, index: vertex, vertices: verts.len() });
+        };
+        let clip = v.clip;
+        Some(match v.fault? {
+            VertexFault::DepthRange => RenderError::OutsideDepthRange { triangle, vertex, clip },
+            VertexFault::NonFinite => RenderError::NonFinite { triangle, vertex, clip },
+            VertexFault::GuardBand => {
+                let (x, y, limit) = (v.x, v.y, GUARD_BAND_PIXELS);
+                RenderError::OutsideGuardBand { triangle, vertex, x, y, limit }
+            }
+        })
+    })
+}
 
 /// Checks the index buffer and that every vertex a triangle uses survived the vertex stage; the first
 /// problem in index order is the error.
-fn validate(frame: &Frame, verts: &[vertex::ScreenVertex]) -> Result<(), RenderError> {
+fn validate(frame: &Frame, verts: &[ScreenVertex]) -> Result<(), RenderError> {
     let indices = &frame.mesh.indices;
     if !indices.chunks_exact(3).remainder().is_empty() {
         return Err(RenderError::IndexCount { len: indices.len() });
     }
-    for (triangle, tri) in indices.chunks_exact(3).enumerate() {
-        for &vertex in tri {
-            let Some(v) = verts.get(vertex as usize) else {
-                return Err(RenderError::IndexOutOfRange { triangle, index: vertex, vertices: verts.len() });
-            };
-            let clip = v.clip;
-            match v.fault {
-                None => {}
-                Some(VertexFault::DepthRange) => return Err(RenderError::OutsideDepthRange { triangle, vertex, clip }),
-                Some(VertexFault::NonFinite) => return Err(RenderError::NonFinite { triangle, vertex, clip }),
-                Some(VertexFault::GuardBand) => {
-                    let (x, y, limit) = (v.x, v.y, GUARD_BAND_PIXELS);
-                    return Err(RenderError::OutsideGuardBand { triangle, vertex, x, y, limit });
-                }
-            }
-        }
+    match indices
+        .par_chunks_exact(3)
+        .with_min_len(TRIANGLES_PER_TASK)
+        .enumerate()
+        .find_map_first(|(triangle, tri)| check(triangle, tri, verts))
+    {
+        Some(e) => Err(e),
+        None => Ok(()),
     }
-    Ok(())
 }
 
 /// Renders `frame` with shading arithmetic in `V` (the caller has checked the image size).
@@ -79,37 +91,43 @@ pub(crate) fn run<V: Vector3>(frame: &Frame, options: &Options) -> Result<Render
         .map(|&n| setup(triangle(n), classes[n], &verts, width, height))
         .collect();
     stats.unstable_facing = tris.iter().filter(|t| t.unstable_facing).count();
-    let edges = mask::mark_discontinuous_edges(&mut tris, verts.len());
+
+    // Binning needs only the bounding boxes, so it runs beside the edge-sharing analysis.
+    let bands = height.div_ceil(BAND_ROWS) as usize;
+    let ((discontinuous, edges), bins) =
+        rayon::join(|| mask::discontinuous_edges(&tris, verts.len()), || Bins::new(&tris, bands));
+    for (t, d) in tris.iter_mut().zip(discontinuous) {
+        t.discontinuous = d;
+    }
     (stats.shared_edges, stats.discontinuous_edges) = (edges.shared, edges.discontinuous);
 
-    // Cleared in parallel (rayon writes straight into the new buffers), rather than by one thread.
-    let len = width as usize * height as usize;
-    let mut image = Image { width, height, pixels: Vec::with_capacity(len) };
-    image.pixels.par_extend(rayon::iter::repeat_n([0.0; 4], len));
-    let mut mask = Mask { width, height, flags: Vec::with_capacity(len) };
-    mask.flags.par_extend(rayon::iter::repeat_n(0, len));
-    if width == 0 || height == 0 {
-        return Ok(Render { image, mask, stats });
-    }
-    let band_len = BAND_ROWS as usize * width as usize;
-    let bins = Bins::new(&tris, height.div_ceil(BAND_ROWS) as usize);
     let shader =
         Shader { inputs: &inputs, varyings: &varyings, model: options.model, phong_normal: options.phong_normal };
     let draw = Draw { tris: &tris, bins: &bins, shader: &shader, width };
-    let bands: Vec<Stats> = image
-        .pixels
-        .par_chunks_mut(band_len)
-        .zip(mask.flags.par_chunks_mut(band_len))
-        .enumerate()
-        .map(|(b, (pixels, flags))| SCRATCH.with_borrow_mut(|vis| draw.band(b, pixels, flags, vis)))
-        .collect();
-    for s in bands {
+    let len = width as usize * height as usize;
+    let mut mask = Mask::none(width, height);
+    let mut pixels: Vec<[f32; 4]> = Vec::with_capacity(len);
+    let band_stats: Vec<Stats> = if len == 0 {
+        Vec::new()
+    } else {
+        let band_len = BAND_ROWS as usize * width as usize;
+        pixels.spare_capacity_mut()[..len]
+            .par_chunks_mut(band_len)
+            .zip(mask.flags.par_chunks_mut(band_len))
+            .enumerate()
+            .map(|(b, (pixels, flags))| SCRATCH.with_borrow_mut(|vis| draw.band(b, pixels, flags, vis)))
+            .collect()
+    };
+    // SAFETY: `Draw::band` initializes every element of its chunk, and the chunks cover 0..len, all of
+    // which lies within the capacity. (Should a band panic, the panic propagates before this line.)
+    unsafe { pixels.set_len(len) };
+    for s in band_stats {
         stats.fragments += s.fragments;
         stats.pixels += s.pixels;
         stats.coverage_exempt += s.coverage_exempt;
         stats.depth_exempt += s.depth_exempt;
     }
-    Ok(Render { image, mask, stats })
+    Ok(Render { image: Image { width, height, pixels }, mask, stats })
 }
 
 /// What every band reads: the set-up triangles, the bins, the shader, the image width.
@@ -122,44 +140,47 @@ struct Draw<'a, V: Vector3> {
 
 impl<V: Vector3> Draw<'_, V> {
     /// Band `b` from start to finish: visibility, then one shade per pixel with a winner, then the
-    /// mask. `pixels` and `flags` are the band's rows of the image and mask, `vis` scratch space.
-    fn band(&self, b: usize, pixels: &mut [[f32; 4]], flags: &mut [u8], vis: &mut Visibility) -> Stats {
-        let (tris, shader, width) = (self.tris, self.shader, self.width);
+    /// mask. `pixels` (not yet initialized) and `flags` are the band's rows of the image and mask;
+    /// every pixel is written, (0, 0, 0, 0) where no fragment won. `vis` is scratch space.
+    fn band(&self, b: usize, pixels: &mut [MaybeUninit<[f32; 4]>], flags: &mut [u8], vis: &mut Visibility) -> Stats {
+        let (tris, shader, w) = (self.tris, self.shader, self.width as usize);
         let y0 = b as u32 * BAND_ROWS;
         vis.reset(pixels.len());
-        let rows = pixels.len() / width as usize;
-        rasterize_band(tris, self.bins.band(b), i64::from(y0), rows as i64, width as usize, vis);
+        rasterize_band(tris, self.bins.band(b), i64::from(y0), (pixels.len() / w) as i64, w, vis);
         let mut s = Stats { fragments: vis.fragments, ..Stats::default() };
         let (coverage, depth) = (mask::bit(Exemption::Coverage), mask::bit(Exemption::Depth));
-        let w = width as usize;
+
         // Fragments are interpolated a batch at a time, then lit: the batch's interpolations are
         // independent, so the CPU overlaps their division and square-root latencies.
         let mut batch = [(0usize, Surface { p: V::ZERO, n: V::ZERO }); SHADE_BATCH];
         let mut len = 0;
-        let flush = |batch: &[(usize, Surface<V>)], pixels: &mut [[f32; 4]]| {
+        let flush = |batch: &[(usize, Surface<V>)], pixels: &mut [MaybeUninit<[f32; 4]>]| {
             for &(i, surface) in batch {
-                pixels[i] = shader.colour(surface);
+                pixels[i].write(shader.colour(surface));
             }
         };
         for (r, row) in vis.winner.chunks_exact(w).enumerate() {
             for (x, &n) in row.iter().enumerate() {
-                if n != NONE {
-                    let i = r * w + x;
-                    batch[len] = (i, shader.interpolate(&tris[n as usize], x as u32, y0 + r as u32));
-                    len += 1;
-                    if len == SHADE_BATCH {
-                        flush(&batch, pixels);
-                        len = 0;
-                    }
-                    s.pixels += 1;
-                    // The clear value competes with every winner.
-                    if mask::depth_exempt(vis.best[i], mask::CLEAR_DEPTH) {
-                        flags[i] |= depth;
-                    }
+                let i = r * w + x;
+                if n == NONE {
+                    pixels[i].write([0.0; 4]);
+                    continue;
+                }
+                batch[len] = (i, shader.interpolate(&tris[n as usize], x as u32, y0 + r as u32));
+                len += 1;
+                if len == SHADE_BATCH {
+                    flush(&batch, pixels);
+                    len = 0;
+                }
+                s.pixels += 1;
+                // The clear value competes with every winner.
+                if mask::depth_exempt(vis.best[i], mask::CLEAR_DEPTH) {
+                    flags[i] |= depth;
                 }
             }
         }
         flush(&batch[..len], pixels);
+
         for &(i, z) in &vis.competitors {
             if mask::depth_exempt(vis.best[i as usize], z) {
                 flags[i as usize] |= depth;

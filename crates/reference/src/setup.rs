@@ -276,7 +276,7 @@ mod tests {
 
     /// A vertex at window position (x, y) (pixels, y down) and depth z in an 8×8 framebuffer.
     fn at(x: f64, y: f64, z: f64) -> ScreenVertex {
-        screen_vertex([x, y, z], DVec4::new(x / 4.0 - 1.0, 1.0 - y / 4.0, z, 1.0), 8, 8)
+        screen_vertex(DVec4::new(x / 4.0 - 1.0, 1.0 - y / 4.0, z, 1.0), 8, 8)
     }
 
     fn covered(t: &Triangle, px: i64, py: i64) -> bool {

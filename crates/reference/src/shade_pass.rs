@@ -1,7 +1,7 @@
 //! Stage 4, the shading pass: one colour per pixel that has a winning fragment.
 //!
 //! Input: the winner's [`Triangle`] (its unsnapped float edge functions and 1/w), the vertex
-//! [`Varyings`] and the [`ShadeInputs`]. Output: the pixel's RGBA (alpha 1, colour unclamped).
+//! [`Varying`]s and the [`ShadeInputs`]. Output: the pixel's RGBA (alpha 1, colour unclamped).
 //!
 //! Perspective-correct interpolation at the pixel centre (x, y): the screen-space barycentrics
 //! λ_k = e_k(x, y) / A from the float edge functions e_k of the unsnapped window positions (A = Σ e_k),
@@ -13,14 +13,14 @@ use scene::ShadingModel;
 
 use crate::setup::Triangle;
 use crate::uniforms::ShadeInputs;
-use crate::vertex::Varyings;
+use crate::vertex::Varying;
 use crate::PhongNormal;
 
 /// The per-pixel evaluator: the one `lighting::shade` call per fragment (Phong) or the interpolation of
 /// the per-vertex results (Gouraud).
 pub(crate) struct Shader<'a, V: Vector3> {
     pub inputs: &'a ShadeInputs<V>,
-    pub varyings: &'a Varyings<V>,
+    pub varyings: &'a [Varying<V>],
     pub model: ShadingModel,
     pub phong_normal: PhongNormal,
 }
@@ -49,16 +49,16 @@ impl<V: Vector3> Shader<'_, V> {
     #[inline]
     pub fn interpolate(&self, t: &Triangle, px: u32, py: u32) -> Surface<V> {
         let w = weights(t, f64::from(px) + 0.5, f64::from(py) + 0.5).map(V::Real::from_f64);
-        let [i0, i1, i2] = t.vertices.map(|v| v as usize);
-        let lerp = |v: &[V]| v[i0] * w[0] + v[i1] * w[1] + v[i2] * w[2];
+        let [v0, v1, v2] = t.vertices.map(|v| &self.varyings[v as usize]);
+        let lerp = |j: usize| v0[j] * w[0] + v1[j] * w[1] + v2[j] * w[2];
         match self.model {
-            ShadingModel::Gouraud => Surface { p: lerp(&self.varyings.colour), n: V::ZERO },
+            ShadingModel::Gouraud => Surface { p: lerp(0), n: V::ZERO },
             ShadingModel::Phong => {
-                let mut n = lerp(&self.varyings.normal);
+                let mut n = lerp(1);
                 if self.phong_normal == PhongNormal::ObjectSpace {
                     n = self.inputs.transform_normal(n);
                 }
-                Surface { p: lerp(&self.varyings.position), n: normalize_or_zero(n) }
+                Surface { p: lerp(0), n: normalize_or_zero(n) }
             }
         }
     }

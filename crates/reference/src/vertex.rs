@@ -1,8 +1,8 @@
 //! Stage 1, the vertex stage: object-space f32 vertices → window positions (f64, y down) and the
 //! varyings the shading model needs.
 //!
-//! Input: [`scene::MeshData`], [`scene::Transforms`], the [`ShadeInputs`]. Output: one [`ScreenVertex`]
-//! per vertex (with a fault if it cannot be rasterized) and one [`Varyings`] table.
+//! Input: [`scene::MeshData`], [`scene::Transforms`], the [`ShadeInputs`]. Output: per vertex one
+//! [`ScreenVertex`] (with a fault if it cannot be rasterized) and one [`Varying`].
 
 use glam::{DMat4, DVec4};
 use lighting::{normalize_or_zero, Vector3};
@@ -30,8 +30,6 @@ pub(crate) enum VertexFault {
 /// A vertex after the vertex stage.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct ScreenVertex {
-    /// Eye-space position M·(pos, 1).xyz.
-    pub eye: [f64; 3],
     /// Clip position P·M·(pos, 1).
     pub clip: [f64; 4],
     /// Window position in pixels (x right, y down, pixel centres at +0.5) and depth z/w.
@@ -46,30 +44,19 @@ pub(crate) struct ScreenVertex {
     pub fault: Option<VertexFault>,
 }
 
-/// Per-vertex values interpolated across triangles. Only the model's own columns are filled.
-#[derive(Clone, Debug)]
-pub(crate) struct Varyings<V> {
-    /// Phong: eye-space position M·(pos, 1).xyz.
-    pub position: Vec<V>,
-    /// Phong: the normal the [`PhongNormal`] reading passes (K·n normalized, K·n, or n).
-    pub normal: Vec<V>,
-    /// Gouraud: shade(p, normalize(K·n)).
-    pub colour: Vec<V>,
-}
-
-impl<V> Default for Varyings<V> {
-    fn default() -> Self {
-        Varyings { position: Vec::new(), normal: Vec::new(), colour: Vec::new() }
-    }
-}
+/// The values a vertex passes to the fragments, interpolated across triangles: for Phong
+/// `[eye-space position M·(pos, 1).xyz, the normal of the PhongNormal reading (K·n normalized, K·n, or
+/// n)]`; for Gouraud `[shade(p, normalize(K·n)), zero]`. Kept together so a fragment reads one place
+/// per vertex.
+pub(crate) type Varying<V> = [V; 2];
 
 fn mat4(m: &[[f32; 4]; 4]) -> DMat4 {
     DMat4::from_cols_array_2d(&m.map(|c| c.map(f64::from)))
 }
 
-/// Window coordinates of clip position `c` (of the eye-space point `eye`) in a `width × height`
-/// framebuffer: x = (x/w · ½ + ½) · W, y = (½ − y/w · ½) · H, z = z/w.
-pub(crate) fn screen_vertex(eye: [f64; 3], c: DVec4, width: u32, height: u32) -> ScreenVertex {
+/// Window coordinates of clip position `c` in a `width × height` framebuffer:
+/// x = (x/w · ½ + ½) · W, y = (½ − y/w · ½) · H, z = z/w.
+pub(crate) fn screen_vertex(c: DVec4, width: u32, height: u32) -> ScreenVertex {
     let clip = c.to_array();
     let inv_w = 1.0 / c.w;
     let x = (c.x / c.w * 0.5 + 0.5) * f64::from(width);
@@ -86,7 +73,7 @@ pub(crate) fn screen_vertex(eye: [f64; 3], c: DVec4, width: u32, height: u32) ->
         None
     };
     let (sx, sy) = if fault.is_none() { (fsx as i64, fsy as i64) } else { (0, 0) };
-    ScreenVertex { eye, clip, x, y, z, inv_w, sx, sy, fault }
+    ScreenVertex { clip, x, y, z, inv_w, sx, sy, fault }
 }
 
 /// Runs the vertex stage over every vertex (`positions.len() == normals.len()` is checked by the
@@ -96,43 +83,34 @@ pub(crate) fn run<V: Vector3>(
     inputs: &ShadeInputs<V>,
     model: ShadingModel,
     phong_normal: PhongNormal,
-) -> (Vec<ScreenVertex>, Varyings<V>) {
+) -> (Vec<ScreenVertex>, Vec<Varying<V>>) {
     let m = mat4(&frame.uniforms.transforms.model_view);
     let p = mat4(&frame.uniforms.transforms.projection);
     let mesh = &frame.mesh;
-    let screen: Vec<ScreenVertex> = mesh
-        .positions
+    let mut screen = Vec::new();
+    let mut varyings = Vec::new();
+    mesh.positions
         .par_iter()
+        .zip(&mesh.normals)
         .with_min_len(VERTICES_PER_TASK)
-        .map(|pos| {
+        .map(|(pos, normal)| {
             let [x, y, z] = pos.map(f64::from);
             let eye = m * DVec4::new(x, y, z, 1.0);
-            screen_vertex(eye.truncate().to_array(), p * eye, frame.width, frame.height)
-        })
-        .collect();
-
-    let position_of = |i: usize| V::from_f64s(screen[i].eye);
-    let normal_of = |i: usize| V::from_f64s(mesh.normals[i].map(f64::from));
-    let table = |f: &(dyn Fn(usize) -> V + Sync)| -> Vec<V> {
-        (0..mesh.positions.len()).into_par_iter().with_min_len(VERTICES_PER_TASK).map(f).collect()
-    };
-    let varyings = match model {
-        ShadingModel::Gouraud => Varyings {
-            colour: table(&|i| inputs.shade(position_of(i), normalize_or_zero(inputs.transform_normal(normal_of(i))))),
-            ..Varyings::default()
-        },
-        ShadingModel::Phong => Varyings {
-            position: table(&position_of),
-            normal: match phong_normal {
-                PhongNormal::NormalizedPerVertex => {
-                    table(&|i| normalize_or_zero(inputs.transform_normal(normal_of(i))))
+            let position = V::from_f64s(eye.truncate().to_array());
+            let normal = V::from_f64s(normal.map(f64::from));
+            let varying = match (model, phong_normal) {
+                (ShadingModel::Gouraud, _) => {
+                    [inputs.shade(position, normalize_or_zero(inputs.transform_normal(normal))), V::ZERO]
                 }
-                PhongNormal::Unnormalized => table(&|i| inputs.transform_normal(normal_of(i))),
-                PhongNormal::ObjectSpace => table(&normal_of),
-            },
-            ..Varyings::default()
-        },
-    };
+                (ShadingModel::Phong, PhongNormal::NormalizedPerVertex) => {
+                    [position, normalize_or_zero(inputs.transform_normal(normal))]
+                }
+                (ShadingModel::Phong, PhongNormal::Unnormalized) => [position, inputs.transform_normal(normal)],
+                (ShadingModel::Phong, PhongNormal::ObjectSpace) => [position, normal],
+            };
+            (screen_vertex(p * eye, frame.width, frame.height), varying)
+        })
+        .unzip_into_vecs(&mut screen, &mut varyings);
     (screen, varyings)
 }
 
@@ -143,9 +121,9 @@ mod tests {
     #[test]
     fn window_mapping_is_wgpu_framebuffer_space() {
         // NDC (−1, 1) is the top-left corner, (1, −1) the bottom-right; y grows downwards.
-        let v = screen_vertex([0.0; 3], DVec4::new(-2.0, 2.0, 1.0, 2.0), 8, 4);
+        let v = screen_vertex(DVec4::new(-2.0, 2.0, 1.0, 2.0), 8, 4);
         assert_eq!((v.x, v.y, v.z, v.inv_w), (0.0, 0.0, 0.5, 0.5));
-        let v = screen_vertex([0.0; 3], DVec4::new(0.25, -0.5, 0.0, 1.0), 8, 4);
+        let v = screen_vertex(DVec4::new(0.25, -0.5, 0.0, 1.0), 8, 4);
         assert_eq!((v.x, v.y), (5.0, 3.0));
         assert_eq!((v.sx, v.sy), (5 * 256, 3 * 256));
         assert_eq!(v.fault, None);
@@ -153,7 +131,7 @@ mod tests {
 
     #[test]
     fn faults() {
-        let f = |c: DVec4| screen_vertex([0.0; 3], c, 8, 8).fault;
+        let f = |c: DVec4| screen_vertex(c, 8, 8).fault;
         assert_eq!(f(DVec4::new(0.0, 0.0, 0.5, 0.0)), Some(VertexFault::DepthRange));
         assert_eq!(f(DVec4::new(0.0, 0.0, -0.1, 1.0)), Some(VertexFault::DepthRange));
         assert_eq!(f(DVec4::new(0.0, 0.0, 1.1, 1.0)), Some(VertexFault::DepthRange));
