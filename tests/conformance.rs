@@ -89,75 +89,12 @@ fn project_shaders_conform_on_every_adapter() {
     assert!(report.passed(), "conformance failed:\n{}", report.table());
 }
 
-/// A shader with a known mistake, made from the project's own by one textual change.
-struct Mistake {
-    name: &'static str,
-    model: ShadingModel,
-    from: &'static str,
-    to: &'static str,
-    /// The scene built to expose it.
-    scene: &'static str,
-}
-
-const MISTAKES: &[Mistake] = &[
-    Mistake {
-        name: "normal transformed by the modelview instead of K = (M⁻¹)ᵀ",
-        model: ShadingModel::Phong,
-        from: "transforms.normal_matrix * vertex.normal",
-        to: "(transforms.model_view * vec4<f32>(vertex.normal, 0.0)).xyz",
-        scene: "non-uniform-scale",
-    },
-    Mistake {
-        name: "all four light slots lit, ignoring lighting.count",
-        model: ShadingModel::Gouraud,
-        from: "j < min(lighting.count, MAX_LIGHTS)",
-        to: "j < 4u",
-        scene: "ambient-only",
-    },
-    Mistake {
-        name: "specular not guarded by n·l > 0",
-        model: ShadingModel::Phong,
-        from: "if SPECULAR && n_dot_l > 0.0 {",
-        to: "if SPECULAR {",
-        scene: "behind-light-grazing-view",
-    },
-    Mistake {
-        name: "shininess exponent off by one",
-        model: ShadingModel::Phong,
-        from: "material.shininess)",
-        to: "material.shininess + 1.0)",
-        scene: "low-shininess",
-    },
-    Mistake {
-        name: "directional light taken as pointing towards the light",
-        model: ShadingModel::Gouraud,
-        from: "l = normalize(-light.position.xyz);",
-        to: "l = normalize(light.position.xyz);",
-        scene: "directional-one",
-    },
-    Mistake {
-        name: "directional light attenuated",
-        model: ShadingModel::Phong,
-        from: "l = normalize(-light.position.xyz);",
-        to: "l = normalize(-light.position.xyz); att = 1.0 / dot(light.attenuation, vec3<f32>(1.0));",
-        scene: "directional-one",
-    },
-    Mistake {
-        name: "normal not renormalized per fragment (Phong)",
-        model: ShadingModel::Phong,
-        from: "shade(in.eye_position, normalize(in.normal))",
-        to: "shade(in.eye_position, in.normal)",
-        scene: "tessellation-coarse",
-    },
-];
-
 #[test]
 fn a_wrong_shader_is_rejected() {
     let Some(adapters) = adapters() else { return };
-    for mistake in MISTAKES {
+    for mistake in grade::mistakes::KNOWN {
         let (path, source) = shaders::reference(mistake.model);
-        assert!(source.contains(mistake.from), "{path} no longer contains `{}`", mistake.from);
-        let wrong = source.replace(mistake.from, mistake.to);
+        let wrong = mistake.apply(source).unwrap_or_else(|| panic!("{path} no longer contains `{}`", mistake.from));
         let mut pair = ShaderPair::project();
         let slot = match mistake.model {
             ShadingModel::Gouraud => &mut pair.gouraud,
@@ -165,8 +102,8 @@ fn a_wrong_shader_is_rejected() {
         };
         *slot = (format!("{path} with {}", mistake.name), wrong);
         let cases: Vec<&Expected> =
-            expected().iter().filter(|e| e.case.scene == mistake.scene && e.case.model == mistake.model).collect();
-        assert_eq!(cases.len(), 1, "scene {} is in the catalog", mistake.scene);
+            expected().iter().filter(|e| e.case.scene == mistake.exposed_by && e.case.model == mistake.model).collect();
+        assert_eq!(cases.len(), 1, "scene {} is in the catalog", mistake.exposed_by);
         for adapter in &adapters {
             let gpu = gpu::Gpu::open(adapter).unwrap();
             let one = Expected { case: cases[0].case.clone(), reference: cases[0].reference.clone(), golden: None };
@@ -179,14 +116,14 @@ fn a_wrong_shader_is_rejected() {
                 "{} on {} ({}): {} with max error {error:.3e}, FLIP mean {flip:.4}",
                 mistake.name,
                 adapter,
-                mistake.scene,
+                mistake.exposed_by,
                 result.verdict.label()
             );
             assert!(
                 matches!(result.verdict, Verdict::Fail { .. }),
                 "{adapter}: the shader with '{}' was not rejected on {}: {:?}",
                 mistake.name,
-                mistake.scene,
+                mistake.exposed_by,
                 result.verdict
             );
         }

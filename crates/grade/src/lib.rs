@@ -5,6 +5,7 @@
 //! Everything it returns ([`CaseResult`], [`Verdict`], [`Report`]) is plain serializable data.
 
 mod conformance;
+pub mod mistakes;
 mod tolerance;
 mod verdict;
 
