@@ -75,8 +75,14 @@ impl Report {
     /// The results as a fixed-width table: scene, model, adapter, max error, RMSE, exempt pixels,
     /// tolerance, verdict. Errors and failures are explained below the table.
     pub fn table(&self) -> String {
+        // Columns as wide as their widest entry: every row names its adapter in full (backend, name,
+        // driver and version), never truncated.
+        let width = |f: &dyn Fn(&CaseResult) -> usize, header: &str| {
+            self.results.iter().map(f).chain([header.len()]).max().unwrap_or(0)
+        };
+        let (ws, wa) = (width(&|r| r.scene.len(), "scene"), width(&|r| r.adapter.chars().count(), "adapter"));
         let mut out = format!(
-            "{:<26} {:<8} {:<44} {:>10} {:>10} {:>7} {:>9}  {}\n",
+            "{:<ws$} {:<8} {:<wa$} {:>10} {:>10} {:>7} {:>9}  {}\n",
             "scene", "model", "adapter", "max err", "rmse", "exempt", "tolerance", "verdict"
         );
         for r in &self.results {
@@ -89,12 +95,11 @@ impl Report {
                 ),
                 None => ("-".into(), "-".into(), "-".into(), "-".into()),
             };
-            let adapter: String = r.adapter.chars().take(44).collect();
             out += &format!(
-                "{:<26} {:<8} {:<44} {:>10} {:>10} {:>7} {:>9}  {}\n",
+                "{:<ws$} {:<8} {:<wa$} {:>10} {:>10} {:>7} {:>9}  {}\n",
                 r.scene,
                 r.model,
-                adapter,
+                r.adapter,
                 max,
                 rmse,
                 exempt,
