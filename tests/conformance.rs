@@ -145,3 +145,52 @@ fn both_shaders_share_one_colour_equation() {
         "shaders/gouraud.wgsl and shaders/phong.wgsl differ in fn shade"
     );
 }
+
+/// The contract accepts three Phong readings; a shader following either of the two the project's own
+/// does not follow passes every Phong case, and where the readings differ (non-uniform scale) the
+/// verdict names the reading it matched.
+#[test]
+fn the_other_phong_readings_are_accepted() {
+    let Some(adapters) = adapters() else { return };
+    let (path, source) = shaders::reference(ShadingModel::Phong);
+    let vertex_line = "out.normal = normalize(transforms.normal_matrix * vertex.normal);";
+    let fragment_call = "shade(in.eye_position, normalize(in.normal))";
+    assert!(source.contains(vertex_line) && source.contains(fragment_call), "{path} changed: update this test");
+    let readings = [
+        ("unnormalized", source.replace(vertex_line, "out.normal = transforms.normal_matrix * vertex.normal;")),
+        (
+            "object-space",
+            source
+                .replace(vertex_line, "out.normal = vertex.normal;")
+                .replace(fragment_call, "shade(in.eye_position, normalize(transforms.normal_matrix * in.normal))"),
+        ),
+    ];
+    let phong: Vec<Expected> = expected()
+        .iter()
+        .filter(|e| e.case.model == ShadingModel::Phong)
+        .map(|e| Expected { case: e.case.clone(), reference: e.reference.clone(), golden: e.golden.clone() })
+        .collect();
+    for (reading, wgsl) in readings {
+        let mut pair = ShaderPair::project();
+        pair.phong = (format!("{path} ({reading} reading)"), wgsl);
+        for adapter in &adapters {
+            let gpu = gpu::Gpu::open(adapter).unwrap();
+            let results = conform(&phong, &gpu, &pair, &artifacts().join("readings"), Perceptual::OnFailure);
+            for r in &results {
+                assert!(r.verdict.passed(), "{adapter}: {} with the {reading} reading: {:?}", r.scene, r.verdict);
+            }
+            let scaled = results.iter().find(|r| r.scene == "non-uniform-scale").unwrap();
+            println!(
+                "{reading} reading on {adapter}: all Phong cases pass; non-uniform-scale matched {:?}",
+                scaled.reading
+            );
+            // K is constant over a draw, so K·(interpolated n) = interpolated (K·n): the two readings are
+            // the same function and either name may be reported; what matters is that a non-default
+            // reading was needed and found.
+            assert!(
+                scaled.reading.is_some(),
+                "{adapter}: the {reading} reading matched the default on non-uniform-scale"
+            );
+        }
+    }
+}

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use framebuffer::{Image, Mask};
 use golden::Case;
 use gpu::Gpu;
-use reference::{Options, Render};
+use reference::{Options, PhongNormal, Render};
 use scene::ShadingModel;
 
 use crate::{golden_tolerance, tolerance_for, CaseResult, Verdict};
@@ -72,6 +72,26 @@ impl ShaderPair {
     }
 }
 
+/// The other Phong readings the contract allows, with the names reports give them. (The two are the
+/// same function up to rounding — K is constant over a draw, so K·interpolated(n) = interpolated(K·n) —
+/// so the first is the one reported for either.)
+const OTHER_READINGS: [(PhongNormal, &str); 2] =
+    [(PhongNormal::Unnormalized, "unnormalized"), (PhongNormal::ObjectSpace, "object-space")];
+
+/// The first other Phong reading whose reference render `actual` matches within `tolerance`.
+fn matching_reading(
+    e: &Expected,
+    actual: &Image,
+    tolerance: &compare::Tolerance,
+) -> Option<(&'static str, compare::Comparison)> {
+    OTHER_READINGS.iter().find_map(|&(phong_normal, name)| {
+        let options = Options { phong_normal, ..Options::new(ShadingModel::Phong) };
+        let render = reference::render(&e.case.frame, &options).ok()?;
+        let comparison = compare::compare(&render.image, actual, &render.mask, tolerance).ok()?;
+        comparison.passed().then_some((name, comparison))
+    })
+}
+
 /// When to compute the perceptual (FLIP) score of a case.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Perceptual {
@@ -119,6 +139,7 @@ fn judge(
         format: gpu.format().name().to_string(),
         shader: path.to_string(),
         reference: None,
+        reading: None,
         golden: None,
         verdict: Verdict::Pass,
         perceptual: None,
@@ -132,12 +153,27 @@ fn judge(
             return result;
         }
     };
-    let against_reference =
-        compare::compare(&e.reference.image, &render.image, &e.reference.mask, &tolerance_for(render.format));
-    let against_golden = e
-        .golden
-        .as_ref()
-        .map(|(image, mask)| compare::compare(image, &render.image, mask, &golden_tolerance(render.format)));
+    let tolerance = tolerance_for(render.format);
+    let against_reference = compare::compare(&e.reference.image, &render.image, &e.reference.mask, &tolerance);
+    // The contract accepts three Phong readings (the vertex stage may pass K·n normalized or not, or
+    // the object-space normal); the goldens record the project's own. Another reading is tried only
+    // when the default fails, so a conforming render is always judged against the golden too.
+    let alternative = match &against_reference {
+        Ok(c) if !c.passed() && e.case.model == ShadingModel::Phong => matching_reading(e, &render.image, &tolerance),
+        _ => None,
+    };
+    let (against_reference, against_golden) = match alternative {
+        Some((name, comparison)) => {
+            result.reading = Some(name.to_string());
+            (Ok(comparison), None)
+        }
+        None => (
+            against_reference,
+            e.golden
+                .as_ref()
+                .map(|(image, mask)| compare::compare(image, &render.image, mask, &golden_tolerance(render.format))),
+        ),
+    };
     let (reference, golden) = match (against_reference, against_golden.transpose()) {
         (Ok(r), Ok(g)) => (r, g),
         (Err(err), _) | (_, Err(err)) => {

@@ -47,6 +47,9 @@ pub struct CaseResult {
     pub shader: String,
     /// GPU render vs the live CPU reference, under the reference's mask.
     pub reference: Option<Comparison>,
+    /// The contract's Phong reading the render matched, when it was not the project's own
+    /// (`unnormalized` or `object-space`; see `reference::PhongNormal`). `None` for the default reading.
+    pub reading: Option<String>,
     /// GPU render vs the committed golden, under the golden's mask (absent if no golden was given).
     pub golden: Option<Comparison>,
     pub verdict: Verdict,

@@ -5,6 +5,8 @@ use scene::ShadingModel;
 
 /// Which vertex-stage normal the Phong model interpolates. The contract accepts all three; they agree
 /// exactly under a rigid or uniformly scaled model-view and differ by a few 1e-3 under non-uniform scale.
+/// `Unnormalized` and `ObjectSpace` are the same function up to rounding (K is constant over the draw,
+/// so K·interpolated(n) = interpolated(K·n)); only `NormalizedPerVertex` differs from them.
 /// Gouraud ignores this: it always lights the vertex with n = normalize(K·normal).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum PhongNormal {
