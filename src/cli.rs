@@ -287,7 +287,7 @@ fn conform(args: ConformArgs) -> Result<ExitCode> {
     }
     let cases = golden::catalog_cases(scenes)?.into_iter().filter(|c| models(model).contains(&c.model)).collect();
     let started = Instant::now();
-    let expected = grade::Expected::prepare(cases, Some(golden_dir)).map_err(anyhow::Error::msg)?;
+    let expected = grade::Expected::prepare(cases, Some(golden_dir))?;
     println!("reference renders: {} cases in {:.2} s", expected.len(), started.elapsed().as_secs_f64());
     let mut report = grade::Report::default();
     for adapter in &adapters {

@@ -11,6 +11,15 @@ use scene::ShadingModel;
 
 use crate::{golden_tolerance, tolerance_for, CaseResult, Verdict};
 
+/// Why the expected images of a run could not be prepared.
+#[derive(Debug, thiserror::Error)]
+pub enum GradeError {
+    #[error("{case}: the CPU reference could not render it: {source}")]
+    Reference { case: String, source: reference::RenderError },
+    #[error("{0}; regenerate the goldens with: {bless}", bless = golden::BLESS_COMMAND)]
+    Golden(#[from] framebuffer::IoError),
+}
+
 /// What a case must look like: the live reference render and, where committed, the golden.
 pub struct Expected {
     pub case: Case,
@@ -22,17 +31,16 @@ pub struct Expected {
 impl Expected {
     /// Renders the reference for every case and loads its golden from `golden_dir` (if given and present).
     /// Renders once, so a run over several adapters shares them.
-    pub fn prepare(cases: Vec<Case>, golden_dir: Option<&Path>) -> Result<Vec<Expected>, String> {
+    pub fn prepare(cases: Vec<Case>, golden_dir: Option<&Path>) -> Result<Vec<Expected>, GradeError> {
         cases
             .into_iter()
             .map(|case| {
                 let reference = reference::render(&case.frame, &Options::new(case.model))
-                    .map_err(|e| format!("{}: the reference could not render it: {e}", case.stem()))?;
+                    .map_err(|source| GradeError::Reference { case: case.stem(), source })?;
                 let golden = match golden_dir {
                     Some(dir) if case.image_path(dir).exists() => {
-                        let (w, h, codes) =
-                            framebuffer::read_rgba16_png(&case.image_path(dir)).map_err(|e| e.to_string())?;
-                        let mask = framebuffer::read_mask_png(&case.mask_path(dir)).map_err(|e| e.to_string())?;
+                        let (w, h, codes) = framebuffer::read_rgba16_png(&case.image_path(dir))?;
+                        let mask = framebuffer::read_mask_png(&case.mask_path(dir))?;
                         Some((Image::from_unorm16(w, h, &codes), mask))
                     }
                     _ => None,

@@ -9,6 +9,6 @@ pub mod mistakes;
 mod tolerance;
 mod verdict;
 
-pub use conformance::{conform, Expected, Perceptual, ShaderPair};
+pub use conformance::{conform, Expected, GradeError, Perceptual, ShaderPair};
 pub use tolerance::{golden_tolerance, tolerance_for, F16_TARGET_MAX_ABS, F32_TARGET_MAX_ABS};
 pub use verdict::{CaseResult, Report, Verdict};
