@@ -74,5 +74,22 @@ fn gpu_vs_cpu(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, reference_catalog, gpu_vs_cpu);
+/// Time against error: the reference's shading in f64 (the oracle) and in f32 (what a GPU computes),
+/// for the scene where f32 errs most (`tests/stability.rs` prints that error).
+fn precision(c: &mut Criterion) {
+    let mut group = c.benchmark_group("precision");
+    group.sample_size(20).warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_secs(1));
+    for case in catalog().into_iter().filter(|c| c.scene == "high-shininess" || c.scene == ONE_SCENE) {
+        let frame = resized(&case.frame, 512);
+        for precision in [reference::Precision::F64, reference::Precision::F32] {
+            let options = Options { precision, ..Options::new(case.model) };
+            group.bench_function(BenchmarkId::new(case.stem(), format!("{precision:?}")), |b| {
+                b.iter(|| reference::render(&frame, &options).unwrap())
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, reference_catalog, gpu_vs_cpu, precision);
 criterion_main!(benches);
