@@ -15,7 +15,9 @@ pub enum GpuError {
     Device { adapter: String, message: String },
     /// The WGSL does not parse or validate; the message is naga's diagnostic with file:line:column.
     #[error("{0}\nfix the shader at the place marked above and render again")]
-    Shader(#[from] shaders::ShaderError),
+    // Not marked as the error's source: the message already is naga's whole diagnostic, and an error
+    // chain printing it again as "caused by" would only repeat it.
+    Shader(shaders::ShaderError),
     /// wgpu rejected the shader module or the pipeline (usually: the shader does not follow the
     /// contract's bindings, attributes or entry points). `problems` lists what the interface check found.
     #[error("{adapter}: {path}: the render pipeline could not be created:\n{message}{}", hints(problems))]
@@ -43,4 +45,10 @@ fn hints(problems: &[shaders::InterfaceProblem]) -> String {
     }
     let list: Vec<String> = problems.iter().map(|p| format!("  - {p}")).collect();
     format!("\nthe shader does not follow shaders/contract.wgsl:\n{}", list.join("\n"))
+}
+
+impl From<shaders::ShaderError> for GpuError {
+    fn from(e: shaders::ShaderError) -> Self {
+        GpuError::Shader(e)
+    }
 }
