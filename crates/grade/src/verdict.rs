@@ -137,3 +137,49 @@ impl Report {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use framebuffer::{Image, Mask};
+
+    fn result(verdict: Verdict) -> CaseResult {
+        let expected = Image::new(2, 2, [0.25, 0.5, 0.75, 1.0]);
+        let mut actual = expected.clone();
+        actual.set(1, 0, [0.25, 0.5, 0.8, 1.0]);
+        let tolerance = compare::Tolerance::new("test", 1e-4, "a test");
+        let comparison = compare::compare(&expected, &actual, &Mask::none(2, 2), &tolerance).unwrap();
+        CaseResult {
+            scene: "directional-one".into(),
+            model: "phong".into(),
+            adapter: "vulkan/llvmpipe".into(),
+            format: "rgba32float".into(),
+            shader: "shaders/phong.wgsl".into(),
+            reference: Some(comparison),
+            reading: None,
+            golden: None,
+            verdict,
+            perceptual: None,
+            artifacts: None,
+            flip_map: None,
+        }
+    }
+
+    #[test]
+    fn a_report_survives_json_unchanged() {
+        let report =
+            Report { results: vec![result(Verdict::Pass), result(Verdict::Fail { reason: "over tolerance".into() })] };
+        let text = serde_json::to_string(&report).unwrap();
+        assert_eq!(serde_json::from_str::<Report>(&text).unwrap(), report);
+        assert!(!report.passed());
+        assert!(!Report::default().passed(), "an empty run proves nothing and does not pass");
+    }
+
+    #[test]
+    fn the_table_names_the_adapter_and_explains_failures() {
+        let report = Report { results: vec![result(Verdict::Fail { reason: "blue off by 0.05".into() })] };
+        let table = report.table();
+        assert!(table.contains("vulkan/llvmpipe") && table.contains("FAIL") && table.contains("5.00e-2"), "{table}");
+        assert!(table.contains("blue off by 0.05") && table.contains("0 of 1 cases passed"), "{table}");
+    }
+}
