@@ -106,7 +106,7 @@ fn a_wrong_shader_is_rejected() {
         assert_eq!(cases.len(), 1, "scene {} is in the catalog", mistake.exposed_by);
         for adapter in &adapters {
             let gpu = gpu::Gpu::open(adapter).unwrap();
-            let one = Expected { case: cases[0].case.clone(), reference: cases[0].reference.clone(), golden: None };
+            let one = Expected { golden: None, ..cases[0].clone() };
             let result =
                 conform(std::slice::from_ref(&one), &gpu, &pair, &artifacts().join("mistakes"), Perceptual::OnFailure)
                     .remove(0);
@@ -165,11 +165,7 @@ fn the_other_phong_readings_are_accepted() {
                 .replace(fragment_call, "shade(in.eye_position, normalize(transforms.normal_matrix * in.normal))"),
         ),
     ];
-    let phong: Vec<Expected> = expected()
-        .iter()
-        .filter(|e| e.case.model == ShadingModel::Phong)
-        .map(|e| Expected { case: e.case.clone(), reference: e.reference.clone(), golden: e.golden.clone() })
-        .collect();
+    let phong: Vec<Expected> = expected().iter().filter(|e| e.case.model == ShadingModel::Phong).cloned().collect();
     for (reading, wgsl) in readings {
         let mut pair = ShaderPair::project();
         pair.phong = (format!("{path} ({reading} reading)"), wgsl);

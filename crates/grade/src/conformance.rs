@@ -21,6 +21,7 @@ pub enum GradeError {
 }
 
 /// What a case must look like: the live reference render and, where committed, the golden.
+#[derive(Clone)]
 pub struct Expected {
     pub case: Case,
     pub reference: Render,
