@@ -92,42 +92,86 @@ fn project_shaders_conform_on_every_adapter() {
 #[test]
 fn a_wrong_shader_is_rejected() {
     let Some(adapters) = adapters() else { return };
+    // `exposed_by` promises 10x the widest tolerance (the GL one), so it holds on every adapter.
+    const MIN_MARGIN: f32 = 10.0;
+    let widest = grade::F16_TARGET_MAX_ABS.max(grade::F32_TARGET_MAX_ABS);
+    let gpus: Vec<_> =
+        adapters.iter().map(|a| gpu::Gpu::open(a).unwrap_or_else(|e| panic!("{a}: cannot open: {e}"))).collect();
+    let mut failures = Vec::new();
+    // Per mistake, per adapter: the smallest margin over its scenes and models, and where (for the summary).
+    let mut least: Vec<(&str, Vec<(f32, String)>)> = Vec::new();
     for mistake in grade::mistakes::KNOWN {
-        let (path, source) = shaders::reference(mistake.model);
-        let wrong = mistake.apply(source).unwrap_or_else(|| panic!("{path} no longer contains `{}`", mistake.from));
-        let mut pair = ShaderPair::project();
-        let slot = match mistake.model {
-            ShadingModel::Gouraud => &mut pair.gouraud,
-            ShadingModel::Phong => &mut pair.phong,
-        };
-        *slot = (format!("{path} with {}", mistake.name), wrong);
-        let cases: Vec<&Expected> =
-            expected().iter().filter(|e| e.case.scene == mistake.exposed_by && e.case.model == mistake.model).collect();
-        assert_eq!(cases.len(), 1, "scene {} is in the catalog", mistake.exposed_by);
-        for adapter in &adapters {
-            let gpu = gpu::Gpu::open(adapter).unwrap();
-            let one = Expected { golden: None, ..cases[0].clone() };
-            let result =
-                conform(std::slice::from_ref(&one), &gpu, &pair, &artifacts().join("mistakes"), Perceptual::OnFailure)
+        least.push((mistake.id, vec![(f32::INFINITY, String::new()); gpus.len()]));
+        for &model in mistake.models {
+            let (path, source) = shaders::reference(model);
+            let wrong = mistake.apply(source).unwrap_or_else(|| panic!("{path} no longer takes {:?}", mistake.edits));
+            let mut pair = ShaderPair::project();
+            let slot = match model {
+                ShadingModel::Gouraud => &mut pair.gouraud,
+                ShadingModel::Phong => &mut pair.phong,
+            };
+            *slot = (format!("{path} with {}", mistake.id), wrong);
+            for scene in mistake.exposed_by {
+                let cases: Vec<&Expected> =
+                    expected().iter().filter(|e| e.case.scene == *scene && e.case.model == model).collect();
+                assert_eq!(cases.len(), 1, "scene {scene} is in the catalog");
+                let one = Expected { golden: None, ..cases[0].clone() };
+                for (g, gpu) in gpus.iter().enumerate() {
+                    let adapter = gpu.adapter().to_string();
+                    let result = conform(
+                        std::slice::from_ref(&one),
+                        gpu,
+                        &pair,
+                        &artifacts().join("mistakes"),
+                        Perceptual::OnFailure,
+                    )
                     .remove(0);
-            let error = result.reference.as_ref().map_or(f32::NAN, |c| c.max_error());
-            let flip = result.perceptual.as_ref().map_or(f32::NAN, |p| p.mean);
-            println!(
-                "{} on {} ({}): {} with max error {error:.3e}, FLIP mean {flip:.4}",
-                mistake.name,
-                adapter,
-                mistake.exposed_by,
-                result.verdict.label()
-            );
-            assert!(
-                matches!(result.verdict, Verdict::Fail { .. }),
-                "{adapter}: the shader with '{}' was not rejected on {}: {:?}",
-                mistake.name,
-                mistake.exposed_by,
-                result.verdict
-            );
+                    // A NaN or infinite pixel is infinitely wrong (max_error covers finite pixels only).
+                    let (error, non_finite, own) = match &result.reference {
+                        Some(c) if c.non_finite > 0 => (f32::INFINITY, c.non_finite, c.tolerance.max_abs),
+                        Some(c) => (c.max_error(), 0, c.tolerance.max_abs),
+                        None => (f32::NAN, 0, f32::NAN),
+                    };
+                    let margin = error / widest;
+                    println!(
+                        "{} ({model}) on {adapter} ({scene}): {}, max error {error:.3e}{}, {:.0}x its tolerance \
+                         {own:.0e}, margin {margin:.1}x over {widest:.0e}",
+                        mistake.id,
+                        result.verdict.label(),
+                        if non_finite > 0 { format!(" (NaN/Inf in {non_finite} pixels)") } else { String::new() },
+                        error / own,
+                    );
+                    if !matches!(result.verdict, Verdict::Fail { .. }) {
+                        failures.push(format!(
+                            "{adapter}: the shader with '{}' ({model}) was not rejected on {scene}: {:?}",
+                            mistake.id, result.verdict
+                        ));
+                    } else if margin.is_nan() || margin < MIN_MARGIN {
+                        failures.push(format!(
+                            "{adapter}: '{}' ({model}) on {scene}: max error {error:.3e} is only {margin:.1}x the \
+                             tolerance {widest:.0e}, under {MIN_MARGIN}x: this scene does not expose it; fix \
+                             exposed_by in crates/grade/src/mistakes.rs",
+                            mistake.id
+                        ));
+                    }
+                    let smallest = &mut least.last_mut().expect("pushed above").1[g];
+                    if smallest.1.is_empty() || margin.is_nan() || margin < smallest.0 {
+                        *smallest = (margin, format!("{scene} {model}"));
+                    }
+                }
+            }
         }
     }
+    println!("smallest margin of each mistake over the tolerance {widest:.0e}, per adapter:");
+    for (g, gpu) in gpus.iter().enumerate() {
+        println!("  [{g}] {}", gpu.adapter());
+    }
+    for (id, per_adapter) in &least {
+        let cells: Vec<String> =
+            per_adapter.iter().enumerate().map(|(g, (m, case))| format!("[{g}] {m:>7.1}x ({case})")).collect();
+        println!("  {id:28} {}", cells.join("  "));
+    }
+    assert!(failures.is_empty(), "{} case(s) failed:\n{}", failures.len(), failures.join("\n"));
 }
 
 /// The two model answers must light identically: their `shade` functions are the same text, so a fix

@@ -9,8 +9,11 @@ use crate::GoldenError;
 pub struct Case {
     /// The scene file's stem, e.g. `directional` for `scenes/directional.toml`; goldens are named by it.
     pub scene: String,
+    /// The scene file as the catalog listed it (relative or absolute, as the catalog was named).
     pub scene_path: PathBuf,
+    /// The shading model it is rendered with.
     pub model: ShadingModel,
+    /// The scene resolved for rendering.
     pub frame: Frame,
 }
 
@@ -18,6 +21,21 @@ impl Case {
     /// The golden's file stem: `<scene>.<model>`.
     pub fn stem(&self) -> String {
         format!("{}.{}", self.scene, self.model.name())
+    }
+
+    /// The scene file as the manifest records it: `<catalog folder>/<file>`, e.g. `scenes/cube.toml`,
+    /// with `/` on every platform. It names no machine-specific path, so blessing from another working
+    /// directory, or naming the catalog by an absolute path, records the same bytes.
+    pub fn scene_file(&self) -> String {
+        let file = self.scene_path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        // The catalog may be named `.`, `scenes/..` or through a link: only its real name is stable.
+        let parent = self.scene_path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+        let folder =
+            std::fs::canonicalize(parent).ok().and_then(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()));
+        match folder {
+            Some(folder) => format!("{folder}/{file}"),
+            None => file,
+        }
     }
 
     /// `<dir>/<scene>.<model>.png`.

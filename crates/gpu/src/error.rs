@@ -14,7 +14,7 @@ pub enum GpuError {
     #[error("{adapter}: could not create a device ({message}); try another adapter (`WGPU_BACKEND=vulkan` or `gl`)")]
     Device { adapter: String, message: String },
     /// The WGSL does not parse or validate; the message is naga's diagnostic with file:line:column.
-    #[error("{0}\nfix the shader at the place marked above and render again")]
+    #[error("{0}{advice}", advice = shader_advice(.0))]
     // Not marked as the error's source: the message already is naga's whole diagnostic, and an error
     // chain printing it again as "caused by" would only repeat it.
     Shader(shaders::ShaderError),
@@ -34,9 +34,37 @@ pub enum GpuError {
          then open the adapter again (this device may be unusable)"
     )]
     Timeout { adapter: String, path: String, seconds: u64 },
+    /// An earlier draw on this device exceeded its time limit and has not ended: the device draws
+    /// nothing until it has (in-process nothing can stop it; only ending the process does).
+    #[error(
+        "{adapter}: this device cannot draw now: an earlier draw with {path} did not finish within {seconds} s \
+         and is still running; check that shader's loops end, and render in a new process (or once it ends)"
+    )]
+    Busy { adapter: String, path: String, seconds: u64 },
+    /// The static checks found that the shader would hang or crash the GPU (see [`shaders::lint`]); it
+    /// was not handed to the driver.
+    #[error(
+        "{path}: not drawn, because it would hang or crash the GPU:\n{}\nfix these and render again",
+        list(problems)
+    )]
+    Refused { path: String, problems: Vec<shaders::LintProblem> },
     /// The device was lost (driver reset or crash); a new `Gpu` must be opened.
     #[error("{adapter}: the device was lost ({message}); open the adapter again with `Gpu::open`")]
     DeviceLost { adapter: String, message: String },
+}
+
+/// What to do about a shader error: where naga marked a place, fix it there.
+fn shader_advice(e: &shaders::ShaderError) -> &'static str {
+    match e {
+        shaders::ShaderError::Parse { location: None, .. } => "\nfix the shader and render again",
+        shaders::ShaderError::TooLarge { .. } | shaders::ShaderError::Overrides { .. } => "",
+        _ => "\nfix the shader at the place marked above and render again",
+    }
+}
+
+/// One problem a line, indented.
+fn list(problems: &[impl std::fmt::Display]) -> String {
+    problems.iter().map(|p| format!("  - {p}")).collect::<Vec<_>>().join("\n")
 }
 
 fn hints(problems: &[shaders::InterfaceProblem]) -> String {

@@ -2,8 +2,10 @@
 //! This is the only crate of the workspace that links wgpu.
 //!
 //! Data flow: [`adapters`] lists what the process's one `wgpu::Instance` sees → [`Gpu::open`] makes one
-//! device for an adapter → [`Gpu::render`] validates the WGSL (with the `shaders` crate), builds or
-//! reuses a pipeline, draws, and reads the colour target back into f32.
+//! device for an adapter → [`Gpu::render`] validates the WGSL (with the `shaders` crate), or
+//! [`Gpu::render_validated`] takes a module validated once, builds or reuses a pipeline (from naga IR:
+//! linted, specialised, canonicalised), draws under a time limit, and reads the colour target back
+//! into f32.
 //!
 //! Render state (the same for every draw, and the same the CPU reference implements): triangle list,
 //! counter-clockwise front faces, back faces culled, `Depth32Float` depth test `Less` cleared to 1.0,
@@ -13,11 +15,16 @@
 //! Nothing here panics on user input: a bad shader, a bad frame or a failing device is a [`GpuError`].
 
 mod adapter;
+mod draw;
 mod error;
+mod format;
 mod half;
+mod pipeline;
 mod render;
+mod watchdog;
 
 pub use adapter::{adapters, AdapterDescription};
 pub use error::GpuError;
+pub use format::TargetFormat;
 pub use half::f16_to_f32;
-pub use render::{Gpu, GpuRender, TargetFormat};
+pub use render::{Gpu, GpuRender, DRAW_TIMEOUT};

@@ -1,81 +1,31 @@
-//! One device per adapter, a pipeline cache, and the draw + readback of a frame.
+//! One device per adapter, and the render of a frame: pipeline (from the cache or built), draw under
+//! a time limit, readback.
 
-use std::collections::hash_map::DefaultHasher;
 use std::collections::HashMap;
-use std::hash::{Hash, Hasher};
 use std::num::NonZeroU64;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::{mpsc, Arc, Mutex, OnceLock};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use framebuffer::Image;
 use scene::{Frame, Specialisation};
-use wgpu::util::DeviceExt;
 
 use crate::adapter::runtime;
-use crate::{f16_to_f32, AdapterDescription, GpuError};
+use crate::pipeline::{CachedPipeline, PipelineKey};
+use crate::watchdog::{whole_seconds, Runaway};
+use crate::{f16_to_f32, AdapterDescription, GpuError, TargetFormat};
 
-/// How long one draw and its readback may take before it counts as hung. A 1024×1024 catalog frame
-/// takes well under a second even on llvmpipe; a minute only trips on a loop that never ends.
-const DRAW_TIMEOUT: Duration = Duration::from_secs(60);
+/// How long one draw and its readback may take by default before it counts as hung
+/// ([`Gpu::set_draw_timeout`] changes it). A 1024×1024 catalog frame takes well under a second even on
+/// llvmpipe; a minute only trips on a loop that never ends.
+pub const DRAW_TIMEOUT: Duration = Duration::from_secs(60);
 
 /// The depth attachment's format: the most precise one every adapter renders to.
-const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+pub(crate) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
 /// The contract's entry points.
-const VERTEX_ENTRY: &str = "vs_main";
-const FRAGMENT_ENTRY: &str = "fs_main";
-
-/// The colour target's format: the most precise float format the adapter can render to.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum TargetFormat {
-    /// 32-bit float channels: the shader's f32 output is stored exactly (Vulkan, Metal, DX12).
-    Rgba32Float,
-    /// 16-bit float channels, where the adapter cannot render to Rgba32Float (GL on llvmpipe).
-    Rgba16Float,
-}
-
-impl TargetFormat {
-    /// The wgpu format.
-    fn wgpu(self) -> wgpu::TextureFormat {
-        match self {
-            TargetFormat::Rgba32Float => wgpu::TextureFormat::Rgba32Float,
-            TargetFormat::Rgba16Float => wgpu::TextureFormat::Rgba16Float,
-        }
-    }
-
-    /// Bytes per pixel in the target (and in the readback buffer).
-    fn bytes_per_pixel(self) -> u32 {
-        match self {
-            TargetFormat::Rgba32Float => 16,
-            TargetFormat::Rgba16Float => 8,
-        }
-    }
-
-    /// The largest relative error storing an f32 in this format may add: half an ulp for the
-    /// round-to-nearest conversion, doubled because the spec also allows round-toward-zero.
-    /// f32: 2^-23 (no conversion at all in practice); f16: 10 mantissa bits, 2^-10.
-    pub fn relative_precision(self) -> f32 {
-        match self {
-            TargetFormat::Rgba32Float => f32::EPSILON,
-            TargetFormat::Rgba16Float => 1.0 / 1024.0,
-        }
-    }
-
-    /// `rgba32float` / `rgba16float`, as WebGPU names them.
-    pub fn name(self) -> &'static str {
-        match self {
-            TargetFormat::Rgba32Float => "rgba32float",
-            TargetFormat::Rgba16Float => "rgba16float",
-        }
-    }
-}
-
-impl std::fmt::Display for TargetFormat {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
+pub(crate) const VERTEX_ENTRY: &str = "vs_main";
+pub(crate) const FRAGMENT_ENTRY: &str = "fs_main";
 
 /// A frame rendered on a GPU.
 #[derive(Clone, Debug)]
@@ -88,45 +38,35 @@ pub struct GpuRender {
     pub adapter: AdapterDescription,
 }
 
-/// What identifies a pipeline: the shader source (by hash, checked against the stored source), the
-/// constants it was specialised with (as bits, so the key is `Eq`), and the colour target format.
-#[derive(Clone, Debug, PartialEq, Eq, Hash)]
-struct PipelineKey {
-    source_hash: u64,
-    constants: Vec<(String, u64)>,
-    format: TargetFormat,
-}
-
-struct CachedPipeline {
-    source: String,
-    pipeline: wgpu::RenderPipeline,
-}
-
 /// An open device on one adapter, with its pipeline cache. [`Gpu::open`] hands out one shared device
 /// per adapter per process, so a catalog run costs little more than its draws — and so two users of the
 /// same adapter never hold separate devices (on the GL backend those share one EGL context and
 /// clobber each other's state; seen as garbage renders when two tests ran at once).
 pub struct Gpu {
-    adapter: AdapterDescription,
+    pub(crate) adapter: AdapterDescription,
     /// Serializes draws: error scopes and the readback are per draw, and GL wants one user at a time.
     draw: Mutex<()>,
-    device: wgpu::Device,
-    queue: wgpu::Queue,
-    format: TargetFormat,
+    pub(crate) device: wgpu::Device,
+    pub(crate) queue: wgpu::Queue,
+    pub(crate) format: TargetFormat,
     max_dimension: u32,
-    bind_group_layout: wgpu::BindGroupLayout,
-    pipeline_layout: wgpu::PipelineLayout,
-    pipelines: Mutex<HashMap<PipelineKey, Arc<CachedPipeline>>>,
-    pipelines_created: AtomicUsize,
+    pub(crate) bind_group_layout: wgpu::BindGroupLayout,
+    pub(crate) pipeline_layout: wgpu::PipelineLayout,
+    pub(crate) pipelines: Mutex<HashMap<PipelineKey, Arc<CachedPipeline>>>,
+    pub(crate) pipelines_created: AtomicUsize,
     /// Errors no error scope caught (they would panic in wgpu's default handler).
     uncaptured: Arc<Mutex<Vec<String>>>,
     /// Set when the device is lost.
     lost: Arc<Mutex<Option<String>>>,
+    /// The time limit of one draw and its readback, in milliseconds.
+    draw_timeout_ms: AtomicU64,
+    /// A draw that exceeded its time limit and still occupies the device.
+    pub(crate) runaway: Arc<Mutex<Option<Runaway>>>,
 }
 
 /// Runs `f` inside validation, out-of-memory and internal error scopes; returns its value and every
 /// error wgpu reported meanwhile. Scopes are per thread, so `f` must not hand work to another thread.
-fn scoped<T>(device: &wgpu::Device, f: impl FnOnce() -> T) -> (T, Vec<String>) {
+pub(crate) fn scoped<T>(device: &wgpu::Device, f: impl FnOnce() -> T) -> (T, Vec<String>) {
     let memory = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
     let internal = device.push_error_scope(wgpu::ErrorFilter::Internal);
     let validation = device.push_error_scope(wgpu::ErrorFilter::Validation);
@@ -226,6 +166,8 @@ impl Gpu {
             pipelines_created: AtomicUsize::new(0),
             uncaptured,
             lost,
+            draw_timeout_ms: AtomicU64::new(DRAW_TIMEOUT.as_millis() as u64),
+            runaway: Arc::new(Mutex::new(None)),
         })
     }
 
@@ -244,116 +186,36 @@ impl Gpu {
         self.pipelines_created.load(Ordering::Relaxed)
     }
 
-    fn check_alive(&self) -> Result<(), GpuError> {
+    /// The time limit of one draw and its readback ([`DRAW_TIMEOUT`] unless set).
+    pub fn draw_timeout(&self) -> Duration {
+        Duration::from_millis(self.draw_timeout_ms.load(Ordering::Relaxed))
+    }
+
+    /// Sets the time limit of every later draw and readback on this device — for every user of it,
+    /// since [`Gpu::open`] shares one device per adapter. A draw over the limit is
+    /// [`GpuError::Timeout`], and the device refuses to draw ([`GpuError::Busy`]) until that draw
+    /// has ended. Clamped to at least a millisecond.
+    pub fn set_draw_timeout(&self, timeout: Duration) {
+        let ms = u64::try_from(timeout.as_millis()).unwrap_or(u64::MAX).max(1);
+        self.draw_timeout_ms.store(ms, Ordering::Relaxed);
+    }
+
+    /// Whether this device can draw now: `Err` if it was lost ([`GpuError::DeviceLost`]) or a draw
+    /// that exceeded its time limit still occupies it ([`GpuError::Busy`]).
+    pub fn check_usable(&self) -> Result<(), GpuError> {
+        self.check_alive()?;
+        self.check_not_busy()
+    }
+
+    pub(crate) fn check_alive(&self) -> Result<(), GpuError> {
         match self.lost.lock().unwrap_or_else(|p| p.into_inner()).clone() {
             Some(message) => Err(GpuError::DeviceLost { adapter: self.adapter.to_string(), message }),
             None => Ok(()),
         }
     }
 
-    fn take_uncaptured(&self) -> Vec<String> {
+    pub(crate) fn take_uncaptured(&self) -> Vec<String> {
         std::mem::take(&mut *self.uncaptured.lock().unwrap_or_else(|p| p.into_inner()))
-    }
-
-    /// The pipeline for this shader and specialisation, from the cache or newly built.
-    fn pipeline(
-        &self,
-        source: &str,
-        path: &str,
-        specialisation: Option<&Specialisation>,
-    ) -> Result<Arc<CachedPipeline>, GpuError> {
-        let mut hasher = DefaultHasher::new();
-        source.hash(&mut hasher);
-        let source_hash = hasher.finish();
-        // The constants depend on which overrides the module declares, so look them up by the
-        // specialisation first; a hit proves the source validated before.
-        let spec_key: Vec<(String, u64)> = match specialisation {
-            None => Vec::new(),
-            Some(s) => shaders::override_constants(s).into_iter().map(|(k, v)| (k, v.to_bits())).collect(),
-        };
-        let key = PipelineKey { source_hash, constants: spec_key, format: self.format };
-        if let Some(hit) = self.pipelines.lock().unwrap_or_else(|p| p.into_inner()).get(&key) {
-            if hit.source == source {
-                return Ok(Arc::clone(hit));
-            }
-        }
-
-        let validated = shaders::validate(source, path)?;
-        let constants = validated.pipeline_constants(specialisation);
-        let constants: Vec<(&str, f64)> = constants.iter().map(|(k, v)| (k.as_str(), *v)).collect();
-        let options =
-            wgpu::PipelineCompilationOptions { constants: &constants, zero_initialize_workgroup_memory: false };
-        let attribute = |location: u32| wgpu::VertexAttribute {
-            format: wgpu::VertexFormat::Float32x3,
-            offset: 0,
-            shader_location: location,
-        };
-        let (positions, normals) = ([attribute(0)], [attribute(1)]);
-        let buffer = |attributes| wgpu::VertexBufferLayout {
-            array_stride: 12,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes,
-        };
-        let (pipeline, errors) = scoped(&self.device, || {
-            let module = self.device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(path),
-                source: wgpu::ShaderSource::Wgsl(source.into()),
-            });
-            self.device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(path),
-                layout: Some(&self.pipeline_layout),
-                vertex: wgpu::VertexState {
-                    module: &module,
-                    entry_point: Some(VERTEX_ENTRY),
-                    compilation_options: options.clone(),
-                    buffers: &[Some(buffer(&positions)), Some(buffer(&normals))],
-                },
-                primitive: wgpu::PrimitiveState {
-                    topology: wgpu::PrimitiveTopology::TriangleList,
-                    strip_index_format: None,
-                    front_face: wgpu::FrontFace::Ccw,
-                    cull_mode: Some(wgpu::Face::Back),
-                    unclipped_depth: false,
-                    polygon_mode: wgpu::PolygonMode::Fill,
-                    conservative: false,
-                },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(true),
-                    depth_compare: Some(wgpu::CompareFunction::Less),
-                    stencil: wgpu::StencilState::default(),
-                    bias: wgpu::DepthBiasState::default(),
-                }),
-                multisample: wgpu::MultisampleState { count: 1, mask: !0, alpha_to_coverage_enabled: false },
-                fragment: Some(wgpu::FragmentState {
-                    module: &module,
-                    entry_point: Some(FRAGMENT_ENTRY),
-                    compilation_options: options.clone(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format: self.format.wgpu(),
-                        blend: None,
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
-        });
-        let mut errors = errors;
-        errors.extend(self.take_uncaptured());
-        self.check_alive()?;
-        if !errors.is_empty() {
-            return Err(GpuError::Pipeline {
-                adapter: self.adapter.to_string(),
-                path: path.to_string(),
-                message: errors.join("\n"),
-                problems: shaders::check_interface(&shaders::interface(&validated.module)),
-            });
-        }
-        self.pipelines_created.fetch_add(1, Ordering::Relaxed);
-        let cached = Arc::new(CachedPipeline { source: source.to_string(), pipeline });
-        self.pipelines.lock().unwrap_or_else(|p| p.into_inner()).insert(key, Arc::clone(&cached));
-        Ok(cached)
     }
 
     /// The reasons `frame` cannot be drawn, if any.
@@ -381,7 +243,8 @@ impl Gpu {
     /// Renders `frame` with the WGSL `shader_source` (attributed to `shader_path` in messages), and
     /// reads the colour target back. `specialisation`: the pipeline constants to set, for shaders that
     /// declare the reference shaders' `override`s (usually `Some(frame.specialisation())`); `None`
-    /// leaves every override at its default.
+    /// leaves every override at its default. The source is validated only when no pipeline for it is
+    /// cached; then this is [`Gpu::render_validated`].
     pub fn render(
         &self,
         frame: &Frame,
@@ -390,20 +253,61 @@ impl Gpu {
         specialisation: Option<Specialisation>,
     ) -> Result<GpuRender, GpuError> {
         let _one_draw_at_a_time = self.draw.lock().unwrap_or_else(|p| p.into_inner());
-        self.check_alive()?;
+        self.check_usable()?;
         self.check_frame(frame)?;
-        let pipeline = self.pipeline(shader_source, shader_path, specialisation.as_ref())?;
-        let draw_error = |message: String| GpuError::Draw {
-            adapter: self.adapter.to_string(),
-            path: shader_path.to_string(),
-            message,
+        // As `shaders::validate` keeps it, so both entry points share the cache.
+        let source = shader_source.strip_prefix('\u{feff}').unwrap_or(shader_source);
+        let key = self.pipeline_key(source, specialisation.as_ref());
+        let pipeline = match self.cached_pipeline(&key, source) {
+            Some(hit) => hit,
+            None => {
+                let validated = shaders::validate(shader_source, shader_path)?;
+                self.build_pipeline(&validated, specialisation.as_ref(), key)?
+            }
         };
+        self.draw_and_read(frame, &pipeline.pipeline, shader_path)
+    }
 
-        let (result, errors) = scoped(&self.device, || self.draw(frame, &pipeline.pipeline));
+    /// Renders `frame` with a module `shaders::validate` made (parsed once, however many
+    /// specialisations and adapters render it), and reads the colour target back. On a cache miss the
+    /// module is checked by [`shaders::lint`] (a loop that never ends or a huge private array is
+    /// [`GpuError::Refused`]), then specialised and canonicalised
+    /// ([`shaders::Validated::for_pipeline`]) and handed to wgpu as naga IR. Pipelines are cached by
+    /// `validated.source`, which must be the source `validated.module` was made from.
+    pub fn render_validated(
+        &self,
+        frame: &Frame,
+        validated: &shaders::Validated,
+        specialisation: Option<Specialisation>,
+    ) -> Result<GpuRender, GpuError> {
+        let _one_draw_at_a_time = self.draw.lock().unwrap_or_else(|p| p.into_inner());
+        self.check_usable()?;
+        self.check_frame(frame)?;
+        let key = self.pipeline_key(&validated.source, specialisation.as_ref());
+        let pipeline = match self.cached_pipeline(&key, &validated.source) {
+            Some(hit) => hit,
+            None => self.build_pipeline(validated, specialisation.as_ref(), key)?,
+        };
+        self.draw_and_read(frame, &pipeline.pipeline, &validated.path)
+    }
+
+    /// Draws `frame` with `pipeline` within the draw time limit and reads the image back.
+    fn draw_and_read(&self, frame: &Frame, pipeline: &wgpu::RenderPipeline, path: &str) -> Result<GpuRender, GpuError> {
+        let deadline = Instant::now() + self.draw_timeout();
+        let draw_error =
+            |message: String| GpuError::Draw { adapter: self.adapter.to_string(), path: path.to_string(), message };
+        let (encoded, errors) = scoped(&self.device, || self.encode(frame, pipeline));
         let mut errors = errors;
         errors.extend(self.take_uncaptured());
         self.check_alive()?;
-        let (readback, padded_row, index) = result;
+        if !errors.is_empty() {
+            return Err(draw_error(errors.join("\n")));
+        }
+        let (readback, padded_row) = (encoded.readback.clone(), encoded.padded_row);
+        self.submit_and_wait(encoded.commands, encoded.resources, encoded.readback, path, deadline)?;
+        // Submission errors arrive on the waiting thread, outside any error scope.
+        let errors = self.take_uncaptured();
+        self.check_alive()?;
         if !errors.is_empty() {
             return Err(draw_error(errors.join("\n")));
         }
@@ -413,19 +317,19 @@ impl Gpu {
         slice.map_async(wgpu::MapMode::Read, move |r| {
             let _ = sender.send(r);
         });
-        let poll =
-            self.device.poll(wgpu::PollType::Wait { submission_index: Some(index), timeout: Some(DRAW_TIMEOUT) });
-        if let Err(e) = poll {
-            return Err(match e {
-                wgpu::PollError::Timeout => GpuError::Timeout {
-                    adapter: self.adapter.to_string(),
-                    path: shader_path.to_string(),
-                    seconds: DRAW_TIMEOUT.as_secs(),
-                },
-                other => draw_error(other.to_string()),
-            });
+        let left = deadline.saturating_duration_since(Instant::now());
+        let poll = self.device.poll(wgpu::PollType::Wait { submission_index: None, timeout: Some(left) });
+        let timeout = || GpuError::Timeout {
+            adapter: self.adapter.to_string(),
+            path: path.to_string(),
+            seconds: whole_seconds(self.draw_timeout()),
+        };
+        match poll {
+            Ok(_) => {}
+            Err(wgpu::PollError::Timeout) => return Err(timeout()),
+            Err(other) => return Err(draw_error(other.to_string())),
         }
-        match receiver.recv_timeout(DRAW_TIMEOUT) {
+        match receiver.recv_timeout(deadline.saturating_duration_since(Instant::now())) {
             Ok(Ok(())) => {}
             Ok(Err(e)) => return Err(draw_error(format!("reading the image back failed: {e}"))),
             Err(_) => return Err(draw_error("reading the image back never completed".into())),
@@ -437,119 +341,6 @@ impl Gpu {
         };
         readback.unmap();
         Ok(GpuRender { image, format: self.format, adapter: self.adapter.clone() })
-    }
-
-    /// Records and submits the draw and the copy into a readback buffer; returns the buffer, its row
-    /// pitch and the submission.
-    fn draw(&self, frame: &Frame, pipeline: &wgpu::RenderPipeline) -> (wgpu::Buffer, u32, wgpu::SubmissionIndex) {
-        let device = &self.device;
-        let (width, height) = (frame.width, frame.height);
-        let init = |label: &str, contents: &[u8], usage| {
-            device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
-        };
-        let mesh = &frame.mesh;
-        let positions = init("positions", bytemuck::cast_slice(&mesh.positions), wgpu::BufferUsages::VERTEX);
-        let normals = init("normals", bytemuck::cast_slice(&mesh.normals), wgpu::BufferUsages::VERTEX);
-        let indices = init("indices", bytemuck::cast_slice(&mesh.indices), wgpu::BufferUsages::INDEX);
-        let bytes = shaders::pack(&frame.uniforms);
-        let uniform = wgpu::BufferUsages::UNIFORM;
-        let blocks = [
-            init("transforms", &bytes.transforms, uniform),
-            init("lighting", &bytes.lighting, uniform),
-            init("material", &bytes.material, uniform),
-        ];
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("uniforms"),
-            layout: &self.bind_group_layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: blocks[0].as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: blocks[1].as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 2, resource: blocks[2].as_entire_binding() },
-            ],
-        });
-
-        let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
-        let texture = |label: &str, format, usage| {
-            device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(label),
-                size,
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
-        };
-        let colour = texture(
-            "colour",
-            self.format.wgpu(),
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        );
-        let depth = texture("depth", DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
-        let colour_view = colour.create_view(&wgpu::TextureViewDescriptor::default());
-        let depth_view = depth.create_view(&wgpu::TextureViewDescriptor::default());
-
-        // Rows of the readback buffer are padded to wgpu's copy alignment (256 bytes).
-        let row = width * self.format.bytes_per_pixel();
-        let padded_row = row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let readback = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: u64::from(padded_row) * u64::from(height),
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
-        {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("frame"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &colour_view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &depth_view,
-                    depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            if !mesh.indices.is_empty() {
-                pass.set_pipeline(pipeline);
-                pass.set_bind_group(0, &bind_group, &[]);
-                pass.set_vertex_buffer(0, positions.slice(..));
-                pass.set_vertex_buffer(1, normals.slice(..));
-                pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
-                pass.draw_indexed(0..mesh.indices.len() as u32, 0, 0..1);
-            }
-        }
-        encoder.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture: &colour,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &readback,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(padded_row),
-                    rows_per_image: Some(height),
-                },
-            },
-            size,
-        );
-        let index = self.queue.submit([encoder.finish()]);
-        (readback, padded_row, index)
     }
 
     /// The readback buffer's rows as f32 pixels.

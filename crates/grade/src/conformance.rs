@@ -27,6 +27,9 @@ pub struct Expected {
     pub reference: Render,
     /// The golden image and mask from disk (16-bit codes back to floats).
     pub golden: Option<(Image, Mask)>,
+    /// Why the golden cannot be trusted (unreadable, wrong size, edited, or missing under CI): the
+    /// case is then an error that names the file and says to re-bless, never blamed on the render.
+    pub golden_problem: Option<String>,
 }
 
 impl Expected {
@@ -38,15 +41,21 @@ impl Expected {
             .map(|case| {
                 let reference = reference::render(&case.frame, &Options::new(case.model))
                     .map_err(|source| GradeError::Reference { case: case.stem(), source })?;
-                let golden = match golden_dir {
-                    Some(dir) if case.image_path(dir).exists() => {
-                        let (w, h, codes) = framebuffer::read_rgba16_png(&case.image_path(dir))?;
-                        let mask = framebuffer::read_mask_png(&case.mask_path(dir))?;
-                        Some((Image::from_unorm16(w, h, &codes), mask))
-                    }
-                    _ => None,
+                // Under CI every catalog scene must have its golden; elsewhere a missing one is only
+                // not compared.
+                let ci = std::env::var("CI").is_ok_and(|v| !v.is_empty() && v != "0" && v != "false");
+                let (golden, golden_problem) = match golden_dir {
+                    None => (None, None),
+                    Some(dir) if ci => match golden::require_expected(dir, &case) {
+                        Ok(g) => (Some(g), None),
+                        Err(p) => (None, Some(p.to_string())),
+                    },
+                    Some(dir) => match golden::load_expected(dir, &case) {
+                        Ok(g) => (g, None),
+                        Err(p) => (None, Some(p.to_string())),
+                    },
                 };
-                Ok(Expected { case, reference, golden })
+                Ok(Expected { case, reference, golden, golden_problem })
             })
             .collect()
     }
@@ -155,6 +164,10 @@ fn judge(
         artifacts: None,
         flip_map: None,
     };
+    if let Some(problem) = &e.golden_problem {
+        result.verdict = Verdict::Error { message: problem.clone() };
+        return result;
+    }
     let render = match gpu.render(&e.case.frame, source, path, Some(e.case.frame.specialisation())) {
         Ok(r) => r,
         Err(err) => {

@@ -1,14 +1,24 @@
 //! Verdicts: a shader's GPU renders held to the CPU reference (and the goldens) within tolerances that
 //! were measured, per scene, shading model and adapter. The conformance run of the project's own
-//! shaders ([`conform`]) is the same pipeline a student's submission will go through.
+//! shaders ([`conform`]) and the grading of a student's submission ([`grader`]) share one pipeline.
 //!
-//! Everything it returns ([`CaseResult`], [`Verdict`], [`Report`]) is plain serializable data.
+//! Everything it returns ([`CaseResult`], [`Verdict`], [`Report`], [`Graded`]) is plain serializable
+//! data; every student-facing text is a [`Message`] (a Fluent identifier and its arguments).
 
 mod conformance;
+pub mod grader;
+pub mod message;
 pub mod mistakes;
+pub mod outcome;
 mod tolerance;
 mod verdict;
 
 pub use conformance::{conform, Expected, GradeError, Perceptual, ShaderPair};
+pub use grader::{assert_passes, check_shader, grade_file, GradeOptions, Isolation};
+pub use message::{Arg, Lang, Localizer, Message};
+pub use outcome::{
+    Diagnosis, Graded, Hint, Location, NonFinite, Problem, SceneImages, SceneResult, SceneStatus, Stage, Status, Text,
+    SCHEMA_VERSION,
+};
 pub use tolerance::{golden_tolerance, tolerance_for, F16_TARGET_MAX_ABS, F32_TARGET_MAX_ABS};
 pub use verdict::{CaseResult, Report, Verdict};

@@ -4,113 +4,289 @@
 
 use scene::ShadingModel;
 
-/// One known mistake.
+/// One known mistake: textual edits of the project's model answers that make it, and the catalog scenes
+/// built to expose it. Its name and hint are Fluent messages `mistake-<id>-name` and
+/// `mistake-<id>-hint` in `crates/grade/locales/<lang>/mistakes.ftl`, so reports stay
+/// language-independent (they carry `id`) and students read them in their language.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Mistake {
     /// A stable identifier for reports, e.g. `normal-by-modelview`.
     pub id: &'static str,
-    /// What the mistake is, in the lecture's words.
-    pub name: &'static str,
-    /// What a student should do about it.
-    pub hint: &'static str,
-    /// Which model answer the change applies to.
-    pub model: ShadingModel,
-    /// The text of the model answer that the mistake replaces …
-    pub from: &'static str,
-    /// … and what it replaces it with.
-    pub to: &'static str,
-    /// The catalog scene (file stem) that exposes it.
-    pub exposed_by: &'static str,
+    /// The model answers the edits apply to (both, where the edit is in the shared `shade` function).
+    pub models: &'static [ShadingModel],
+    /// `(from, to)`: each `from` occurs in every listed model answer and is replaced once by `to`.
+    pub edits: &'static [(&'static str, &'static str)],
+    /// The catalog scenes (file stems) on which the mistake is over tolerance by a wide margin.
+    pub exposed_by: &'static [&'static str],
 }
 
 impl Mistake {
-    /// The model answer `source` with this mistake made, or `None` if `source` no longer contains
-    /// [`Mistake::from`] (the model answer changed and this entry must follow it).
+    /// Whether the mistake can be made in `model`'s answer.
+    pub fn applies_to(&self, model: ShadingModel) -> bool {
+        self.models.contains(&model)
+    }
+
+    /// The model answer `source` with this mistake made, or `None` if an edit's `from` is missing from
+    /// `source` (the model answer changed and this entry must follow it).
     pub fn apply(&self, source: &str) -> Option<String> {
-        source.contains(self.from).then(|| source.replacen(self.from, self.to, 1))
+        let mut out = source.to_string();
+        for (from, to) in self.edits {
+            if !out.contains(from) {
+                return None;
+            }
+            out = out.replacen(from, to, 1);
+        }
+        Some(out)
+    }
+
+    /// The Fluent message id of the mistake's name.
+    pub fn name_id(&self) -> String {
+        format!("mistake-{}-name", self.id)
+    }
+
+    /// The Fluent message id of the mistake's hint.
+    pub fn hint_id(&self) -> String {
+        format!("mistake-{}-hint", self.id)
     }
 }
 
-/// Every known mistake.
+/// Shorthands for [`Mistake::models`].
+const PHONG: &[ShadingModel] = &[ShadingModel::Phong];
+const GOURAUD: &[ShadingModel] = &[ShadingModel::Gouraud];
+const BOTH: &[ShadingModel] = &[ShadingModel::Gouraud, ShadingModel::Phong];
+
+/// Every known mistake. Edits inside `fn shade` (the same text in both model answers) apply to BOTH
+/// models; `exposed_by` lists scenes on which the mistaken shader's max error against the CPU reference
+/// is at least 10× the widest tolerance (the GL one, 1e-3) on every adapter, as
+/// `tests/conformance.rs::a_wrong_shader_is_rejected` measures and asserts.
 pub const KNOWN: &[Mistake] = &[
+    // ---- Normals ----
     Mistake {
         id: "normal-by-modelview",
-        name: "normal transformed by the modelview instead of K = (M⁻¹)ᵀ",
-        hint: "transform normals with the normal matrix K = (M⁻¹)ᵀ (transforms.normal_matrix): under a \
-               non-uniform scale M itself tilts them off the surface",
-        model: ShadingModel::Phong,
-        from: "transforms.normal_matrix * vertex.normal",
-        to: "(transforms.model_view * vec4<f32>(vertex.normal, 0.0)).xyz",
-        exposed_by: "non-uniform-scale",
+        models: BOTH,
+        edits: &[(
+            "transforms.normal_matrix * vertex.normal",
+            "(transforms.model_view * vec4<f32>(vertex.normal, 0.0)).xyz",
+        )],
+        exposed_by: &["non-uniform-scale", "squashed-torus"],
     },
     Mistake {
-        id: "ignores-light-count",
-        name: "all four light slots lit, ignoring lighting.count",
-        hint: "loop only over the lights in use, j < lighting.count; the other slots hold no real light",
-        model: ShadingModel::Gouraud,
-        from: "j < min(lighting.count, MAX_LIGHTS)",
-        to: "j < 4u",
-        exposed_by: "ambient-only",
-    },
-    Mistake {
-        id: "specular-unguarded",
-        name: "specular not guarded by n·l > 0",
-        hint: "a light behind the surface (n·l ≤ 0) gives no highlight: add the specular term only when n·l > 0",
-        model: ShadingModel::Phong,
-        from: "if SPECULAR && n_dot_l > 0.0 {",
-        to: "if SPECULAR {",
-        exposed_by: "behind-light-grazing-view",
-    },
-    Mistake {
-        id: "shininess-off-by-one",
-        name: "shininess exponent off by one",
-        hint: "the specular term is max(r·e, 0) raised to exactly the material's shininess n",
-        model: ShadingModel::Phong,
-        from: "material.shininess)",
-        to: "material.shininess + 1.0)",
-        exposed_by: "low-shininess",
-    },
-    Mistake {
-        id: "directional-sign",
-        name: "directional light taken as pointing towards the light",
-        hint: "a directional light's vector is the direction its light travels: l = normalize(-position.xyz)",
-        model: ShadingModel::Gouraud,
-        from: "l = normalize(-light.position.xyz);",
-        to: "l = normalize(light.position.xyz);",
-        exposed_by: "directional-one",
-    },
-    Mistake {
-        id: "directional-attenuated",
-        name: "directional light attenuated",
-        hint: "only positional lights (w = 1) are attenuated by 1/(kc + kl d + kq d²); a directional light has att = 1",
-        model: ShadingModel::Phong,
-        from: "l = normalize(-light.position.xyz);",
-        to: "l = normalize(-light.position.xyz); att = 1.0 / dot(light.attenuation, vec3<f32>(1.0));",
-        exposed_by: "directional-one",
+        id: "normal-not-normalized",
+        models: GOURAUD,
+        edits: &[(
+            "let n = normalize(transforms.normal_matrix * vertex.normal);",
+            "let n = transforms.normal_matrix * vertex.normal;",
+        )],
+        exposed_by: &["non-uniform-scale", "squashed-torus"],
     },
     Mistake {
         id: "phong-not-renormalized",
-        name: "normal not renormalized per fragment (Phong)",
-        hint: "interpolation shortens the normal between vertices: normalize it again in the fragment shader",
-        model: ShadingModel::Phong,
-        from: "shade(in.eye_position, normalize(in.normal))",
-        to: "shade(in.eye_position, in.normal)",
-        exposed_by: "tessellation-coarse",
+        models: PHONG,
+        edits: &[("shade(in.eye_position, normalize(in.normal))", "shade(in.eye_position, in.normal)")],
+        exposed_by: &["tessellation-coarse", "obj-pyramid"],
+    },
+    // ---- Vectors of the Phong model: R, E ----
+    Mistake {
+        id: "reflection-sign",
+        models: BOTH,
+        edits: &[("let r = 2.0 * n_dot_l * n - l;", "let r = reflect(l, n);")],
+        exposed_by: &["low-shininess", "squashed-torus"],
+    },
+    // (−R)·E = R·(−E): this one and the next give the same image, pixel for pixel; both are listed because
+    // students make both, and a hint should name either cause.
+    Mistake {
+        id: "eye-vector-sign",
+        models: BOTH,
+        edits: &[("let e = normalize(-p);", "let e = normalize(p);")],
+        exposed_by: &["low-shininess", "tessellation-fine"],
+    },
+    Mistake {
+        id: "blinn-half-vector",
+        models: BOTH,
+        edits: &[("max(dot(r, e), 0.0)", "max(dot(n, normalize(l + e)), 0.0)")],
+        exposed_by: &["high-shininess", "low-shininess"],
+    },
+    // ---- Clamping and guards ----
+    // pow of a negative base is undefined in WGSL; the adapters here return NaN, so the image holds NaN
+    // wherever r·e < 0 on the lit side (a NaN pixel is an infinite error).
+    Mistake {
+        id: "specular-unclamped",
+        models: BOTH,
+        edits: &[("pow(max(dot(r, e), 0.0), material.shininess)", "pow(dot(r, e), material.shininess)")],
+        exposed_by: &["tessellation-fine", "torus"],
+    },
+    Mistake {
+        id: "diffuse-unclamped",
+        models: BOTH,
+        edits: &[("* max(n_dot_l, 0.0);", "* n_dot_l;")],
+        exposed_by: &["directional-one", "obj-pyramid"],
+    },
+    Mistake {
+        id: "specular-unguarded",
+        models: BOTH,
+        edits: &[("if SPECULAR && n_dot_l > 0.0 {", "if SPECULAR {")],
+        exposed_by: &["behind-light-grazing-view", "back-light-rim"],
+    },
+    // ---- The shininess exponent ----
+    Mistake {
+        id: "shininess-off-by-one",
+        models: BOTH,
+        edits: &[("material.shininess)", "material.shininess + 1.0)")],
+        exposed_by: &["low-shininess", "squashed-torus"],
+    },
+    Mistake {
+        id: "shininess-halved",
+        models: BOTH,
+        edits: &[("material.shininess)", "material.shininess / 2.0)")],
+        exposed_by: &["low-shininess", "high-shininess"],
+    },
+    // ---- Colours of the terms ----
+    Mistake {
+        id: "ambient-missing",
+        models: BOTH,
+        edits: &[("var colour = material.ambient * lighting.ambient;", "var colour = vec3<f32>(0.0);")],
+        exposed_by: &["ambient-only", "behind-light-grazing-view"],
+    },
+    Mistake {
+        id: "ambient-uses-diffuse",
+        models: BOTH,
+        edits: &[("material.ambient * lighting.ambient", "material.diffuse * lighting.ambient")],
+        exposed_by: &["ambient-only", "behind-light-grazing-view"],
+    },
+    Mistake {
+        id: "specular-uses-diffuse",
+        models: BOTH,
+        edits: &[("material.specular * light.specular", "material.diffuse * light.specular")],
+        exposed_by: &["high-shininess", "low-shininess"],
+    },
+    // ---- Attenuation ----
+    Mistake {
+        id: "attenuation-ignored",
+        models: BOTH,
+        edits: &[("att = 1.0 / (k.x + k.y * d + k.z * d * d);", "att = 1.0;")],
+        exposed_by: &["positional-inverse-distance", "positional-attenuation"],
+    },
+    Mistake {
+        id: "attenuation-inverse-square",
+        models: BOTH,
+        edits: &[("att = 1.0 / (k.x + k.y * d + k.z * d * d);", "att = 1.0 / (d * d);")],
+        exposed_by: &["positional-attenuation", "mixed-lights"],
+    },
+    Mistake {
+        id: "directional-attenuated",
+        models: BOTH,
+        edits: &[(
+            "l = normalize(-light.position.xyz);",
+            "l = normalize(-light.position.xyz); att = 1.0 / dot(light.attenuation, vec3<f32>(1.0));",
+        )],
+        exposed_by: &["directional-one", "non-uniform-scale"],
+    },
+    Mistake {
+        id: "attenuation-kl-kq-swapped",
+        models: BOTH,
+        edits: &[("k.x + k.y * d + k.z * d * d", "k.x + k.z * d + k.y * d * d")],
+        exposed_by: &["positional-attenuation", "mixed-lights"],
+    },
+    // ---- Lights ----
+    Mistake {
+        id: "light-by-modelview",
+        models: BOTH,
+        edits: &[(
+            "let light = lighting.lights[j];",
+            "var light = lighting.lights[j];\n        light.position = transforms.model_view * light.position;",
+        )],
+        exposed_by: &["positional-attenuation", "positional-inverse-distance"],
+    },
+    Mistake {
+        id: "directional-sign",
+        models: BOTH,
+        edits: &[("l = normalize(-light.position.xyz);", "l = normalize(light.position.xyz);")],
+        exposed_by: &["directional-one", "non-uniform-scale"],
+    },
+    Mistake {
+        id: "only-light-zero",
+        models: BOTH,
+        edits: &[("j < min(lighting.count, MAX_LIGHTS)", "j < min(lighting.count, 1u)")],
+        exposed_by: &["mixed-lights", "four-lights"],
+    },
+    Mistake {
+        id: "ignores-light-count",
+        models: BOTH,
+        edits: &[("j < min(lighting.count, MAX_LIGHTS)", "j < 4u")],
+        exposed_by: &["ambient-only", "mixed-lights"],
+    },
+    // ---- Interpolation ----
+    // The edit must hold in both answers, so it makes the FIRST varying linear: Gouraud's colour, Phong's
+    // eye-space position (Phong's normal stays perspective-correct).
+    Mistake {
+        id: "screen-space-interpolation",
+        models: BOTH,
+        edits: &[(
+            "@builtin(position) clip_position: vec4<f32>,\n    @location(0) ",
+            "@builtin(position) clip_position: vec4<f32>,\n    @location(0) @interpolate(linear) ",
+        )],
+        exposed_by: &["near-cube", "oblique-floor"],
     },
 ];
 
 #[cfg(test)]
 mod tests {
+    use std::collections::BTreeSet;
+
     use super::*;
+
+    const MESSAGES: &str = include_str!("../locales/en/mistakes.ftl");
+
+    /// The ids of the messages `mistake-…` defined in `text` (one message per line, `id = value`).
+    fn message_ids(text: &str) -> Vec<String> {
+        text.lines()
+            .filter(|line| line.starts_with("mistake-"))
+            .map(|line| line.split_once('=').map_or(line, |(id, _)| id).trim().to_string())
+            .collect()
+    }
+
+    #[test]
+    fn every_mistake_has_a_name_and_a_hint_and_no_message_is_left_over() {
+        let defined = message_ids(MESSAGES);
+        let unique: BTreeSet<&String> = defined.iter().collect();
+        assert_eq!(unique.len(), defined.len(), "a message is defined twice in mistakes.ftl");
+        let wanted: BTreeSet<String> = KNOWN.iter().flat_map(|m| [m.name_id(), m.hint_id()]).collect();
+        let defined: BTreeSet<String> = defined.into_iter().collect();
+        let missing: Vec<_> = wanted.difference(&defined).collect();
+        let extra: Vec<_> = defined.difference(&wanted).collect();
+        assert!(missing.is_empty(), "mistakes.ftl lacks {missing:?}");
+        assert!(extra.is_empty(), "mistakes.ftl defines messages no mistake has: {extra:?}");
+        for line in MESSAGES.lines().filter(|l| l.starts_with("mistake-")) {
+            let (_, value) = line.split_once(" = ").unwrap_or_else(|| panic!("not `id = value`: {line}"));
+            assert!(!value.trim().is_empty(), "empty message: {line}");
+            assert!(!value.contains('{') && !value.contains('}'), "unescaped brace (a Fluent placeable): {line}");
+        }
+    }
+
+    #[test]
+    fn every_mistake_is_exposed_by_two_catalog_scenes() {
+        let scenes = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes");
+        for m in KNOWN {
+            assert!(m.exposed_by.len() >= 2, "{}: exposed by {:?}; list at least two scenes", m.id, m.exposed_by);
+            for scene in m.exposed_by {
+                assert!(scenes.join(format!("{scene}.toml")).is_file(), "{}: no catalog scene {scene}", m.id);
+            }
+            let unique: BTreeSet<_> = m.exposed_by.iter().collect();
+            assert_eq!(unique.len(), m.exposed_by.len(), "{}: a scene listed twice", m.id);
+        }
+    }
 
     #[test]
     fn every_mistake_applies_to_its_model_answer_and_has_a_unique_id() {
         for m in KNOWN {
-            let (path, source) = shaders::reference(m.model);
-            let wrong = m.apply(source).unwrap_or_else(|| panic!("{}: {path} no longer contains `{}`", m.id, m.from));
-            assert_ne!(wrong, source);
-            shaders::validate(&wrong, path)
-                .unwrap_or_else(|e| panic!("{}: the mistaken shader must still compile: {e}", m.id));
+            for &model in m.models {
+                let (path, source) = shaders::reference(model);
+                let wrong =
+                    m.apply(source).unwrap_or_else(|| panic!("{}: {path} no longer contains {:?}", m.id, m.edits));
+                assert_ne!(wrong, source);
+                shaders::validate(&wrong, path)
+                    .unwrap_or_else(|e| panic!("{}: the mistaken shader must still compile: {e}", m.id));
+            }
             assert_eq!(KNOWN.iter().filter(|o| o.id == m.id).count(), 1, "{} twice", m.id);
         }
     }

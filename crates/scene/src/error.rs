@@ -84,6 +84,13 @@ pub enum ErrorKind {
         /// The operating system's message.
         reason: String,
     },
+    /// The scene file was read but cannot be scene text: longer than [`crate::MAX_SCENE_BYTES`], or not
+    /// UTF-8.
+    #[error("{reason}")]
+    NotSceneText {
+        /// What is wrong, and what to do.
+        reason: String,
+    },
     /// The text is not valid TOML.
     #[error("malformed TOML: {message}; fix the syntax here (see docs/SCENE_FORMAT.md for an example scene)")]
     Syntax {
@@ -162,12 +169,92 @@ pub enum ErrorKind {
         /// The operating system's message.
         reason: String,
     },
-    /// The OBJ file was read but is not a usable triangle mesh.
+    /// The OBJ file was read but is not a usable triangle mesh (a problem of the whole file, such as
+    /// having no faces; a problem of one line is [`ErrorKind::ObjLine`]).
     #[error("OBJ file {}: {reason}", obj.display())]
     ObjInvalid {
         /// The OBJ path.
         obj: PathBuf,
         /// What is wrong with it, and what to do.
+        reason: String,
+    },
+    /// `mesh.obj` names something other than a regular file (a directory, FIFO, device or socket). It
+    /// is refused before it is opened: reading a FIFO blocks and a device such as /dev/zero never ends.
+    #[error(
+        "OBJ file {} is {what}, not a regular file; `mesh.obj` must name an OBJ file (it was not opened: \
+         a FIFO would block and a device may never end)",
+        obj.display()
+    )]
+    ObjNotRegular {
+        /// The OBJ path.
+        obj: PathBuf,
+        /// What it is instead, with an article: "a directory", "a FIFO (named pipe)".
+        what: String,
+    },
+    /// One line of the OBJ file is malformed or refers to something that does not exist. Lines and OBJ
+    /// indices (vertices, normals) count from 1, as OBJ does.
+    #[error("OBJ file {}:{line}: {reason}", obj.display())]
+    ObjLine {
+        /// The OBJ path.
+        obj: PathBuf,
+        /// The 1-based line number in the OBJ file.
+        line: usize,
+        /// What is wrong with that line, and what to do.
+        reason: String,
+    },
+    /// The OBJ file passes one of the loader's limits ([`crate::mesh::MAX_OBJ_BYTES`],
+    /// [`crate::mesh::MAX_OBJ_LINE_BYTES`], [`crate::mesh::MAX_OBJ_TRIANGLES`], [`crate::MAX_VERTICES`]).
+    #[error(
+        "OBJ file {}{}: {what}; simplify the mesh to fewer faces and vertices (e.g. decimate it in a \
+         modelling tool)",
+        obj.display(),
+        line.map_or(String::new(), |l| format!(":{l}"))
+    )]
+    ObjTooLarge {
+        /// The OBJ path.
+        obj: PathBuf,
+        /// The line at which the limit was passed; `None` when the file's size alone is too large.
+        line: Option<usize>,
+        /// What passed which limit, in words ("more than 2097152 triangles ...").
+        what: String,
+    },
+    /// A finite number that the GPU cannot use as written: it overflows f32 (the type the shaders compute
+    /// in), rounds to zero where zero is invalid, or makes a product the shader computes overflow.
+    #[error("{value:e} {reason}")]
+    OutsideF32 {
+        /// The value written, or the product or length computed from it.
+        value: f64,
+        /// Why the GPU's f32 cannot hold it, and what to write instead.
+        reason: String,
+    },
+    /// A vertex lands so far outside the image that the rasterizers cannot place it: its window
+    /// position is beyond the guard band ([`crate::GUARD_BAND_PIXELS`]).
+    #[error(
+        "scene `{scene}`: vertex {vertex} lands at window position ({x:e}, {y:e}) pixels, beyond the guard \
+         band of ±{limit} pixels that the rasterizers support; {advice}"
+    )]
+    OutsideGuardBand {
+        /// The scene's `name`.
+        scene: String,
+        /// The first offending vertex (counted from 0, as the vertex buffer does).
+        vertex: usize,
+        /// Its window x in pixels.
+        x: f64,
+        /// Its window y in pixels (down).
+        y: f64,
+        /// The guard band's half-width in pixels.
+        limit: f64,
+        /// What to change, naming the field blamed.
+        advice: String,
+    },
+    /// The model transform puts the mesh where the camera cannot draw it: across the near or far plane,
+    /// or so far away that the shader's squared distances overflow f32. Blamed on the `model` field
+    /// without which the scene would resolve.
+    #[error("scene `{scene}`: {reason}")]
+    Placement {
+        /// The scene's `name`.
+        scene: String,
+        /// What goes wrong, and what to change.
         reason: String,
     },
     /// A vertex whose normal is zero: it belongs to no triangle, or its faces' normals cancel.
@@ -181,7 +268,8 @@ pub enum ErrorKind {
         /// Why its normal does not exist.
         reason: String,
     },
-    /// The mesh would have more vertices than [`crate::MAX_VERTICES`].
+    /// A generated mesh would have more vertices than [`crate::MAX_VERTICES`] (an OBJ that does is
+    /// [`ErrorKind::ObjTooLarge`]).
     #[error("the mesh would have {vertices} vertices, more than the {max} allowed; lower its tessellation")]
     MeshTooLarge {
         /// The vertex count the parameters ask for.

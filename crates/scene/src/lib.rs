@@ -21,24 +21,32 @@
 
 #![warn(missing_docs)]
 
+mod builtin;
 mod camera;
 mod catalog;
 mod error;
 mod format;
 mod frame;
+mod gpu_range;
 mod hash;
+mod memory;
 pub mod mesh;
 mod resolve;
+mod resolve_check;
 mod scene;
 mod source;
 mod validate;
 
+pub use builtin::{builtin_catalog, BUILTIN_FILES};
 pub use camera::{Camera, ModelTransform};
-pub use catalog::catalog;
+pub use catalog::{catalog, catalog_with_skipped, Catalog, SkipReason, Skipped};
 pub use error::{ErrorKind, Position, SceneError};
 pub use format::FORMAT_VERSION;
 pub use frame::{Frame, Light, Lighting, Material, MeshData, ShadingModel, Specialisation, Transforms, Uniforms};
-pub use mesh::{Mesh, MeshSpec, NormalSource, Shape, MAX_VERTICES};
+pub use gpu_range::{MAX_DIRECTION_LENGTH, MIN_DIRECTION_LENGTH};
+pub use memory::catalog_from_memory;
+pub use mesh::{Mesh, MeshSource, MeshSpec, NormalSource, Shape, MAX_VERTICES};
 pub use resolve::{DECOY_LIGHTS, DEPTH_MARGIN, MIN_SCALE_RATIO, ZERO_LIGHT};
-pub use scene::{LightKind, Scene, SceneLight, SceneMaterial, UnusedSlots};
+pub use resolve_check::{GUARD_BAND_PIXELS, MAX_SHADED_DISTANCE};
+pub use scene::{LightKind, Scene, SceneLight, SceneMaterial, UnusedSlots, MAX_SCENE_BYTES};
 pub use validate::MAX_IMAGE_SIZE;

@@ -1,6 +1,6 @@
 //! A validated [`Scene`] → the [`Frame`] a GPU receives: f64 math, rounded once to f32 at the end.
 
-use glam::{DMat3, DMat4, DVec3, DVec4};
+use glam::{DMat3, DMat4, DVec3};
 
 use crate::error::{ErrorKind, SceneError};
 use crate::frame::{Frame, Light, Lighting, Material, MeshData, Transforms, Uniforms};
@@ -68,7 +68,12 @@ impl Scene {
     ///
     /// Errors: [`ErrorKind::SingularModel`] when K does not exist; [`ErrorKind::OutsideDepthRange`] when a
     /// vertex's clip-space z (from the f32 matrices) is not inside [0, w] by [`DEPTH_MARGIN`], i.e. the
-    /// geometry crosses the near or far plane (renderers may reject or clip such scenes differently).
+    /// geometry crosses the near or far plane (renderers may reject or clip such scenes differently), or
+    /// [`ErrorKind::Placement`] when the model's scale or translation is what puts it there;
+    /// [`ErrorKind::OutsideGuardBand`] when a vertex lands beyond [`crate::GUARD_BAND_PIXELS`];
+    /// [`ErrorKind::OutsideF32`] when an f32 of the frame is not finite, or a vertex is farther than
+    /// [`crate::MAX_SHADED_DISTANCE`] from a positional light; [`ErrorKind::Placement`] when it is that far
+    /// from the eye. Each names the field to change (see `resolve_check`).
     pub fn frame(&self) -> Result<Frame, SceneError> {
         let view = self.camera.view();
         let model_view = view * self.model.matrix();
@@ -88,7 +93,6 @@ impl Scene {
             normals: self.mesh.normals.iter().map(|n| f32s(n.to_array())).collect(),
             indices: self.mesh.triangles.iter().flatten().copied().collect(),
         };
-        self.check_depth(&transforms, &mesh)?;
 
         let mut lights = match self.unused_slots {
             UnusedSlots::Decoy => DECOY_LIGHTS,
@@ -117,33 +121,8 @@ impl Scene {
                 shininess: m.shininess as f32,
             },
         };
-        Ok(Frame { width: self.width, height: self.height, mesh, uniforms })
-    }
-
-    /// Every vertex must have DEPTH_MARGIN · w ≤ z ≤ (1 − DEPTH_MARGIN) · w in clip space, computed
-    /// from the f32 matrices and positions the GPU gets (in f64 arithmetic).
-    fn check_depth(&self, t: &Transforms, mesh: &MeshData) -> Result<(), SceneError> {
-        let to_d = |m: &[[f32; 4]; 4]| DMat4::from_cols_array_2d(&m.map(|c| c.map(f64::from)));
-        let (mv, p) = (to_d(&t.model_view), to_d(&t.projection));
-        for (vertex, q) in mesh.positions.iter().enumerate() {
-            let eye = mv * DVec4::from((DVec3::from_array(q.map(f64::from)), 1.0));
-            let clip = p * eye;
-            let inside = clip.w > 0.0 && clip.z >= DEPTH_MARGIN * clip.w && clip.z <= (1.0 - DEPTH_MARGIN) * clip.w;
-            if !inside {
-                return Err(SceneError {
-                    file: self.file.clone(),
-                    position: self.positions.near,
-                    field: Some("camera.near".into()),
-                    kind: Box::new(ErrorKind::OutsideDepthRange {
-                        scene: self.name.clone(),
-                        vertex,
-                        depth: -eye.z,
-                        near: self.camera.near,
-                        far: self.camera.far,
-                    }),
-                });
-            }
-        }
-        Ok(())
+        let frame = Frame { width: self.width, height: self.height, mesh, uniforms };
+        self.check_frame(&frame)?;
+        Ok(frame)
     }
 }

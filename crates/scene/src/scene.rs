@@ -1,5 +1,6 @@
 //! The validated scene, and loading it from a file.
 
+use std::io::Read;
 use std::path::{Path, PathBuf};
 
 use glam::DVec3;
@@ -7,7 +8,7 @@ use glam::DVec3;
 use crate::camera::{Camera, ModelTransform};
 use crate::error::{ErrorKind, Position, SceneError};
 use crate::format::{RawScene, RawVersion, FORMAT_VERSION};
-use crate::mesh::{Mesh, MeshSpec};
+use crate::mesh::{Mesh, MeshSource, MeshSpec};
 use crate::source::Source;
 use crate::validate;
 
@@ -65,11 +66,24 @@ pub enum UnusedSlots {
     Zero,
 }
 
+/// The largest scene file [`Scene::load`] reads. Scene files are a few KB (the catalog's largest is
+/// 1.3 KB); the cap keeps `scene = /dev/zero` or a mistyped path to a huge file from filling memory.
+pub const MAX_SCENE_BYTES: u64 = 1 << 20;
+
 /// Positions of the fields that [`Scene::frame`] may blame; `None` where the field was defaulted.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub(crate) struct FieldPositions {
+    /// `camera.near`, or `camera.eye` where near is defaulted (the camera table is always there).
     pub near: Option<Position>,
+    pub far: Option<Position>,
+    pub fov: Option<Position>,
+    pub eye: Option<Position>,
     pub scale: Option<Position>,
+    pub translate: Option<Position>,
+    /// The `shape` or `obj` line.
+    pub mesh: Option<Position>,
+    /// Each light's `direction` or `position`.
+    pub lights: Vec<Option<Position>>,
 }
 
 /// A validated scene: every number finite and in range, the mesh built, the camera and model matrices
@@ -107,11 +121,32 @@ pub struct Scene {
 
 impl Scene {
     /// Reads and parses the scene file at `path` (see [`Scene::parse`]). OBJ paths in it are relative to
-    /// the file's directory.
+    /// the file's directory. At most [`MAX_SCENE_BYTES`] are read.
     pub fn load(path: impl AsRef<Path>) -> Result<Scene, SceneError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| SceneError::new(path, ErrorKind::Read { reason: e.to_string() }))?;
+        let error = |reason: String| SceneError::new(path, ErrorKind::NotSceneText { reason });
+        let read_error = |e: std::io::Error| SceneError::new(path, ErrorKind::Read { reason: e.to_string() });
+        let file = std::fs::File::open(path).map_err(read_error)?;
+        let mut bytes = Vec::new();
+        // One byte past the cap tells a file of exactly the cap from a longer one.
+        file.take(MAX_SCENE_BYTES + 1).read_to_end(&mut bytes).map_err(read_error)?;
+        if bytes.len() as u64 > MAX_SCENE_BYTES {
+            return Err(error(format!(
+                "the file is longer than MAX_SCENE_BYTES = {MAX_SCENE_BYTES} bytes, which no scene needs; \
+                 name a scene file (.toml, a few KB)"
+            )));
+        }
+        let text = String::from_utf8(bytes).map_err(|e| {
+            let at = e.utf8_error().valid_up_to();
+            let position = Position::of_offset(std::str::from_utf8(&e.as_bytes()[..at]).unwrap_or(""), at);
+            SceneError {
+                position: Some(position),
+                ..error(format!(
+                    "the file is not UTF-8 (byte 0x{:02X} here, e.g. Latin-1 text); save it as UTF-8",
+                    e.as_bytes()[at]
+                ))
+            }
+        })?;
         Scene::parse(&text, path)
     }
 
@@ -121,6 +156,12 @@ impl Scene {
     /// every value (finite, in range), the mesh (built, normals non-degenerate), and finally that the
     /// scene resolves ([`Scene::frame`]: normal matrix exists, geometry inside the depth range).
     pub fn parse(text: &str, path: impl AsRef<Path>) -> Result<Scene, SceneError> {
+        Scene::parse_with_meshes(text, path, MeshSource::Files)
+    }
+
+    /// [`Scene::parse`], reading an OBJ mesh (`mesh.obj`) from `meshes`: the file system, or memory (a
+    /// binary that carries its catalog). See [`MeshSource::Memory`] for the path it looks up.
+    pub fn parse_with_meshes(text: &str, path: impl AsRef<Path>, meshes: MeshSource<'_>) -> Result<Scene, SceneError> {
         let source = Source { path: path.as_ref(), text };
         let version: RawVersion = toml::from_str(text).map_err(|e| source.toml_error(&e, true))?;
         match &version.format {
@@ -132,7 +173,7 @@ impl Scene {
             None => return Err(source.error(0..0, "format", ErrorKind::Format { found: None })),
         }
         let raw: RawScene = toml::from_str(text).map_err(|e| source.toml_error(&e, false))?;
-        let scene = validate::scene(raw, &source)?;
+        let scene = validate::scene(raw, &source, meshes)?;
         scene.frame()?;
         Ok(scene)
     }

@@ -34,10 +34,16 @@ impl Source<'_> {
         let position = offset.map(|o| Position::of_offset(self.text, o));
         let table = offset.map(|o| table_at(self.text, o)).unwrap_or_default();
         let quoted = backquoted(&message);
-        let field = if message.starts_with("missing field") || message.starts_with("unknown field") {
+        let header = offset.and_then(|o| header_at(self.text, o));
+        let field = if message.starts_with("unknown field")
+            && header.as_deref().zip(quoted).is_some_and(|(h, key)| h == key || h.ends_with(&format!(".{key}")))
+        {
+            // An unknown table (`[extra]`, `[camera.extra]`): the key is the header itself, not a key in it.
+            header
+        } else if message.starts_with("missing field") || message.starts_with("unknown field") {
             quoted.map(|key| join(&table, key))
-        } else if let Some(header) = offset.and_then(|o| header_at(self.text, o)) {
-            Some(header)
+        } else if header.is_some() {
+            header
         } else {
             offset.and_then(|o| key_at(self.text, o)).map(|key| join(&table, &key))
         }

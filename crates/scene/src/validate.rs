@@ -13,7 +13,8 @@ use crate::error::{ErrorKind, Position, SceneError};
 use crate::format::{
     RawCamera, RawLight, RawLightKind, RawMaterial, RawMesh, RawModel, RawNormals, RawScene, RawShape, RawUnusedSlots,
 };
-use crate::mesh::{MeshSpec, NormalSource, Shape};
+use crate::gpu_range::{self, Factor, Product};
+use crate::mesh::{MeshSource, MeshSpec, NormalSource, Shape};
 use crate::scene::{FieldPositions, LightKind, Scene, SceneLight, SceneMaterial, UnusedSlots};
 use crate::source::Source;
 
@@ -22,7 +23,7 @@ pub const MAX_IMAGE_SIZE: u32 = 8192;
 
 /// Defaults for fields a scene may leave out (documented in docs/SCENE_FORMAT.md).
 const DEFAULT_IMAGE_SIZE: u32 = 256;
-const DEFAULT_FOV_Y_DEGREES: f64 = 45.0;
+pub(crate) const DEFAULT_FOV_Y_DEGREES: f64 = 45.0;
 const DEFAULT_NEAR: f64 = 0.1;
 const DEFAULT_FAR: f64 = 100.0;
 
@@ -41,17 +42,27 @@ impl Check<'_, '_> {
         self.src.error(span, field, kind)
     }
 
+    /// A finite number that f32 holds too: every scene number reaches the GPU, in f32, one way or another.
     fn finite(&self, v: &Spanned<f64>, field: &str) -> Result<f64> {
         let x = *v.get_ref();
         if !x.is_finite() {
             return Err(self.err(v.span(), field, ErrorKind::NotFinite { value: x }));
         }
+        if gpu_range::overflows(x) {
+            let reason = gpu_range::overflow_reason(None);
+            return Err(self.err(v.span(), field, ErrorKind::OutsideF32 { value: x, reason }));
+        }
         Ok(x)
     }
 
+    /// Three numbers, each as [`Check::finite`].
     fn vec3(&self, v: &Spanned<[f64; 3]>, field: &str) -> Result<DVec3> {
         if let Some(&x) = v.get_ref().iter().find(|x| !x.is_finite()) {
             return Err(self.err(v.span(), field, ErrorKind::NotFinite { value: x }));
+        }
+        if let Some((i, &x)) = v.get_ref().iter().enumerate().find(|(_, x)| gpu_range::overflows(**x)) {
+            let reason = gpu_range::overflow_reason(Some(i));
+            return Err(self.err(v.span(), field, ErrorKind::OutsideF32 { value: x, reason }));
         }
         Ok(DVec3::from_array(*v.get_ref()))
     }
@@ -83,8 +94,9 @@ impl Check<'_, '_> {
     }
 }
 
-/// Validates a parsed file into a [`Scene`] (everything except the checks of [`Scene::frame`]).
-pub(crate) fn scene(raw: RawScene, src: &Source) -> Result<Scene> {
+/// Validates a parsed file into a [`Scene`] (everything except the checks of [`Scene::frame`]), reading
+/// an OBJ mesh from `meshes`.
+pub(crate) fn scene(raw: RawScene, src: &Source, meshes: MeshSource<'_>) -> Result<Scene> {
     let c = Check { src };
     let name = raw.name.get_ref().clone();
     let name_ok = !name.is_empty()
@@ -106,8 +118,8 @@ pub(crate) fn scene(raw: RawScene, src: &Source) -> Result<Scene> {
             (*image.width.get_ref(), *image.height.get_ref())
         }
     };
-    let (camera, near_position) = camera(&c, &raw.camera)?;
-    let (model, scale_position) = model(&c, raw.model.as_ref())?;
+    let (camera, mut positions) = camera(&c, &raw.camera)?;
+    let model = model(&c, raw.model.as_ref(), &mut positions)?;
     let ambient = raw.ambient.as_ref().map_or(Ok(DVec3::ZERO), |a| c.non_negative(a, "ambient"))?;
     if raw.lights.len() > 4 {
         let kind = ErrorKind::TooManyLights { count: raw.lights.len() };
@@ -115,13 +127,21 @@ pub(crate) fn scene(raw: RawScene, src: &Source) -> Result<Scene> {
     }
     let lights = raw.lights.iter().enumerate().map(|(i, l)| light(&c, l, i)).collect::<Result<Vec<_>>>()?;
     let material = material(&c, &raw.material)?;
+    colour_products(&c, &raw, &lights, &material, ambient)?;
+    positions.lights = raw
+        .lights
+        .iter()
+        .map(|l| l.direction.as_ref().or(l.position.as_ref()))
+        .map(|v| v.map(|v| c.position(v.span())))
+        .collect();
     let unused_slots = match raw.unused_slots.as_ref().map(|u| *u.get_ref()) {
         None | Some(RawUnusedSlots::Decoy) => UnusedSlots::Decoy,
         Some(RawUnusedSlots::Zero) => UnusedSlots::Zero,
     };
     let (mesh_spec, mesh_span) = mesh(&c, &raw.mesh)?;
     let raw_mesh = raw.mesh.get_ref();
-    let mesh = mesh_spec.build().map_err(|kind| {
+    positions.mesh = Some(c.position(mesh_span.clone()));
+    let mesh = mesh_spec.build_from(meshes).map_err(|kind| {
         let field = match &kind {
             ErrorKind::Conflict { .. } => "mesh.normals",
             _ if matches!(mesh_spec.shape, Shape::Obj { .. }) => "mesh.obj",
@@ -148,11 +168,47 @@ pub(crate) fn scene(raw: RawScene, src: &Source) -> Result<Scene> {
         lights,
         material,
         unused_slots,
-        positions: FieldPositions { near: Some(near_position), scale: scale_position },
+        positions,
     })
 }
 
-fn camera(c: &Check, raw: &RawCamera) -> Result<(Camera, Position)> {
+/// The colour products the shader forms, I_a × C_a and for each light C_l × C_m (diffuse, specular),
+/// must not overflow f32, nor their sum.
+fn colour_products(
+    c: &Check,
+    raw: &RawScene,
+    lights: &[SceneLight],
+    material: &SceneMaterial,
+    ambient: DVec3,
+) -> Result<()> {
+    let factor = |field: String, span: Range<usize>, value: DVec3| Factor { field, span, value };
+    let m = &raw.material;
+    let mut products = Vec::new();
+    if let Some(a) = &raw.ambient {
+        products.push(Product {
+            material: factor("material.ambient".into(), m.ambient.span(), material.ambient),
+            light: factor("ambient".into(), a.span(), ambient),
+        });
+    }
+    for (i, (raw_light, light)) in raw.lights.iter().zip(lights).enumerate() {
+        products.push(Product {
+            material: factor("material.diffuse".into(), m.diffuse.span(), material.diffuse),
+            light: factor(format!("lights[{i}].diffuse"), raw_light.diffuse.span(), light.diffuse),
+        });
+        products.push(Product {
+            material: factor("material.specular".into(), m.specular.span(), material.specular),
+            light: factor(format!("lights[{i}].specular"), raw_light.specular.span(), light.specular),
+        });
+    }
+    match gpu_range::product_overflow(&products) {
+        None => Ok(()),
+        Some((f, channel, reason)) => {
+            Err(c.err(f.span, &f.field, ErrorKind::OutsideF32 { value: f.value[channel], reason }))
+        }
+    }
+}
+
+fn camera(c: &Check, raw: &RawCamera) -> Result<(Camera, FieldPositions)> {
     let eye = c.vec3(&raw.eye, "camera.eye")?;
     let target = c.vec3_or(&raw.target, "camera.target", DVec3::ZERO)?;
     let up = c.vec3_or(&raw.up, "camera.up", DVec3::Y)?;
@@ -189,12 +245,19 @@ fn camera(c: &Check, raw: &RawCamera) -> Result<(Camera, Position)> {
             .into();
         return Err(c.err(span, "camera.up", ErrorKind::Camera { reason }));
     }
-    let near_position = c.position(span_of(&raw.near));
-    Ok((Camera { eye, target, up, fov_y_degrees, near, far }, near_position))
+    let at = |v: &Option<Spanned<f64>>| v.as_ref().map(|v| c.position(v.span()));
+    let positions = FieldPositions {
+        near: Some(c.position(span_of(&raw.near))),
+        far: at(&raw.far),
+        fov: at(&raw.fov_y_degrees),
+        eye: Some(c.position(raw.eye.span())),
+        ..FieldPositions::default()
+    };
+    Ok((Camera { eye, target, up, fov_y_degrees, near, far }, positions))
 }
 
-fn model(c: &Check, raw: Option<&RawModel>) -> Result<(ModelTransform, Option<Position>)> {
-    let Some(raw) = raw else { return Ok((ModelTransform::default(), None)) };
+fn model(c: &Check, raw: Option<&RawModel>, positions: &mut FieldPositions) -> Result<ModelTransform> {
+    let Some(raw) = raw else { return Ok(ModelTransform::default()) };
     let translate = c.vec3_or(&raw.translate, "model.translate", DVec3::ZERO)?;
     let axis = c.vec3_or(&raw.rotate_axis, "model.rotate_axis", DVec3::Y)?;
     let rotate_degrees = raw.rotate_degrees.as_ref().map_or(Ok(0.0), |d| c.finite(d, "model.rotate_degrees"))?;
@@ -204,8 +267,9 @@ fn model(c: &Check, raw: Option<&RawModel>) -> Result<(ModelTransform, Option<Po
         let reason = "the rotation axis is zero, so it has no direction; give a non-zero axis".into();
         c.err(span, "model.rotate_axis", ErrorKind::Conflict { reason })
     })?;
-    let scale_position = raw.scale.as_ref().map(|s| c.position(s.span()));
-    Ok((ModelTransform { translate, rotate_axis, rotate_degrees, scale }, scale_position))
+    positions.scale = raw.scale.as_ref().map(|s| c.position(s.span()));
+    positions.translate = raw.translate.as_ref().map(|s| c.position(s.span()));
+    Ok(ModelTransform { translate, rotate_axis, rotate_degrees, scale })
 }
 
 fn light(c: &Check, raw: &RawLight, i: usize) -> Result<SceneLight> {
@@ -227,6 +291,10 @@ fn light(c: &Check, raw: &RawLight, i: usize) -> Result<SceneLight> {
             if direction == DVec3::ZERO {
                 let reason = "the direction is zero, so the light goes nowhere; give a non-zero direction".into();
                 return Err(c.err(d.span(), &field("direction"), ErrorKind::Conflict { reason }));
+            }
+            let length = gpu_range::length(direction);
+            if let Some(reason) = gpu_range::direction_problem(length) {
+                return Err(c.err(d.span(), &field("direction"), ErrorKind::OutsideF32 { value: length, reason }));
             }
             LightKind::Directional { direction }
         }
@@ -250,9 +318,18 @@ fn light(c: &Check, raw: &RawLight, i: usize) -> Result<SceneLight> {
         None => DVec3::X,
         Some(a) => {
             let att = c.non_negative(a, &field("attenuation"))?;
-            if att == DVec3::ZERO && matches!(kind, LightKind::Positional { .. }) {
+            let positional = matches!(kind, LightKind::Positional { .. });
+            if att == DVec3::ZERO && positional {
                 let reason = "attenuation [0, 0, 0] divides by zero; use [1, 0, 0] for none, [0, 1, 0] for 1/d".into();
                 return Err(c.err(a.span(), &field("attenuation"), ErrorKind::Conflict { reason }));
+            }
+            if positional && att.to_array().iter().all(|&k| gpu_range::zero_on_gpu(k)) {
+                let reason = "is the largest coefficient, and every coefficient is below f32's smallest normal \
+                              value 1.2e-38, so on the GPU the attenuation is [0, 0, 0] and 1 / (kc + kl d + kq d²) \
+                              divides by zero; use [1, 0, 0] for none, [0, 1, 0] for 1/d"
+                    .into();
+                let value = att.max_element();
+                return Err(c.err(a.span(), &field("attenuation"), ErrorKind::OutsideF32 { value, reason }));
             }
             att
         }

@@ -176,3 +176,48 @@ fn coarse_tessellation_hides_the_highlight_from_the_vertices() {
         assert!((max_at_vertices.0..=max_at_vertices.1).contains(&best), "{name}: {best}");
     }
 }
+
+/// Issue 9, item 10: entries named `*.toml` that are not scene files are named, with the reason, and a
+/// FIFO among them is never opened (the listing runs on a thread, so a regression fails, not hangs).
+#[test]
+fn entries_that_are_not_scene_files_are_named_with_the_reason() {
+    use shadecheck_scene::{catalog_with_skipped, SkipReason};
+    let dir = std::env::temp_dir().join(format!("shadecheck-scene-catalog-skipped-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("folder.toml")).unwrap();
+    std::fs::copy(catalog_dir().join("cube.toml"), dir.join("cube.toml")).unwrap();
+    std::fs::write(dir.join("notes.txt"), "not a scene, not skipped either").unwrap();
+    #[cfg(unix)]
+    {
+        std::os::unix::fs::symlink(dir.join("nowhere"), dir.join("dangling.toml")).unwrap();
+        std::os::unix::fs::symlink(catalog_dir().join("torus.toml"), dir.join("linked.toml")).unwrap();
+    }
+    let fifo = std::process::Command::new("mkfifo").arg(dir.join("pipe.toml")).status().is_ok_and(|s| s.success());
+
+    let (tx, rx) = std::sync::mpsc::channel();
+    let listed = dir.clone();
+    std::thread::spawn(move || tx.send(catalog_with_skipped(&listed)).unwrap());
+    let found = rx.recv_timeout(std::time::Duration::from_secs(20)).expect("listing the catalog blocked").unwrap();
+
+    let names: Vec<&str> = found.scenes.iter().map(|(_, s)| s.name.as_str()).collect();
+    let mut skipped: Vec<(String, SkipReason)> = found
+        .skipped
+        .iter()
+        .map(|s| (s.path.file_name().unwrap().to_string_lossy().into_owned(), s.reason.clone()))
+        .collect();
+    skipped.sort_by(|a, b| a.0.cmp(&b.0));
+    let mut expected = vec![("folder.toml".to_string(), SkipReason::Directory)];
+    if cfg!(unix) {
+        assert_eq!(names, ["cube", "torus"], "a symlink to a scene file is a scene");
+        expected.insert(0, ("dangling.toml".into(), SkipReason::DanglingSymlink));
+    }
+    if fifo {
+        expected.push(("pipe.toml".into(), SkipReason::NotRegular { what: "a FIFO (named pipe)".into() }));
+    }
+    assert_eq!(skipped, expected);
+    let shown = found.skipped.iter().find(|s| s.reason == SkipReason::Directory).unwrap().to_string();
+    assert_eq!(shown, format!("{}: skipped: it is a directory, not a scene file", dir.join("folder.toml").display()));
+    // `catalog` still loads the same scenes.
+    assert_eq!(catalog(&dir).unwrap().len(), found.scenes.len());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

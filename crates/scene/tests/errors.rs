@@ -179,7 +179,9 @@ fn geometry_crossing_the_near_or_far_plane() {
         other => panic!("{other:?}"),
     }
     assert!(e.to_string().contains("scene `tiny`"), "{e}");
-    assert_error(&with("far = 20", "far = 5.5"), "near = 1", "camera.near");
+    // Beyond the far plane: the far plane is blamed, at its own line.
+    let e = assert_error(&with("far = 20", "far = 5.5"), "far = 5.5", "camera.far");
+    assert!(matches!(*e.kind, ErrorKind::OutsideDepthRange { .. }), "{e:?}");
 }
 
 #[test]
@@ -260,12 +262,14 @@ fn missing_obj_file_names_it_and_the_scene_line() {
 
 #[test]
 fn degenerate_mesh_normal() {
-    // Two copies of one triangle with opposite windings: the shared vertices' face normals cancel.
+    // Two copies of one triangle with opposite windings: the shared vertices' face normals cancel. The
+    // vertex is named as the OBJ numbers it (from 1), at its `v` line.
     let dir = temp_dir("degenerate");
-    let (path, _) = obj_scene(&dir, Some("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 2\n"));
+    let (path, _) = obj_scene(&dir, Some("# two faces\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 2\n"));
     let e = Scene::load(&path).unwrap_err();
-    assert!(matches!(*e.kind, ErrorKind::DegenerateNormal { vertex: 0, .. }), "{e:?}");
+    assert!(matches!(*e.kind, ErrorKind::ObjLine { line: 2, .. }), "{e:?}");
     assert_eq!(e.field.as_deref(), Some("mesh.obj"));
-    assert!(e.to_string().contains("vertex 0 has no normal"), "{e}");
+    let message = e.to_string();
+    assert!(message.contains("meshes/thing.obj:2: vertex 1 has no normal"), "{message}");
     std::fs::remove_dir_all(dir).unwrap();
 }

@@ -1,25 +1,38 @@
 //! The project's WGSL and everything that reads WGSL without a GPU: naga parsing and validation with
-//! diagnostics that point at the line, the pipeline constants that specialise a shader for a scene,
-//! a plain-data reflection of a module's interface checked against the student contract, and the byte
-//! layout of the three uniform blocks.
+//! diagnostics that point at the line, the static checks that protect a GPU from a shader, the
+//! pipeline constants that specialise a shader for a scene, a plain-data reflection of a module's
+//! interface checked against the student contract, and the byte layout of the three uniform blocks.
 //!
-//! Data flow: source → [`validate`] → [`Validated`] → ([`interface`] → [`check_interface`]) and
-//! ([`Validated::pipeline_constants`] → the GPU pipeline). [`pack`] turns `scene::Uniforms` into the
-//! bytes of the uniform buffers; its tests prove the offsets against naga's layout of the contract.
+//! Data flow: source (at most [`MAX_SOURCE_BYTES`], a byte-order mark ignored) → [`validate`] →
+//! [`Validated`] → ([`interface`] → [`check_interface`]), ([`lint`]: loops that never end, private
+//! memory over [`PRIVATE_MEMORY_BUDGET`]) and ([`Validated::for_pipeline`]: overrides folded,
+//! varyings [`canonicalise`]d → the GPU pipeline, as naga IR). [`pack`] turns `scene::Uniforms` into
+//! the bytes of the uniform buffers; its tests prove the offsets against naga's layout of the contract.
+//!
+//! Every problem is plain data with a stable `id()` (for translated messages) and an English `Display`
+//! that names the file, line and column where it has one.
 //!
 //! This crate never links wgpu.
 
+mod canonical;
 mod interface;
+mod lint;
+mod nesting;
 mod pack;
+mod source;
 mod specialise;
 mod validate;
 
+pub use canonical::canonicalise;
 pub use interface::{
-    check_interface, interface, BindingInfo, EntryPointInfo, Interface, InterfaceProblem, IoInfo, MemberInfo, Stage,
+    check_interface, interface, BindingInfo, DeclarationInfo, EntryPointInfo, Interface, InterfaceProblem, IoInfo,
+    MemberInfo, Stage,
 };
+pub use lint::{lint, LintProblem, PRIVATE_MEMORY_BUDGET};
 pub use pack::{
     pack, pack_lighting, pack_material, pack_transforms, UniformBytes, LIGHTING_SIZE, MATERIAL_SIZE, TRANSFORMS_SIZE,
 };
+pub use source::{snippet, Location, MAX_SOURCE_BYTES};
 pub use specialise::{fold_overrides, override_constants, ATTENUATION, MAX_LIGHTS, SPECULAR};
 pub use validate::{validate, ShaderError, Validated};
 

@@ -61,6 +61,17 @@ pub fn fold_overrides(validated: &Validated, constants: &[(String, f64)]) -> Res
         })
 }
 
+impl Validated {
+    /// The module a GPU compiles for `specialisation`: a copy of this one with the pipeline constants
+    /// folded in ([`fold_overrides`] with [`Validated::pipeline_constants`]) and the varyings
+    /// canonical ([`crate::canonicalise`]). The source is parsed once; each specialisation costs a copy.
+    pub fn for_pipeline(&self, specialisation: Option<&Specialisation>) -> Result<naga::Module, ShaderError> {
+        let mut module = fold_overrides(self, &self.pipeline_constants(specialisation))?;
+        crate::canonicalise(&mut module);
+        Ok(module)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -130,5 +141,20 @@ mod tests {
         assert!(fold_overrides(&shader, &[]).is_ok());
         let err = fold_overrides(&shader, &override_constants(&Specialisation::FULL)).unwrap_err();
         assert!(err.to_string().contains("MAX_LIGHTS"), "{err}");
+    }
+
+    #[test]
+    fn a_module_for_a_pipeline_is_folded_and_valid() {
+        for shader in reference_shaders() {
+            let spec = Specialisation { light_count: 2, specular: false, attenuation: true };
+            let module = shader.for_pipeline(Some(&spec)).unwrap_or_else(|e| panic!("{}: {e}", shader.path));
+            let max_lights = module.constants.iter().find(|(_, c)| c.name.as_deref() == Some(MAX_LIGHTS)).unwrap().1;
+            assert_eq!(module.global_expressions[max_lights.init], naga::Expression::Literal(naga::Literal::U32(2)));
+            naga::valid::Validator::new(naga::valid::ValidationFlags::all(), Default::default())
+                .validate_resolved_overrides(&module)
+                .unwrap_or_else(|e| panic!("{}: {e}", shader.path));
+            // The validated module itself is untouched: the next specialisation starts from it.
+            assert_eq!(shader.declared_overrides().len(), 3);
+        }
     }
 }

@@ -6,7 +6,9 @@
 
 mod cube;
 mod obj;
+mod obj_parse;
 mod plane;
+mod source;
 mod sphere;
 mod torus;
 
@@ -18,8 +20,11 @@ use lighting::NormalWeighting;
 use crate::error::ErrorKind;
 
 pub use cube::cube;
-pub use obj::load_obj;
+pub(crate) use obj::describe;
+pub use obj::{load_obj, parse_obj};
+pub use obj_parse::{MAX_OBJ_BYTES, MAX_OBJ_LINE_BYTES, MAX_OBJ_TRIANGLES};
 pub use plane::plane;
+pub use source::{normalize_path, MeshSource};
 pub use sphere::sphere;
 pub use torus::torus;
 
@@ -110,12 +115,21 @@ pub struct MeshSpec {
 }
 
 impl MeshSpec {
-    /// Builds the mesh: generates or loads the shape, then recomputes the normals if asked.
+    /// Builds the mesh: generates or loads the shape (an OBJ from the file system), then recomputes the
+    /// normals if asked.
     ///
-    /// Errors: [`ErrorKind::MeshTooLarge`] above [`MAX_VERTICES`], [`ErrorKind::ObjRead`] /
-    /// [`ErrorKind::ObjInvalid`] for OBJ problems, [`ErrorKind::DegenerateNormal`] for a vertex without a
-    /// normal, [`ErrorKind::Conflict`] for a normal source the shape cannot give.
+    /// Errors: [`ErrorKind::MeshTooLarge`] above [`MAX_VERTICES`], [`ErrorKind::ObjRead`],
+    /// [`ErrorKind::ObjNotRegular`], [`ErrorKind::ObjLine`], [`ErrorKind::ObjInvalid`] and
+    /// [`ErrorKind::ObjTooLarge`] for OBJ problems (see [`load_obj`]), [`ErrorKind::DegenerateNormal`] for
+    /// a generated vertex without a normal (an OBJ's is an [`ErrorKind::ObjLine`] at its `v` line),
+    /// [`ErrorKind::Conflict`] for a normal source the shape cannot give.
     pub fn build(&self) -> Result<Mesh, ErrorKind> {
+        self.build_from(MeshSource::Files)
+    }
+
+    /// [`MeshSpec::build`], reading an OBJ from `source` (the file system or memory).
+    pub fn build_from(&self, source: MeshSource<'_>) -> Result<Mesh, ErrorKind> {
+        let mut obj = None;
         let (mesh, has_normals) = match &self.shape {
             Shape::Sphere { radius, stacks, slices } => (sphere(*radius, *stacks, *slices)?, true),
             Shape::Cube { size } => (cube(*size), true),
@@ -123,7 +137,13 @@ impl MeshSpec {
             Shape::Torus { major_radius, minor_radius, rings, sides } => {
                 (torus(*major_radius, *minor_radius, *rings, *sides)?, true)
             }
-            Shape::Obj { path } => load_obj(path)?,
+            Shape::Obj { path } => {
+                let mut read = obj::read(path, source)?;
+                let mesh = std::mem::take(&mut read.mesh);
+                let has_normals = read.has_normals;
+                obj = Some((path, read));
+                (mesh, has_normals)
+            }
         };
         let is_obj = matches!(self.shape, Shape::Obj { .. });
         let normals = match self.normals {
@@ -143,9 +163,35 @@ impl MeshSpec {
                 reason: "the OBJ file has no `vn` normals; leave `mesh.normals` out or choose a weighting".into(),
             }),
             NormalSource::Analytic | NormalSource::File => Ok(mesh),
-            NormalSource::Averaged(weighting) => averaged(&mesh, weighting),
+            NormalSource::Averaged(weighting) => averaged_from(&mesh, weighting).map_err(|d| match &obj {
+                None => ErrorKind::DegenerateNormal { vertex: d.merged, reason: d.reason },
+                // Name the vertex as the OBJ does: its `v`, counting from 1, and that line.
+                Some((path, read)) => {
+                    let v = read.v_of_vertex[d.first] as usize;
+                    ErrorKind::ObjLine {
+                        obj: path.to_path_buf(),
+                        line: read.v_lines[v] as usize,
+                        reason: format!(
+                            "vertex {} has no normal ({}): its faces are degenerate or their normals cancel; \
+                             remove degenerate geometry, or choose another `mesh.normals` weighting",
+                            v + 1,
+                            d.reason
+                        ),
+                    }
+                }
+            }),
         }
     }
+}
+
+/// A vertex that averaging left without a normal.
+struct NoNormal {
+    /// Its index after merging.
+    merged: usize,
+    /// The first vertex of the input that merged into it.
+    first: usize,
+    /// Why its normal does not exist.
+    reason: String,
 }
 
 /// Checks a vertex count against [`MAX_VERTICES`] before anything is allocated.
@@ -176,7 +222,13 @@ pub(crate) fn grid(rows: u32, cols: u32, index: impl Fn(u32, u32) -> u32, triang
 
 /// The mesh with vertices at bit-identical positions merged, and normals recomputed by `weighting` from
 /// the faces around each merged vertex.
+#[cfg(test)]
 pub(crate) fn averaged(mesh: &Mesh, weighting: NormalWeighting) -> Result<Mesh, ErrorKind> {
+    averaged_from(mesh, weighting).map_err(|d| ErrorKind::DegenerateNormal { vertex: d.merged, reason: d.reason })
+}
+
+/// The merge-and-average of `averaged`, saying which input vertex a normal-less merged vertex came from.
+fn averaged_from(mesh: &Mesh, weighting: NormalWeighting) -> Result<Mesh, NoNormal> {
     let mut positions: Vec<DVec3> = Vec::new();
     let mut first: std::collections::HashMap<[u64; 3], u32> = std::collections::HashMap::new();
     let remap: Vec<u32> = mesh
@@ -195,7 +247,13 @@ pub(crate) fn averaged(mesh: &Mesh, weighting: NormalWeighting) -> Result<Mesh, 
     let normals = lighting::vertex_normals(&positions, &triangles, weighting)
         .into_iter()
         .enumerate()
-        .map(|(vertex, n)| n.map_err(|e| ErrorKind::DegenerateNormal { vertex, reason: e.to_string() }))
+        .map(|(merged, n)| {
+            n.map_err(|e| NoNormal {
+                merged,
+                first: remap.iter().position(|&r| r as usize == merged).unwrap_or(merged),
+                reason: e.to_string(),
+            })
+        })
         .collect::<Result<Vec<_>, _>>()?;
     Ok(Mesh { positions, normals, triangles })
 }

@@ -1,43 +1,9 @@
-//! PNG encoding of images and masks, and the atomic file write every writer in the project uses.
+//! PNG encoding and decoding of images (16-bit RGBA) and masks (8-bit grayscale).
 
-use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use crate::{Image, Mask};
-
-/// A failure to read or write an image file; names the file and what to do.
-#[derive(Debug, thiserror::Error)]
-pub enum IoError {
-    #[error("{path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
-    #[error("{path}: not a readable PNG ({source}); regenerate it (e.g. `shadecheck bless`)")]
-    Decode { path: PathBuf, source: image::ImageError },
-    #[error("{path}: expected a {expected} PNG, found {found:?}; regenerate it (e.g. `shadecheck bless`)")]
-    Format { path: PathBuf, expected: &'static str, found: image::ColorType },
-    #[error("{path}: could not encode PNG: {source}")]
-    Encode { path: PathBuf, source: image::ImageError },
-}
-
-/// Writes `bytes` to `path` atomically: into a temporary file beside it, flushed to disk, then renamed
-/// over `path`. An interrupted run leaves either the old file or the new one, never a torn one.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
-    let io = |source| IoError::Io { path: path.to_path_buf(), source };
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(io)?;
-    }
-    let file_name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{file_name}.{}.tmp", std::process::id()));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result.map_err(io)
-}
+use crate::atomic::write_atomic;
+use crate::{Image, IoError, Mask};
 
 fn encode_png(
     path: &Path,
@@ -60,11 +26,17 @@ fn decode_png(path: &Path) -> Result<image::DynamicImage, IoError> {
         .map_err(|source| IoError::Decode { path: path.to_path_buf(), source })
 }
 
+/// The bytes of `image` as a 16-bit RGBA PNG (values quantized by [`Image::to_unorm16`]), without
+/// writing them: a caller that must produce several files all-or-nothing encodes every one first.
+/// `path` is only the file the bytes are meant for, named in errors.
+pub fn encode_rgba16_png(path: &Path, image: &Image) -> Result<Vec<u8>, IoError> {
+    let raw: Vec<u8> = image.to_unorm16().iter().flat_map(|p| p.iter().flat_map(|c| c.to_ne_bytes())).collect();
+    encode_png(path, image.width, image.height, &raw, image::ExtendedColorType::Rgba16)
+}
+
 /// Writes `image` as a 16-bit RGBA PNG (values quantized by [`Image::to_unorm16`]), atomically.
 pub fn write_rgba16_png(path: &Path, image: &Image) -> Result<(), IoError> {
-    let raw: Vec<u8> = image.to_unorm16().iter().flat_map(|p| p.iter().flat_map(|c| c.to_ne_bytes())).collect();
-    let png = encode_png(path, image.width, image.height, &raw, image::ExtendedColorType::Rgba16)?;
-    write_atomic(path, &png)
+    write_atomic(path, &encode_rgba16_png(path, image)?)
 }
 
 /// Reads a 16-bit RGBA PNG written by [`write_rgba16_png`]; returns its raw 16-bit codes and dimensions.
@@ -115,6 +87,7 @@ mod tests {
         assert_eq!((w, h), (3, 2));
         assert_eq!(data, img.to_unorm16());
         assert_eq!(data[0], [1, 0, 0, 65535]);
+        assert_eq!(std::fs::read(&p).unwrap(), encode_rgba16_png(&p, &img).unwrap());
 
         let mut mask = Mask::none(3, 2);
         mask.exempt(1, 0, Exemption::Coverage);

@@ -1,0 +1,73 @@
+//! Output folders the project owns: created by it, or empty when it took them, and marked so.
+//!
+//! A run that writes many files under a folder the user names (failure images, renders) writes only
+//! into a folder it owns, so that a slip like `--artifacts /` or `--artifacts ~` is refused instead of
+//! scattering files among the user's own.
+
+use std::path::Path;
+
+use crate::{write_atomic, IoError};
+
+/// Makes `dir` a folder this project owns, or refuses: a missing `dir` is created (with its parents) and
+/// an empty one taken, each marked with the file `marker` (holding `note`, for whoever finds it); one
+/// already holding `marker` is ours. Anything else — a folder with other files and no marker, or a path
+/// that is not a folder — is an error naming it and what to do, and nothing is written.
+pub fn claim_dir(dir: &Path, marker: &str, note: &str) -> Result<(), IoError> {
+    let marker_path = dir.join(marker);
+    match std::fs::metadata(dir) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            std::fs::create_dir_all(dir).map_err(|e| IoError::write(dir, e))?;
+        }
+        Err(e) => return Err(IoError::write(dir, e)),
+        Ok(m) if !m.is_dir() => return Err(IoError::NotAFolder { path: dir.to_path_buf() }),
+        Ok(_) => {
+            if std::fs::symlink_metadata(&marker_path).is_ok_and(|m| m.is_file()) {
+                return Ok(());
+            }
+            let mut entries =
+                std::fs::read_dir(dir).map_err(|source| IoError::Io { path: dir.to_path_buf(), source })?;
+            if entries.next().is_some() {
+                return Err(IoError::ForeignDir { dir: dir.to_path_buf(), marker: marker.to_string() });
+            }
+        }
+    }
+    write_atomic(&marker_path, note.as_bytes())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::atomic::scratch;
+
+    const MARK: &str = ".owned";
+
+    #[test]
+    fn claims_new_and_empty_folders_and_keeps_its_own() {
+        let dir = scratch("claim");
+        let new = dir.join("a").join("b");
+        claim_dir(&new, MARK, "note").unwrap();
+        assert_eq!(std::fs::read_to_string(new.join(MARK)).unwrap(), "note");
+        std::fs::write(new.join("x.png"), b"").unwrap();
+        claim_dir(&new, MARK, "note").unwrap();
+
+        let empty = dir.join("empty");
+        std::fs::create_dir(&empty).unwrap();
+        claim_dir(&empty, MARK, "note").unwrap();
+        assert!(empty.join(MARK).is_file());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn refuses_a_folder_of_someone_else_s_files_and_writes_nothing() {
+        let dir = scratch("foreign");
+        std::fs::write(dir.join("thesis.tex"), b"mine").unwrap();
+        let err = claim_dir(&dir, MARK, "note").unwrap_err();
+        assert!(matches!(err, IoError::ForeignDir { .. }), "{err:?}");
+        let message = err.to_string();
+        assert!(message.contains(&dir.display().to_string()) && message.contains("new or empty folder"), "{message}");
+        assert!(!dir.join(MARK).exists());
+        let file = dir.join("thesis.tex");
+        assert!(matches!(claim_dir(&file, MARK, "note"), Err(IoError::NotAFolder { .. })));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

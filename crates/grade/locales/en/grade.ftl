@@ -1,0 +1,75 @@
+# The grader's messages to students, in English. Every identifier here must exist in every other
+# language's grade.ftl with the same arguments (a test checks it).
+
+## Read stage
+read-not-found = { $file }: the file cannot be read ({ $reason }); check the path
+read-not-utf8 = { $file }:{ $line }:{ $column }: the file is not UTF-8 text; save it as UTF-8 and hand it in again
+read-empty = { $file }: the file is empty; start from templates/{ $model }.wgsl
+read-too-large = { $file }: the file is { $bytes } bytes, over the limit of { $limit } bytes; a shader is a few KB — hand in only the shader
+read-not-regular = { $file }: not a regular file ({ $kind }); hand in a .wgsl file
+
+## Validate stage
+validate-error = { $file }:{ $line }:{ $column }: the shader is not valid WGSL: { $what }
+validate-error-nowhere = { $file }: the shader is not valid WGSL: { $what }
+validate-too-large = { $file }: { $bytes } bytes of WGSL is more than this grader parses ({ $limit } bytes); hand in only the shader
+
+## Interface stage (static checks and the contract)
+# `what` starts with file:line:column.
+lint-problem = { $what }
+interface-problem = { $file }: { $what }
+
+## Scenes
+scene-pass = passed: max error { $error } within the tolerance { $tolerance }
+scene-pass-reading = passed with the contract's { $reading } Phong reading: max error { $error } within { $tolerance }
+scene-fail = max error { $error } at pixel ({ $x }, { $y }) is { $ratio } times the tolerance { $tolerance }
+scene-fail-coverage = the image covers other pixels than the reference: { $count ->
+    [one] 1 pixel differs
+   *[other] { $count } pixels differ
+  } in coverage
+nonfinite-pixels = { $count ->
+    [one] 1 pixel is
+   *[other] { $count } pixels are
+  } NaN or infinite (the first at x = { $x }, y = { $y })
+scene-timed-out = timed out in scene { $scene } after { $seconds } s (the limit for the whole submission); check that every loop ends
+scene-not-run = not rendered: the time ran out before this scene
+scene-error = could not be rendered: { $what }
+
+## Overall
+summary-passed = all { $total } scenes pass: { $score } of { $max } points
+summary-failed = { $passed } of { $total } scenes pass: { $score } of { $max } points
+summary-rejected = rejected before rendering: { $count ->
+    [one] 1 problem
+   *[other] { $count } problems
+  } to fix (the first: { $first })
+summary-timed-out = timed out in scene { $scene } after { $seconds } s; { $passed } of { $total } scenes pass
+summary-tool-error = the grader could not grade this submission: { $what }
+summary-not-done = this looks unfinished (it still renders what the template renders): { $passed } of { $total } scenes pass
+
+## Hints
+hint-mistake = the images match this mistake: { $name } (distance { $distance }, against { $reference } from the correct images)
+hint-mistake-likely = the images look most like this mistake, but it does not explain everything: { $name } (distance { $distance }, against { $reference } from the correct images)
+hint-or-equally = {" "}— or, giving the very same images: { $other }
+hint-wrong-model = these are { $submitted } images, but { $expected } shading was asked for
+hint-wrong-model-advice = { $expected ->
+    [phong] Phong shading computes the colour per fragment: pass the eye-space position and the normal as varyings and light each fragment with the renormalized normal
+   *[gouraud] Gouraud shading computes the colour per vertex: light each vertex in vs_main and pass the colour as the varying
+  }
+hint-unfinished = the images show the ambient term alone: the lights (the Lambert diffuse and Phong specular terms) are not computed yet
+hint-unfinished-advice = follow the TODOs of templates/{ $model }.wgsl: for each light j < lighting.count, add C_m,d * C_l,d * max(n·l, 0) and the specular term, scaled by the attenuation
+hint-term = no known mistake explains the images; the { $term } term looks scaled by { $factor } (the rest fits)
+hint-term-advice = { $term ->
+    [ambient] check the ambient term C_a * I_a (material.ambient times lighting.ambient)
+    [diffuse] check the Lambert term C_m,d * C_l,d * max(n·l, 0): the normal, the light vector l and the colours
+   *[specular] check the Phong specular term C_m,s * C_l,s * max(r·e, 0)^n with r = 2(n·l)n − l, e = normalize(−p)
+  }
+hint-unexplained = no known mistake explains the images; the error is largest on the { $region }
+hint-unexplained-advice = compare your colour equation with the contract's term by term, on the scene { $scene }
+region-lit-side = lit side
+region-unlit-side = unlit side
+region-highlight = highlight
+region-silhouette = silhouette
+region-non-finite = pixels that are NaN or infinite (look for pow of a negative number, 0/0, or normalize of a zero vector)
+
+## A whole class
+batch-outside = { $file }: a link to a file outside the class folder; it is not read — hand in the file itself
+batch-no-shader = { $file }: a student folder without phong.wgsl, gouraud.wgsl or a single .wgsl file

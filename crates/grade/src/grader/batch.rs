@@ -1,0 +1,242 @@
+//! A whole class: every submission in a folder — one file per student, or one folder per student with
+//! `phong.wgsl` and/or `gouraud.wgsl` — graded in parallel worker processes. One broken, huge, hostile
+//! or hanging submission costs its own row, never the batch.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+use std::time::Instant;
+
+use crate::message::Message;
+use crate::outcome::{Graded, Problem, Stage, Text};
+
+use super::assemble::{assemble, Ending, Header};
+use super::job::Event;
+use super::{grade_file, GradeOptions};
+
+/// One submission found in the class folder.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Entry {
+    /// The student: the file's stem or the folder's name, as found (reports sanitise it).
+    pub student: String,
+    pub path: PathBuf,
+    /// The model the file name implies (`phong.wgsl` in a student's folder), else the batch's.
+    pub expect: Option<String>,
+    /// Why the entry cannot be graded at all (a link out of the folder, a folder with no shader), if so.
+    pub refused: Option<Message>,
+}
+
+/// A deterministic slice of a batch: submission k (in sorted order) goes to shard `k % count + 1`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shard {
+    /// 1-based.
+    pub index: usize,
+    pub count: usize,
+}
+
+impl std::str::FromStr for Shard {
+    type Err = String;
+    /// `I/N` with 1 ≤ I ≤ N.
+    fn from_str(s: &str) -> Result<Self, String> {
+        let (i, n) = s.split_once('/').ok_or_else(|| format!("`{s}`: a shard is I/N, e.g. 2/4"))?;
+        let (index, count): (usize, usize) = (
+            i.trim().parse().map_err(|_| format!("`{s}`: I in I/N is not a number"))?,
+            n.trim().parse().map_err(|_| format!("`{s}`: N in I/N is not a number"))?,
+        );
+        if count == 0 || index == 0 || index > count {
+            return Err(format!("`{s}`: a shard I/N needs 1 ≤ I ≤ N"));
+        }
+        Ok(Shard { index, count })
+    }
+}
+
+const MODEL_FILES: [(&str, &str); 2] = [("gouraud.wgsl", "gouraud"), ("phong.wgsl", "phong")];
+
+/// Whether `path` (a link, possibly) stays inside `root`.
+fn inside(root: &Path, path: &Path) -> bool {
+    match (root.canonicalize(), path.canonicalize()) {
+        (Ok(r), Ok(p)) => p.starts_with(r),
+        _ => false,
+    }
+}
+
+fn name_of(path: &Path) -> String {
+    path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
+}
+
+/// The submissions in `dir`, sorted by student then file. Hidden entries (`.name`) are ignored; a link
+/// pointing outside `dir` is listed as refused, never read.
+pub fn discover(dir: &Path) -> Result<Vec<Entry>, String> {
+    let read = std::fs::read_dir(dir).map_err(|e| format!("{}: cannot list the class folder: {e}", dir.display()))?;
+    let mut entries = Vec::new();
+    for item in read.flatten() {
+        let path = item.path();
+        let name = name_of(&path);
+        if name.starts_with('.') {
+            continue;
+        }
+        let refused = |student: String, path: PathBuf, id: &str| Entry {
+            student,
+            refused: Some(Message::new(id).arg("file", path.display().to_string())),
+            path,
+            expect: None,
+        };
+        if !inside(dir, &path) {
+            let student = Path::new(&name).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or(name);
+            entries.push(refused(student, path, "batch-outside"));
+            continue;
+        }
+        if path.is_dir() {
+            let mut found = false;
+            for (file, model) in MODEL_FILES {
+                let p = path.join(file);
+                if std::fs::symlink_metadata(&p).is_ok() {
+                    found = true;
+                    if inside(dir, &p) {
+                        entries.push(Entry {
+                            student: name.clone(),
+                            path: p,
+                            expect: Some(model.into()),
+                            refused: None,
+                        });
+                    } else {
+                        entries.push(refused(name.clone(), p, "batch-outside"));
+                    }
+                }
+            }
+            if !found {
+                // A single .wgsl of another name is taken as the student's one file.
+                let wgsl: Vec<PathBuf> = std::fs::read_dir(&path)
+                    .map(|r| {
+                        r.flatten().map(|e| e.path()).filter(|p| p.extension().is_some_and(|e| e == "wgsl")).collect()
+                    })
+                    .unwrap_or_default();
+                match &wgsl[..] {
+                    [one] if inside(dir, one) => {
+                        entries.push(Entry { student: name.clone(), path: one.clone(), expect: None, refused: None })
+                    }
+                    _ => entries.push(refused(name.clone(), path.clone(), "batch-no-shader")),
+                }
+            }
+        } else {
+            let student = Path::new(&name).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or(name);
+            entries.push(Entry { student, path, expect: None, refused: None });
+        }
+    }
+    entries.sort_by(|a, b| (&a.student, &a.path).cmp(&(&b.student, &b.path)));
+    Ok(entries)
+}
+
+/// The entries of `shard` (all of them without one).
+pub fn shard(entries: Vec<Entry>, shard: Option<Shard>) -> Vec<Entry> {
+    match shard {
+        None => entries,
+        Some(s) => {
+            entries.into_iter().enumerate().filter(|(k, _)| k % s.count + 1 == s.index).map(|(_, e)| e).collect()
+        }
+    }
+}
+
+/// Grades `entries` with up to `jobs` at a time; `progress(done, total, graded)` after each. Results are
+/// in the order of `entries`. `images_for(entry)` names the folder each submission's images go to.
+pub fn grade_all(
+    entries: &[Entry],
+    options: &GradeOptions,
+    jobs: usize,
+    images_for: &(dyn Fn(&Entry) -> Option<PathBuf> + Sync),
+    progress: &(dyn Fn(usize, usize, &Graded) + Sync),
+) -> Vec<Graded> {
+    let next = AtomicUsize::new(0);
+    let done = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<Graded>>> = Mutex::new(vec![None; entries.len()]);
+    std::thread::scope(|scope| {
+        for _ in 0..jobs.max(1).min(entries.len().max(1)) {
+            scope.spawn(|| loop {
+                let k = next.fetch_add(1, Ordering::SeqCst);
+                let Some(entry) = entries.get(k) else { break };
+                let graded = grade_entry(entry, options, images_for(entry));
+                let n = done.fetch_add(1, Ordering::SeqCst) + 1;
+                progress(n, entries.len(), &graded);
+                results.lock().unwrap_or_else(|p| p.into_inner())[k] = Some(graded);
+            });
+        }
+    });
+    results.into_inner().unwrap_or_else(|p| p.into_inner()).into_iter().flatten().collect()
+}
+
+fn grade_entry(entry: &Entry, options: &GradeOptions, images: Option<PathBuf>) -> Graded {
+    let started = Instant::now();
+    let expect = entry.expect.clone().or_else(|| options.expect.clone());
+    if let Some(message) = &entry.refused {
+        let header = Header {
+            student: entry.student.clone(),
+            file: entry.path.display().to_string(),
+            expect: expect.clone(),
+            lang: options.lang,
+            max_score: super::max_score(&GradeOptions { expect, ..options.clone() }),
+        };
+        let problem = Problem {
+            stage: Stage::Read,
+            message: Text::new(message.clone(), options.lang),
+            location: None,
+            detail: None,
+        };
+        let events = [Event::Rejected { problems: vec![problem] }, Event::Done];
+        return assemble(&header, &events, &Ending::Finished, started.elapsed().as_secs_f64());
+    }
+    let options = GradeOptions { expect, images, ..options.clone() };
+    grade_file(&entry.path, &entry.student, &options)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shards_partition_the_batch() {
+        let entries: Vec<Entry> = (0..7)
+            .map(|k| Entry {
+                student: format!("s{k}"),
+                path: PathBuf::from(format!("s{k}.wgsl")),
+                expect: None,
+                refused: None,
+            })
+            .collect();
+        let mut all: Vec<String> = (1..=3)
+            .flat_map(|i| shard(entries.clone(), Some(Shard { index: i, count: 3 })).into_iter().map(|e| e.student))
+            .collect();
+        all.sort();
+        assert_eq!(all, entries.iter().map(|e| e.student.clone()).collect::<Vec<_>>());
+        assert_eq!(shard(entries.clone(), Some("2/3".parse().unwrap())).len(), 2);
+        assert!("0/3".parse::<Shard>().is_err() && "4/3".parse::<Shard>().is_err() && "x".parse::<Shard>().is_err());
+    }
+
+    #[test]
+    fn discovery_finds_files_and_folders_and_refuses_links_out() {
+        let dir = std::env::temp_dir().join(format!("shadecheck-batch-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(dir.join("bruna")).unwrap();
+        std::fs::write(dir.join("ana.wgsl"), "x").unwrap();
+        std::fs::write(dir.join("bruna/phong.wgsl"), "x").unwrap();
+        std::fs::write(dir.join("bruna/gouraud.wgsl"), "x").unwrap();
+        std::fs::create_dir_all(dir.join("carla")).unwrap();
+        std::os::unix::fs::symlink("/etc/passwd", dir.join("davi.wgsl")).unwrap();
+        std::fs::write(dir.join(".hidden.wgsl"), "x").unwrap();
+        let found = discover(&dir).unwrap();
+        let summary: Vec<(String, Option<String>, Option<String>)> = found
+            .iter()
+            .map(|e| (e.student.clone(), e.expect.clone(), e.refused.as_ref().map(|m| m.id.clone())))
+            .collect();
+        assert_eq!(
+            summary,
+            [
+                ("ana".into(), None, None),
+                ("bruna".into(), Some("gouraud".into()), None),
+                ("bruna".into(), Some("phong".into()), None),
+                ("carla".into(), None, Some("batch-no-shader".into())),
+                ("davi".into(), None, Some("batch-outside".into())),
+            ]
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}

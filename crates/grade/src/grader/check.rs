@@ -1,0 +1,129 @@
+//! Stages 2 and 3: naga parses and validates the submission, then the static checks and the contract's
+//! interface are held to it — all before any pipeline is built, so wgpu's own messages never reach a
+//! student for something these checks can explain. Every problem is listed at once.
+
+use crate::message::Message;
+use crate::outcome::{Location, Problem, Stage, Text};
+use crate::Lang;
+
+/// The validated module, or every problem that rejects it.
+pub fn check(file: &str, source: &str, lang: Lang) -> Result<shaders::Validated, Vec<Problem>> {
+    let validated = shaders::validate(source, file).map_err(|e| vec![validate_problem(file, source, &e, lang)])?;
+    let mut problems: Vec<Problem> = shaders::lint(&validated)
+        .into_iter()
+        .map(|p| {
+            let (line, column) = (p.location().line, p.location().column);
+            let location = location(file, source, line, column);
+            let message = Message::new("lint-problem")
+                .arg("file", file)
+                .arg("line", line)
+                .arg("column", column)
+                .arg("what", p.to_string())
+                .arg("problem", p.id());
+            Problem {
+                stage: Stage::Interface,
+                message: Text::new(message, lang),
+                location: Some(location),
+                detail: None,
+            }
+        })
+        .collect();
+    for p in shaders::check_interface(&shaders::interface(&validated.module)) {
+        let message =
+            Message::new("interface-problem").arg("file", file).arg("what", p.to_string()).arg("problem", p.id());
+        problems.push(Problem {
+            stage: Stage::Interface,
+            message: Text::new(message, lang),
+            location: None,
+            detail: None,
+        });
+    }
+    if problems.is_empty() {
+        Ok(validated)
+    } else {
+        Err(problems)
+    }
+}
+
+/// The 1-based line `line` of `source` with its position, for showing under a message.
+pub(crate) fn location(file: &str, source: &str, line: u32, column: u32) -> Location {
+    let source_line = source.lines().nth(line.saturating_sub(1) as usize).unwrap_or_default().to_string();
+    Location { file: file.to_string(), line, column, source_line }
+}
+
+/// The first `file:line:column` naga's diagnostic names.
+fn diagnostic_location(diagnostic: &str, file: &str) -> Option<(u32, u32)> {
+    let needle = format!("{file}:");
+    diagnostic.match_indices(&needle).find_map(|(i, _)| {
+        let mut parts = diagnostic[i + needle.len()..].split(|c: char| !c.is_ascii_digit());
+        let line = parts.next()?.parse().ok()?;
+        let column = parts.next()?.parse().ok()?;
+        Some((line, column))
+    })
+}
+
+fn validate_problem(file: &str, source: &str, error: &shaders::ShaderError, lang: Lang) -> Problem {
+    let diagnostic = error.to_string();
+    // naga's first line, then its causes (the lines it starts with `=`): the cause is what to fix.
+    let mut lines = diagnostic.lines().map(str::trim).filter(|l| !l.is_empty());
+    let mut what = lines.next().unwrap_or("").trim_start_matches("error:").trim().to_string();
+    for cause in lines.filter_map(|l| l.strip_prefix('=')) {
+        what = format!("{what}: {}", cause.trim());
+    }
+    let at = match error {
+        shaders::ShaderError::Parse { location: Some(l), .. } => Some(*l),
+        _ => diagnostic_location(&diagnostic, file),
+    };
+    let (message, location) = match (error, at) {
+        (shaders::ShaderError::TooLarge { bytes, limit, .. }, _) => (
+            Message::new("validate-too-large")
+                .arg("file", file)
+                .arg("bytes", *bytes as f64)
+                .arg("limit", *limit as f64),
+            None,
+        ),
+        (_, Some((line, column))) => (
+            Message::new("validate-error").arg("file", file).arg("line", line).arg("column", column).arg("what", what),
+            Some(location(file, source, line, column)),
+        ),
+        (_, None) => (Message::new("validate-error-nowhere").arg("file", file).arg("what", what), None),
+    };
+    Problem { stage: Stage::Validate, message: Text::new(message, lang), location, detail: Some(diagnostic) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_syntax_error_is_located_with_its_line() {
+        let source = "@fragment\nfn fs_main() -> @location(0) vec4<f32> {\n    return vec4<f32>(1.0)\n}\n";
+        let problems = check("student.wgsl", source, Lang::En).unwrap_err();
+        assert_eq!(problems.len(), 1);
+        let p = &problems[0];
+        assert_eq!(p.stage, Stage::Validate);
+        let at = p.location.as_ref().expect("a location");
+        assert!(at.line == 3 || at.line == 4, "{at:?}");
+        assert!(p.message.text.starts_with(&format!("student.wgsl:{}:", at.line)), "{}", p.message.text);
+    }
+
+    #[test]
+    fn every_interface_problem_is_listed_before_any_pipeline() {
+        // Valid WGSL with no entry points and no bindings: the contract explains all of it.
+        let problems = check("empty.wgsl", "// nothing yet\nfn f() {}\n", Lang::En).unwrap_err();
+        let ids: Vec<&str> = problems.iter().map(|p| p.message.message.id.as_str()).collect();
+        assert!(ids.iter().all(|id| *id == "interface-problem"), "{ids:?}");
+        let text: Vec<&str> = problems.iter().map(|p| p.message.text.as_str()).collect();
+        assert!(text.iter().any(|t| t.contains("@vertex fn vs_main")), "{text:#?}");
+        assert!(text.iter().any(|t| t.contains("@fragment fn fs_main")), "{text:#?}");
+        assert!(text.iter().any(|t| t.contains("Material")), "{text:#?}");
+    }
+
+    #[test]
+    fn the_model_answers_pass_both_stages() {
+        for model in scene::ShadingModel::ALL {
+            let (path, source) = shaders::reference(model);
+            assert!(check(path, source, Lang::En).is_ok(), "{path}");
+        }
+    }
+}

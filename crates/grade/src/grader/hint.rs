@@ -1,0 +1,299 @@
+//! "Which mistake does this image show?": a failing submission's images held to the images of every
+//! known mistake that could explain them (the project's model answer with the mistake made, rendered on
+//! the same GPU) and to the other shading model's reference; the nearest wins if it is near enough.
+//! Otherwise the term fit and the region say where the error lives.
+
+use framebuffer::Image;
+use gpu::Gpu;
+use scene::ShadingModel;
+
+use super::distance::{rms, squared};
+use super::scenes::{GradeScene, References};
+use super::terms::{fit, region, term_renders, TERMS};
+use crate::message::{sci, Message};
+use crate::mistakes::{Mistake, KNOWN};
+use crate::outcome::{Diagnosis, Hint, SceneResult};
+use crate::{Lang, Localizer, Text};
+
+/// What the diagnosis looks at.
+pub struct HintInput<'a> {
+    pub scenes: &'a [GradeScene],
+    /// The submission's image of each scene.
+    pub images: &'a [Image],
+    /// The judged results, one per scene.
+    pub results: &'a [SceneResult],
+    /// The model judged …
+    pub model: ShadingModel,
+    /// … and the model asked for.
+    pub expect: Option<ShadingModel>,
+    pub lang: Lang,
+}
+
+/// At most this many failing scenes are compared with the candidates.
+const MAX_HINT_SCENES: usize = 3;
+
+/// A match within this fraction of the distance to the correct images is `sure` …
+const SURE: f64 = 0.05;
+/// … and within this one, `likely`; beyond it, no candidate is named.
+const LIKELY: f64 = 0.4;
+
+struct Candidate {
+    id: String,
+    diagnosis: Diagnosis,
+    name: Message,
+    advice: Message,
+    distance: f64,
+}
+
+/// Whether `mistake` could be what the submission shows: a scene the catalog built to expose it that the
+/// submission passes rules it out, without rendering anything.
+fn plausible(mistake: &Mistake, input: &HintInput) -> bool {
+    mistake.applies_to(input.model)
+        && mistake
+            .exposed_by
+            .iter()
+            .all(|scene| input.results.iter().find(|r| r.scene == *scene).is_none_or(|r| !r.status.passed()))
+}
+
+/// The diagnosis of the failing scenes of `input`; `None` if every scene passed.
+pub fn diagnose(
+    input: &HintInput,
+    references: &mut References,
+    gpu: &Gpu,
+    tolerance: &compare::Tolerance,
+) -> Option<Hint> {
+    let mut failing: Vec<usize> = (0..input.results.len()).filter(|&i| !input.results[i].status.passed()).collect();
+    if failing.is_empty() {
+        return None;
+    }
+    // Every candidate is rendered on every scene compared, so bound them: the worst failures, in
+    // catalog order (a deterministic choice).
+    let error = |i: usize| input.results[i].max_error.unwrap_or(f32::INFINITY);
+    failing.sort_by(|&a, &b| error(b).total_cmp(&error(a)).then(a.cmp(&b)));
+    failing.truncate(MAX_HINT_SCENES);
+    failing.sort_unstable();
+    let scenes: Vec<String> = failing.iter().map(|&i| input.scenes[i].name.clone()).collect();
+    let mut to_reference = Vec::new();
+    for &i in &failing {
+        let r = references.get(input.scenes, i, input.model).ok()?;
+        to_reference.push(squared(&r.image, &input.images[i], &r.mask));
+    }
+    let reference_distance = rms(to_reference);
+
+    let mut candidates = Vec::new();
+    let other = ShadingModel::ALL.into_iter().find(|m| *m != input.model);
+    if let (Some(other), Some(expected)) = (other, input.expect) {
+        let mut parts = Vec::new();
+        for &i in &failing {
+            let r = references.get(input.scenes, i, other).ok()?;
+            parts.push(squared(&r.image, &input.images[i], &r.mask));
+        }
+        candidates.push(Candidate {
+            id: format!("{}-for-{}", other.name(), expected.name()),
+            diagnosis: Diagnosis::WrongModel { submitted: other.name().into(), expected: expected.name().into() },
+            name: Message::new("hint-wrong-model").arg("submitted", other.name()).arg("expected", expected.name()),
+            advice: Message::new("hint-wrong-model-advice").arg("expected", expected.name()),
+            distance: rms(parts),
+        });
+    }
+    let noise = f64::from(tolerance.max_abs);
+    let is_sure = |d: f64| d <= (SURE * reference_distance).max(2.0 * noise);
+    let analysis = analyse_terms(input, references, &failing);
+    if analysis.unfinished(is_sure) {
+        let lang = input.lang;
+        let model = input.expect.unwrap_or(input.model).name();
+        return Some(Hint {
+            diagnosis: Diagnosis::Unfinished,
+            distance: analysis.residual,
+            reference_distance,
+            confidence: "sure".into(),
+            scenes,
+            region: None,
+            name: Text::new(Message::new("hint-unfinished"), lang),
+            advice: Text::new(Message::new("hint-unfinished-advice").arg("model", model), lang),
+            runners_up: Vec::new(),
+            equivalent: Vec::new(),
+        });
+    }
+    let (answer_path, answer) = shaders::reference(input.model);
+    let settled = candidates.iter().any(|c| is_sure(c.distance));
+    let trace = std::env::var_os("SHADECHECK_TRACE").is_some();
+    for mistake in KNOWN.iter().filter(|m| !settled && plausible(m, input)) {
+        let t = std::time::Instant::now();
+        let Some(source) = mistake.apply(answer) else { continue };
+        let label = format!("{answer_path} with {}", mistake.id);
+        let mut parts = Vec::new();
+        for &i in &failing {
+            let s = &input.scenes[i];
+            // Unspecialised, as a student's shader is: a mistake may live in a term the scene skips.
+            let Ok(render) = gpu.render(&s.frame, &source, &label, None) else { break };
+            let r = references.get(input.scenes, i, input.model).ok()?;
+            parts.push(squared(&render.image, &input.images[i], &r.mask));
+        }
+        if parts.len() != failing.len() {
+            continue;
+        }
+        if trace {
+            eprintln!("hint: {} rendered on {} scenes in {:.3} s", mistake.id, parts.len(), t.elapsed().as_secs_f64());
+        }
+        candidates.push(Candidate {
+            id: mistake.id.to_string(),
+            diagnosis: Diagnosis::Mistake { id: mistake.id.to_string() },
+            name: Message::new(mistake.name_id()),
+            advice: Message::new(mistake.hint_id()),
+            distance: rms(parts),
+        });
+    }
+    candidates.sort_by(|a, b| a.distance.total_cmp(&b.distance));
+    let runners_up: Vec<(String, f64)> =
+        candidates.iter().skip(1).take(3).map(|c| (c.id.clone(), c.distance)).collect();
+    // Candidates whose images are the best's own (the same function of the inputs, written otherwise).
+    let equivalent: Vec<(String, Message)> = match candidates.first() {
+        Some(best) if is_sure(best.distance) => candidates
+            .iter()
+            .skip(1)
+            .filter(|c| c.distance <= best.distance + 2.0 * noise && is_sure(c.distance))
+            .map(|c| (c.id.clone(), c.name.clone()))
+            .collect(),
+        _ => Vec::new(),
+    };
+    if let Some(best) = candidates.into_iter().next() {
+        let sure = is_sure(best.distance);
+        if sure || best.distance <= LIKELY * reference_distance {
+            let lang = input.lang;
+            let mut name = Localizer::get(lang).render(&best.name);
+            for (_, other) in &equivalent {
+                let either = Message::new("hint-or-equally").arg("other", Localizer::get(lang).render(other));
+                name = format!("{name}{}", Localizer::get(lang).render(&either));
+            }
+            let id = if sure { "hint-mistake" } else { "hint-mistake-likely" };
+            let headline = Message::new(id)
+                .arg("name", name)
+                .arg("distance", sci(best.distance))
+                .arg("reference", sci(reference_distance));
+            let (name, advice) = match &best.diagnosis {
+                Diagnosis::WrongModel { .. } => (best.name, best.advice),
+                _ => (headline, best.advice),
+            };
+            return Some(Hint {
+                diagnosis: best.diagnosis,
+                distance: best.distance,
+                reference_distance,
+                confidence: if sure { "sure" } else { "likely" }.into(),
+                scenes,
+                region: None,
+                name: Text::new(name, lang),
+                advice: Text::new(advice, lang),
+                runners_up,
+                equivalent: equivalent.into_iter().map(|(id, _)| id).collect(),
+            });
+        }
+    }
+    Some(explain_by_terms(input, &analysis, scenes, reference_distance, runners_up))
+}
+
+/// What the term fit says of the failing scenes: each term's median factor, the worst residual, and
+/// the region where most of the error is.
+struct TermAnalysis {
+    medians: Vec<Option<f64>>,
+    residual: f64,
+    region: &'static str,
+}
+
+fn analyse_terms(input: &HintInput, references: &mut References, failing: &[usize]) -> TermAnalysis {
+    let mut factors: [Vec<f64>; 3] = Default::default();
+    let mut residuals = Vec::new();
+    let mut regions: Vec<&'static str> = Vec::new();
+    for &i in failing {
+        let s = &input.scenes[i];
+        let (Some(terms), Ok(full)) =
+            (term_renders(&s.frame, input.model), references.get(input.scenes, i, input.model))
+        else {
+            continue;
+        };
+        let f = fit(full, &terms, &input.images[i]);
+        for (list, factor) in factors.iter_mut().zip(f.factors) {
+            list.extend(factor);
+        }
+        residuals.push(f.residual);
+        regions.push(region(full, &terms, &input.images[i]));
+    }
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v.get(v.len() / 2).copied()
+    };
+    TermAnalysis {
+        medians: factors.iter_mut().map(median).collect(),
+        residual: residuals.iter().copied().fold(0.0, f64::max),
+        region: most_common(&regions).unwrap_or("lit-side"),
+    }
+}
+
+impl TermAnalysis {
+    /// Only the ambient term is there (what the templates render): the lights are not computed yet.
+    fn unfinished(&self, sure: impl Fn(f64) -> bool) -> bool {
+        let absent = |f: Option<f64>| f.is_none_or(|f| f.abs() < 0.05);
+        self.medians[1].is_some() && absent(self.medians[1]) && absent(self.medians[2]) && sure(self.residual)
+    }
+}
+
+/// No candidate explains the images: the term fit, else the region.
+fn explain_by_terms(
+    input: &HintInput,
+    analysis: &TermAnalysis,
+    scenes: Vec<String>,
+    reference_distance: f64,
+    runners_up: Vec<(String, f64)>,
+) -> Hint {
+    let (medians, residual) = (&analysis.medians, analysis.residual);
+    let worst_term = (0..3)
+        .filter_map(|t| medians[t].map(|f| (t, f)))
+        .filter(|(_, f)| (f - 1.0).abs() > 0.05)
+        .max_by(|a, b| (a.1 - 1.0).abs().total_cmp(&(b.1 - 1.0).abs()));
+    let region = analysis.region;
+    let lang = input.lang;
+    match worst_term {
+        Some((t, factor)) if residual <= LIKELY * reference_distance => Hint {
+            diagnosis: Diagnosis::Term { term: TERMS[t].into(), factor },
+            distance: residual,
+            reference_distance,
+            confidence: "likely".into(),
+            scenes,
+            region: Some(region.into()),
+            name: Text::new(
+                Message::new("hint-term").arg("term", TERMS[t]).arg("factor", format!("{factor:.2}")),
+                lang,
+            ),
+            advice: Text::new(Message::new("hint-term-advice").arg("term", TERMS[t]), lang),
+            runners_up,
+            equivalent: Vec::new(),
+        },
+        _ => {
+            let where_ = Localizer::get(lang).render(&Message::new(format!("region-{region}")));
+            let first = scenes.first().cloned().unwrap_or_default();
+            Hint {
+                diagnosis: Diagnosis::Unexplained,
+                distance: reference_distance,
+                reference_distance,
+                confidence: "weak".into(),
+                scenes,
+                region: Some(region.into()),
+                name: Text::new(Message::new("hint-unexplained").arg("region", where_).arg("region-id", region), lang),
+                advice: Text::new(Message::new("hint-unexplained-advice").arg("scene", first), lang),
+                runners_up,
+                equivalent: Vec::new(),
+            }
+        }
+    }
+}
+
+fn most_common(items: &[&'static str]) -> Option<&'static str> {
+    let mut best: Option<(&'static str, usize)> = None;
+    for &i in items {
+        let n = items.iter().filter(|&&j| j == i).count();
+        if best.is_none_or(|(_, m)| n > m) {
+            best = Some((i, n));
+        }
+    }
+    best.map(|(i, _)| i)
+}

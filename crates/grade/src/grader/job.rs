@@ -1,0 +1,233 @@
+//! One submission's grading after the read stage, as a stream of [`Event`]s: the work a sandboxed
+//! worker process does (and what the library does in-process). Whoever receives the events assembles
+//! the [`crate::Graded`] (see `assemble`), so a worker killed mid-way still yields every scene it
+//! finished and the scene it was in.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use framebuffer::Image;
+use scene::ShadingModel;
+use serde::{Deserialize, Serialize};
+
+use super::hint::{diagnose, HintInput};
+use super::judge::judge;
+use super::rubric::Rubric;
+use super::scenes::{load_scenes, References, SceneSource};
+use crate::outcome::{Hint, Problem, SceneImages, SceneResult};
+use crate::{tolerance_for, Lang};
+
+/// Everything a worker needs to grade one read submission.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Job {
+    /// The submission's path as given (diagnostics use it) and its text.
+    pub file: String,
+    pub source: String,
+    /// The model asked for; `None`: judge as whichever the images match.
+    pub expect: Option<String>,
+    pub scenes: SceneSource,
+    /// Only scenes whose name is listed (all when empty).
+    pub only_scenes: Vec<String>,
+    /// Part of the adapter's name to pick (case-insensitive); `None`: the first, Vulkan preferred.
+    pub adapter: Option<String>,
+    /// Where scene images go (`None`: nowhere), and whether for every scene or only failures.
+    pub images: Option<PathBuf>,
+    pub all_images: bool,
+    pub rubric: Rubric,
+    /// Look for the mistake a failing submission shows.
+    pub hints: bool,
+    pub lang: Lang,
+    /// The wgpu backends to list (`WGPU_BACKEND`'s syntax) when the environment names none: listing
+    /// only Vulkan saves the GL backend's EGL start (~0.1 s of a 0.3 s grading).
+    #[serde(default)]
+    pub backends: Option<String>,
+}
+
+/// What a worker reports, in order. One JSON object per line on the worker's stdout.
+#[allow(clippy::large_enum_variant)] // events are few and short-lived; boxing would only cost clarity
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "event", rename_all = "kebab-case")]
+pub enum Event {
+    /// Rejected by the validate or interface stage.
+    Rejected {
+        problems: Vec<Problem>,
+    },
+    /// The scenes that will be rendered, in order, with their descriptions and points.
+    Plan {
+        scenes: Vec<(String, String)>,
+    },
+    /// The adapter rendering them.
+    Adapter {
+        name: String,
+    },
+    /// A scene's render begins (a timeout after this is "timed out in scene").
+    SceneStart {
+        scene: String,
+    },
+    /// A scene rendered and judged, as every model tried.
+    SceneDone {
+        results: Vec<SceneResult>,
+    },
+    /// The model the submission is judged as, and its final per-scene results (with images).
+    Judged {
+        model: String,
+        results: Vec<SceneResult>,
+    },
+    /// The diagnosis of a failing submission.
+    Hint {
+        hint: Option<Hint>,
+    },
+    /// The tool failed (no adapter, the catalog, I/O).
+    ToolError {
+        what: String,
+    },
+    Done,
+}
+
+/// How a worker that found no adapter begins its message.
+pub(crate) const NO_ADAPTER: &str = "no GPU adapter found";
+
+/// The model named `name`.
+fn model(name: &str) -> Option<ShadingModel> {
+    ShadingModel::from_name(name)
+}
+
+/// Picks the adapter: the first whose name contains `wanted`, else the first Vulkan one, else the first.
+fn pick_adapter(wanted: Option<&str>) -> Result<gpu::AdapterDescription, String> {
+    let all = gpu::adapters();
+    let chosen = match wanted {
+        Some(w) => {
+            let w = w.to_lowercase();
+            all.iter().find(|a| a.to_string().to_lowercase().contains(&w)).cloned().ok_or_else(|| {
+                let names: Vec<String> = all.iter().map(|a| a.to_string()).collect();
+                format!("no adapter matches `{w}`; the adapters here are: {}", names.join("; "))
+            })?
+        }
+        None => all.iter().find(|a| a.backend == "vulkan").or(all.first()).cloned().ok_or_else(|| {
+            format!("{NO_ADAPTER}; on Debian, `apt-get install mesa-vulkan-drivers` provides Vulkan lavapipe")
+        })?,
+    };
+    Ok(chosen)
+}
+
+/// Grades `job`, sending each event to `emit` as it happens.
+pub fn run(job: &Job, emit: &mut dyn FnMut(Event)) {
+    if let (Some(backends), None) = (&job.backends, std::env::var_os("WGPU_BACKEND")) {
+        // Before wgpu's instance exists (it reads the variable once), in a process of its own.
+        std::env::set_var("WGPU_BACKEND", backends);
+    }
+    let validated = match super::check::check(&job.file, &job.source, job.lang) {
+        Ok(v) => v,
+        Err(problems) => {
+            emit(Event::Rejected { problems });
+            emit(Event::Done);
+            return;
+        }
+    };
+    if let Err(what) = render_and_judge(job, &validated, emit) {
+        emit(Event::ToolError { what });
+    }
+    emit(Event::Done);
+}
+
+/// `SHADECHECK_TRACE=1`: the time of each phase on stderr (the worker's stderr is not shown).
+fn trace(what: &str, since: Instant) {
+    if std::env::var_os("SHADECHECK_TRACE").is_some() {
+        eprintln!("trace: {what} at {:.3} s", since.elapsed().as_secs_f64());
+    }
+}
+
+fn render_and_judge(job: &Job, _validated: &shaders::Validated, emit: &mut dyn FnMut(Event)) -> Result<(), String> {
+    let t0 = Instant::now();
+    let expect = job.expect.as_deref().map(|m| model(m).ok_or_else(|| format!("unknown model `{m}`"))).transpose()?;
+    let mut scenes = load_scenes(&job.scenes)?;
+    if !job.only_scenes.is_empty() {
+        scenes.retain(|s| job.only_scenes.contains(&s.name));
+    }
+    if scenes.is_empty() {
+        return Err("no scene to grade on (the catalog is empty, or --scenes names no scene of it)".into());
+    }
+    emit(Event::Plan { scenes: scenes.iter().map(|s| (s.name.clone(), s.description.clone())).collect() });
+    trace("scenes loaded", t0);
+    let adapter = pick_adapter(job.adapter.as_deref())?;
+    trace("adapters listed", t0);
+    let gpu = gpu::Gpu::open(&adapter).map_err(|e| e.to_string())?;
+    trace("device open", t0);
+    emit(Event::Adapter { name: gpu.adapter().to_string() });
+    let tolerance = tolerance_for(gpu.format());
+    let models: Vec<ShadingModel> = match expect {
+        Some(m) => vec![m],
+        None => ShadingModel::ALL.to_vec(),
+    };
+    let mut references = References::default();
+    let mut images: Vec<Image> = Vec::with_capacity(scenes.len());
+    let mut per_model: Vec<Vec<SceneResult>> = vec![Vec::new(); models.len()];
+    for (index, s) in scenes.iter().enumerate() {
+        emit(Event::SceneStart { scene: s.name.clone() });
+        let started = Instant::now();
+        let render = gpu.render(&s.frame, &job.source, &job.file, None).map_err(|e| e.to_string())?;
+        let mut results = Vec::new();
+        for (k, &m) in models.iter().enumerate() {
+            let expected = references.get(&scenes, index, m)?;
+            let points = job.rubric.points(&s.name, m);
+            let mut result =
+                judge(&s.name, &s.description, &s.frame, m, expected, &render.image, &tolerance, points, job.lang)?;
+            result.seconds = started.elapsed().as_secs_f64();
+            per_model[k].push(result.clone());
+            results.push(result);
+        }
+        emit(Event::SceneDone { results });
+        trace(&s.name, t0);
+        images.push(render.image);
+    }
+    // The model judged: the one asked for, else the one with more scenes passed (then the smaller error).
+    let k = (0..models.len())
+        .max_by(|&a, &b| {
+            let key = |k: usize| {
+                let passed = per_model[k].iter().filter(|r| r.status.passed()).count();
+                let error: f32 = per_model[k].iter().filter_map(|r| r.max_error).sum();
+                (passed, -error)
+            };
+            let (pa, ea) = key(a);
+            let (pb, eb) = key(b);
+            pa.cmp(&pb).then(ea.total_cmp(&eb)).then(b.cmp(&a))
+        })
+        .unwrap_or(0);
+    let judged = models[k];
+    let mut results = std::mem::take(&mut per_model[k]);
+    if let Some(dir) = &job.images {
+        for (index, result) in results.iter_mut().enumerate() {
+            if job.all_images || !result.status.passed() {
+                let expected = references.get(&scenes, index, judged)?;
+                result.images = Some(write_images(dir, &result.scene, judged, expected, &images[index], &tolerance)?);
+            }
+        }
+    }
+    trace("images written", t0);
+    let failing = results.iter().any(|r| !r.status.passed());
+    emit(Event::Judged { model: judged.name().to_string(), results: results.clone() });
+    if failing && job.hints {
+        let input =
+            HintInput { scenes: &scenes, images: &images, results: &results, model: judged, expect, lang: job.lang };
+        let hint = diagnose(&input, &mut references, &gpu, &tolerance);
+        emit(Event::Hint { hint });
+        trace("hint", t0);
+    }
+    Ok(())
+}
+
+/// Writes the reference, the submission and the diff heat map of one scene into `dir`.
+fn write_images(
+    dir: &std::path::Path,
+    scene: &str,
+    model: ShadingModel,
+    expected: &reference::Render,
+    image: &Image,
+    tolerance: &compare::Tolerance,
+) -> Result<SceneImages, String> {
+    let stem = format!("{scene}.{}", model.name());
+    let comparison = compare::compare(&expected.image, image, &expected.mask, tolerance).map_err(|e| e.to_string())?;
+    let a = compare::write_failure_artifacts(dir, &stem, &expected.image, image, &expected.mask, &comparison)
+        .map_err(|e| e.to_string())?;
+    Ok(SceneImages { reference: a.expected, submission: a.actual, diff: a.diff })
+}

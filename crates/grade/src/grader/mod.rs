@@ -1,0 +1,201 @@
+//! Grading a student's submission: read → validate → interface → render every catalog scene → verdicts
+//! → hint, stopping at the first stage that fails. Stages after the read run in a sandboxed worker
+//! process ([`sandbox`]) unless the caller asks for an in-process run (a library's own `cargo test`).
+//!
+//! The result is a [`crate::Graded`], plain data, from which every output is written.
+
+mod assemble;
+pub mod batch;
+mod check;
+mod distance;
+mod hint;
+mod job;
+mod judge;
+mod read;
+mod rubric;
+pub mod sandbox;
+mod scenes;
+mod terms;
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+pub use assemble::{assemble, Ending, Header};
+pub use check::check;
+pub use job::{Event, Job};
+pub use read::{from_bytes, read_submission, Submission, DEFAULT_MAX_BYTES};
+pub use rubric::Rubric;
+pub use sandbox::{Limits, WORKER_COMMAND};
+pub use scenes::{load_scenes, GradeScene, SceneSource};
+
+use crate::{Graded, Lang};
+
+/// Where the stages after the read run.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Isolation {
+    /// In a worker process started from this executable (it must dispatch [`WORKER_COMMAND`] to
+    /// [`sandbox::serve`]), under limits.
+    Worker { exe: PathBuf, limits: Limits },
+    /// In this process: no limits (for trusted shaders, e.g. a crate's own tests).
+    InProcess,
+}
+
+/// How to grade.
+#[derive(Clone, Debug)]
+pub struct GradeOptions {
+    /// `gouraud` or `phong`; `None`: judge as the model the images match.
+    pub expect: Option<String>,
+    pub scenes: SceneSource,
+    pub only_scenes: Vec<String>,
+    pub adapter: Option<String>,
+    /// Where scene images go; `all_images`: for every scene, not only failures.
+    pub images: Option<PathBuf>,
+    pub all_images: bool,
+    pub rubric: Rubric,
+    pub hints: bool,
+    pub lang: Lang,
+    pub max_bytes: u64,
+    pub isolation: Isolation,
+}
+
+impl GradeOptions {
+    /// The defaults: the built-in catalog, the first adapter (Vulkan preferred), hints on, English,
+    /// 1 MiB, in a worker of `exe` with the default limits.
+    pub fn new(exe: PathBuf) -> Self {
+        GradeOptions {
+            expect: None,
+            scenes: SceneSource::Builtin,
+            only_scenes: Vec::new(),
+            adapter: None,
+            images: None,
+            all_images: false,
+            rubric: Rubric::default(),
+            hints: true,
+            lang: Lang::En,
+            max_bytes: DEFAULT_MAX_BYTES,
+            isolation: Isolation::Worker { exe, limits: Limits::default() },
+        }
+    }
+}
+
+/// Grades the file at `path` as `student`.
+pub fn grade_file(path: &Path, student: &str, options: &GradeOptions) -> Graded {
+    let started = Instant::now();
+    let header = Header {
+        student: student.to_string(),
+        file: path.display().to_string(),
+        expect: options.expect.clone(),
+        lang: options.lang,
+        max_score: max_score(options),
+    };
+    let model = options.expect.as_deref().unwrap_or("phong");
+    let submission = match read_submission(path, options.max_bytes, model, options.lang) {
+        Ok(s) => s,
+        Err(problem) => {
+            let events = [Event::Rejected { problems: vec![*problem] }, Event::Done];
+            return assemble(&header, &events, &Ending::Finished, started.elapsed().as_secs_f64());
+        }
+    };
+    grade_source(&header, submission, options, started)
+}
+
+/// The points the catalog is worth under `options`' rubric (as the model asked for, else Phong),
+/// counted from the scene file names alone.
+pub fn max_score(options: &GradeOptions) -> f64 {
+    let model =
+        options.expect.as_deref().and_then(scene::ShadingModel::from_name).unwrap_or(scene::ShadingModel::Phong);
+    let names: Vec<String> = match &options.scenes {
+        SceneSource::Builtin => scene::BUILTIN_FILES
+            .iter()
+            .filter_map(|(path, _)| path.strip_prefix("scenes/")?.strip_suffix(".toml").map(String::from))
+            .filter(|n| !n.contains('/'))
+            .collect(),
+        SceneSource::Dir(dir) => std::fs::read_dir(dir)
+            .map(|r| {
+                r.flatten()
+                    .filter_map(|e| e.path().file_name()?.to_str()?.strip_suffix(".toml").map(String::from))
+                    .collect()
+            })
+            .unwrap_or_default(),
+    };
+    names
+        .iter()
+        .filter(|n| options.only_scenes.is_empty() || options.only_scenes.contains(n))
+        .map(|n| options.rubric.points(n, model))
+        .sum()
+}
+
+/// Grades a submission already read.
+pub fn grade_source(header: &Header, submission: Submission, options: &GradeOptions, started: Instant) -> Graded {
+    let job = Job {
+        file: submission.file,
+        source: submission.source,
+        expect: options.expect.clone(),
+        scenes: options.scenes.clone(),
+        only_scenes: options.only_scenes.clone(),
+        adapter: options.adapter.clone(),
+        images: options.images.clone(),
+        all_images: options.all_images,
+        rubric: options.rubric.clone(),
+        hints: options.hints,
+        lang: options.lang,
+        backends: (options.adapter.is_none() && vulkan_installed()).then(|| "vulkan".to_string()),
+    };
+    let (events, ending) = match &options.isolation {
+        Isolation::Worker { exe, limits } => {
+            let (events, ending) = sandbox::run_sandboxed(&job, exe, limits);
+            let no_adapter =
+                events.iter().any(|e| matches!(e, Event::ToolError { what } if what.starts_with(job::NO_ADAPTER)));
+            if no_adapter && job.backends.is_some() {
+                // The Vulkan loader is there but no Vulkan adapter is: list every backend.
+                sandbox::run_sandboxed(&Job { backends: None, ..job }, exe, limits)
+            } else {
+                (events, ending)
+            }
+        }
+        Isolation::InProcess => {
+            let mut events = Vec::new();
+            job::run(&job, &mut |e| events.push(e));
+            (events, Ending::Finished)
+        }
+    };
+    assemble(header, &events, &ending, started.elapsed().as_secs_f64())
+}
+
+/// Whether a Vulkan driver is installed (an ICD manifest in the loader's standard folders).
+fn vulkan_installed() -> bool {
+    ["/usr/share/vulkan/icd.d", "/etc/vulkan/icd.d", "/usr/local/share/vulkan/icd.d"].iter().any(|d| {
+        std::fs::read_dir(d)
+            .is_ok_and(|mut r| r.any(|e| e.is_ok_and(|e| e.path().extension().is_some_and(|x| x == "json"))))
+    })
+}
+
+/// The library's one-line check for a crate's own tests: grades the WGSL at `path` as `model` over the
+/// built-in catalog, in this process, and returns the verdicts.
+pub fn check_shader(path: impl AsRef<Path>, model: scene::ShadingModel) -> Graded {
+    let path = path.as_ref();
+    let student = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let options = GradeOptions {
+        expect: Some(model.name().to_string()),
+        isolation: Isolation::InProcess,
+        ..GradeOptions::new(PathBuf::new())
+    };
+    grade_file(path, &student, &options)
+}
+
+/// Panics with the verdicts of every scene when `graded` did not pass: for `cargo test`.
+pub fn assert_passes(graded: &Graded) {
+    if graded.status != crate::Status::Passed {
+        let mut text = format!("{}: {}\n", graded.file, graded.summary.text);
+        for p in &graded.problems {
+            text += &format!("  {}\n", p.message.text);
+        }
+        for s in &graded.scenes {
+            text += &format!("  {:<28} {:<9} {}\n", s.scene, s.status.code(), s.message.text);
+        }
+        if let Some(h) = &graded.hint {
+            text += &format!("hint: {}\n  {}\n", h.name.text, h.advice.text);
+        }
+        panic!("{text}");
+    }
+}

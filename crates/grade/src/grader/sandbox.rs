@@ -1,0 +1,165 @@
+//! The sandbox: a submission's validate/interface/render stages run in a child process (the
+//! `shadecheck` binary's hidden worker command) under a wall-clock limit and an address-space limit.
+//! A shader that loops forever, exhausts memory or crashes the driver costs its own scenes — the
+//! worker is killed and the grader goes on with what it reported.
+
+use std::io::{BufRead, BufReader, Read, Write};
+use std::path::PathBuf;
+use std::process::{Command, Stdio};
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+use super::assemble::Ending;
+use super::job::{Event, Job};
+
+/// The name of the worker subcommand the binary must dispatch to [`serve`].
+pub const WORKER_COMMAND: &str = "__grade-worker";
+
+/// Limits of one submission's worker.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Limits {
+    /// For the whole submission (parse, validate, every scene): the default 10 s is ~20× what a
+    /// correct submission takes on lavapipe.
+    pub wall: Duration,
+    /// Address space of the worker (RLIMIT_AS). Lavapipe and LLVM reserve far more than they touch;
+    /// 8 GiB was measured to leave the catalog's renders untouched while stopping a shader that asks
+    /// the driver for gigabytes of private memory.
+    pub memory_bytes: u64,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits { wall: Duration::from_secs(10), memory_bytes: 8 << 30 }
+    }
+}
+
+/// The worker's side: reads one [`Job`] as JSON from `input`, grades it, writes each [`Event`] as one
+/// JSON line to `output` as it happens.
+pub fn serve(input: impl Read, mut output: impl Write) -> std::io::Result<()> {
+    let job: Job = serde_json::from_reader(input).map_err(std::io::Error::other)?;
+    let mut failed = None;
+    super::job::run(&job, &mut |event| {
+        if failed.is_some() {
+            return;
+        }
+        let line = serde_json::to_string(&event).map_err(std::io::Error::other);
+        if let Err(e) = line.and_then(|l| writeln!(output, "{l}").and_then(|_| output.flush())) {
+            failed = Some(e);
+        }
+    });
+    failed.map_or(Ok(()), Err)
+}
+
+/// Runs `job` in a worker started from `exe` under `limits`; returns the events it sent and how it
+/// ended. Mesa's EGL complaints on the worker's stderr stay there: only its last words, when it dies,
+/// are reported.
+pub fn run_sandboxed(job: &Job, exe: &PathBuf, limits: &Limits) -> (Vec<Event>, Ending) {
+    let started = Instant::now();
+    let mut command = Command::new(exe);
+    command.arg(WORKER_COMMAND).stdin(Stdio::piped()).stdout(Stdio::piped()).stderr(Stdio::piped());
+    if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
+        // Mesa's EGL prints "XDG_RUNTIME_DIR is invalid" on every GL device without one.
+        let dir = std::env::temp_dir().join(format!("shadecheck-xdg-{}", unsafe { libc::getuid() }));
+        if std::fs::create_dir_all(&dir).is_ok() {
+            use std::os::unix::fs::PermissionsExt;
+            let _ = std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o700));
+            command.env("XDG_RUNTIME_DIR", dir);
+        }
+    }
+    let memory = limits.memory_bytes;
+    // SAFETY: only async-signal-safe calls (setrlimit) between fork and exec.
+    unsafe {
+        use std::os::unix::process::CommandExt;
+        command.pre_exec(move || {
+            let limit = libc::rlimit { rlim_cur: memory as libc::rlim_t, rlim_max: memory as libc::rlim_t };
+            libc::setrlimit(libc::RLIMIT_AS, &limit);
+            let none = libc::rlimit { rlim_cur: 0, rlim_max: 0 };
+            libc::setrlimit(libc::RLIMIT_CORE, &none);
+            Ok(())
+        });
+    }
+    let mut child = match command.spawn() {
+        Ok(c) => c,
+        Err(e) => {
+            let what = format!("could not start the worker {}: {e}", exe.display());
+            return (vec![Event::ToolError { what }], Ending::Finished);
+        }
+    };
+    let (tx, rx) = mpsc::channel::<Event>();
+    let stdout = child.stdout.take();
+    let reader = std::thread::spawn(move || {
+        let Some(stdout) = stdout else { return };
+        for line in BufReader::new(stdout).lines() {
+            let Ok(line) = line else { break };
+            match serde_json::from_str::<Event>(&line) {
+                Ok(event) => {
+                    if tx.send(event).is_err() {
+                        break;
+                    }
+                }
+                Err(_) => continue,
+            }
+        }
+    });
+    let stderr = child.stderr.take();
+    let errors = std::thread::spawn(move || {
+        let mut text = String::new();
+        if let Some(s) = stderr {
+            let _ = s.take(1 << 16).read_to_string(&mut text);
+        }
+        text
+    });
+    if let Some(mut stdin) = child.stdin.take() {
+        // A worker that died at once closes the pipe: its exit status says why, below.
+        let _ = serde_json::to_writer(&mut stdin, job);
+    }
+    let mut events = Vec::new();
+    let deadline = started + limits.wall;
+    let mut ending = None;
+    loop {
+        let left = deadline.saturating_duration_since(Instant::now());
+        match rx.recv_timeout(left) {
+            Ok(Event::Done) => {
+                events.push(Event::Done);
+                ending = Some(Ending::Finished);
+                break;
+            }
+            Ok(event) => events.push(event),
+            Err(mpsc::RecvTimeoutError::Timeout) => {
+                let _ = child.kill();
+                ending = Some(Ending::TimedOut { seconds: limits.wall.as_secs_f64() });
+                break;
+            }
+            Err(mpsc::RecvTimeoutError::Disconnected) => break,
+        }
+    }
+    let status = child.wait();
+    let _ = reader.join();
+    let last_words = errors.join().unwrap_or_default();
+    let ending = ending.unwrap_or_else(|| Ending::Died { what: died(status.ok(), &last_words) });
+    (events, ending)
+}
+
+/// Why a worker stopped without finishing, in words.
+fn died(status: Option<std::process::ExitStatus>, stderr: &str) -> String {
+    use std::os::unix::process::ExitStatusExt;
+    let last = stderr
+        .lines()
+        .rev()
+        .find(|l| !l.trim().is_empty() && !l.contains("XDG_RUNTIME_DIR"))
+        .map(|l| format!(" (its last message: {})", l.trim()))
+        .unwrap_or_default();
+    match status {
+        Some(s) if s.signal() == Some(libc::SIGSEGV) || s.signal() == Some(libc::SIGBUS) => {
+            format!("the renderer crashed on this shader (signal {}){last}", s.signal().unwrap_or(0))
+        }
+        Some(s) if s.signal() == Some(libc::SIGABRT) => {
+            format!("the renderer aborted on this shader, most often out of memory{last}")
+        }
+        Some(s) if s.signal().is_some() => {
+            format!("the worker was stopped by signal {}{last}", s.signal().unwrap_or(0))
+        }
+        Some(s) => format!("the worker exited with {s}{last}"),
+        None => format!("the worker could not be waited for{last}"),
+    }
+}

@@ -1,0 +1,66 @@
+//! The scenes a submission is graded on, and their reference renders (computed once per scene and
+//! model, on first use, and shared by every comparison and hint of the job).
+
+use std::collections::HashMap;
+use std::path::PathBuf;
+
+use reference::{Options, Render};
+use scene::{Frame, ShadingModel};
+use serde::{Deserialize, Serialize};
+
+/// Where the catalog comes from.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SceneSource {
+    /// The catalog compiled into the binary.
+    Builtin,
+    /// Every `*.toml` in a folder.
+    Dir(PathBuf),
+}
+
+/// One scene to grade on.
+#[derive(Clone, Debug)]
+pub struct GradeScene {
+    /// The file stem, e.g. `non-uniform-scale`.
+    pub name: String,
+    pub description: String,
+    pub frame: Frame,
+}
+
+/// Loads the scenes, sorted by name; a scene that fails to load is the tool's failure (the catalog is
+/// the instructor's, not the student's), named with its file and line.
+pub fn load_scenes(source: &SceneSource) -> Result<Vec<GradeScene>, String> {
+    let loaded = match source {
+        SceneSource::Builtin => scene::builtin_catalog(),
+        SceneSource::Dir(dir) => scene::catalog(dir),
+    }
+    .map_err(|e| e.to_string())?;
+    loaded
+        .into_iter()
+        .map(|(path, s)| {
+            let name = path.file_stem().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| s.name.clone());
+            let frame = s.frame().map_err(|e| e.to_string())?;
+            Ok(GradeScene { name, description: s.description.clone(), frame })
+        })
+        .collect()
+}
+
+/// Reference renders by (scene index, model), rendered on first use.
+#[derive(Default)]
+pub struct References {
+    renders: HashMap<(usize, ShadingModel), Render>,
+}
+
+impl References {
+    /// The reference render of scene `index` of `scenes` with `model`.
+    pub fn get(&mut self, scenes: &[GradeScene], index: usize, model: ShadingModel) -> Result<&Render, String> {
+        match self.renders.entry((index, model)) {
+            std::collections::hash_map::Entry::Occupied(e) => Ok(e.into_mut()),
+            std::collections::hash_map::Entry::Vacant(e) => {
+                let render = reference::render(&scenes[index].frame, &Options::new(model))
+                    .map_err(|err| format!("{}: the CPU reference could not render it: {err}", scenes[index].name))?;
+                Ok(e.insert(render))
+            }
+        }
+    }
+}

@@ -1,0 +1,53 @@
+//! What can go wrong writing or reading reports: each message names the file and what to do.
+
+use std::path::PathBuf;
+
+/// A failure to write a report or gradebook, or to read one back.
+#[derive(Debug, thiserror::Error)]
+pub enum ReportError {
+    /// Writing a file or claiming a folder failed (the message says which and what to do).
+    #[error(transparent)]
+    Io(#[from] framebuffer::IoError),
+    /// Reading a file failed.
+    #[error("cannot read {path}: {source}")]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The OS's reason.
+        source: std::io::Error,
+    },
+    /// An image of a scene could not be turned into a PNG for display.
+    #[error("{path}: {what}")]
+    Image {
+        /// The image file.
+        path: PathBuf,
+        /// What is wrong with it.
+        what: String,
+    },
+    /// A gradebook file is not the JSON array of graded submissions this crate writes.
+    #[error("{path}: not a shadecheck gradebook ({source}); name a gradebook.json written by `shadecheck grade DIR`")]
+    Parse {
+        /// The gradebook file.
+        path: PathBuf,
+        /// The JSON error.
+        source: serde_json::Error,
+    },
+    /// A gradebook written with another schema version than this build reads.
+    #[error(
+        "{path}: the entry for {student} has schema {found}, this shadecheck reads schema {expected}; \
+         grade the shards with the same shadecheck version"
+    )]
+    Schema {
+        /// The gradebook file.
+        path: PathBuf,
+        /// The first entry of another schema.
+        student: String,
+        /// Its schema version …
+        found: u32,
+        /// … and the one this build reads ([`grade::SCHEMA_VERSION`]).
+        expected: u32,
+    },
+    /// Serializing the gradebook failed (not expected for well-formed data).
+    #[error("cannot serialize the gradebook: {0}")]
+    Serialize(#[source] serde_json::Error),
+}

@@ -1,0 +1,106 @@
+//! A whole class: `gradebook.csv`, `gradebook.json`, one report page per student and the class's
+//! `index.html` linking them; and the merge of shards' gradebooks.
+//!
+//! Layout of the folder `write_gradebook` writes (claimed like a report folder):
+//! ```text
+//! DIR/index.html                      the class page, linking each report
+//! DIR/gradebook.csv                   one row per submission (see `CSV_COLUMNS`)
+//! DIR/gradebook.json                  the array of `Graded`, exactly as graded
+//! DIR/students/<name>/index.html      each student's report, <name> from `unique_names`
+//! ```
+//! Each file is written atomically; the reports first and the class page last, so it never links a page
+//! that is not there.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use grade::{Graded, SCHEMA_VERSION};
+
+use crate::class_page::class_page;
+use crate::csv::gradebook_csv;
+use crate::html::{claim_report_dir, write_html_report, REPORT_PAGE};
+use crate::names::unique_names;
+use crate::ReportError;
+
+/// The gradebook's file names inside its folder.
+pub const GRADEBOOK_CSV: &str = "gradebook.csv";
+/// See [`GRADEBOOK_CSV`].
+pub const GRADEBOOK_JSON: &str = "gradebook.json";
+/// The class page's file name.
+pub const CLASS_PAGE: &str = "index.html";
+/// The folder under the gradebook's folder that holds one report folder per student.
+pub const STUDENTS_DIR: &str = "students";
+
+/// Where [`write_gradebook`] put its files.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Gradebook {
+    /// `DIR/gradebook.csv`.
+    pub csv: PathBuf,
+    /// `DIR/gradebook.json`.
+    pub json: PathBuf,
+    /// The class page, `DIR/index.html`.
+    pub index: PathBuf,
+    /// Each student's report page, in the order of the submissions given.
+    pub reports: Vec<PathBuf>,
+}
+
+/// Writes the gradebook of `graded` (rows in the order given; [`merge_gradebooks`] sorts by student)
+/// into `dir`, claimed as [`claim_report_dir`] does: each student's report in
+/// `students/<name>/index.html` (names from [`unique_names`] over the students, so two students never
+/// share a folder), then `gradebook.json`, `gradebook.csv` and the class `index.html` with relative links.
+pub fn write_gradebook(graded: &[Graded], dir: &Path) -> Result<Gradebook, ReportError> {
+    claim_report_dir(dir)?;
+    let students: Vec<String> = graded.iter().map(|g| g.student.clone()).collect();
+    let names = unique_names(&students);
+    let mut reports = Vec::with_capacity(graded.len());
+    let mut links = Vec::with_capacity(graded.len());
+    for (g, name) in graded.iter().zip(&names) {
+        reports.push(write_html_report(g, &dir.join(STUDENTS_DIR).join(name))?);
+        links.push(format!("{STUDENTS_DIR}/{name}/{REPORT_PAGE}"));
+    }
+    let json = dir.join(GRADEBOOK_JSON);
+    let mut text = serde_json::to_string_pretty(graded).map_err(ReportError::Serialize)?;
+    text.push('\n');
+    framebuffer::write_atomic(&json, text.as_bytes())?;
+    let csv = dir.join(GRADEBOOK_CSV);
+    framebuffer::write_atomic(&csv, gradebook_csv(graded, &links).as_bytes())?;
+    let index = dir.join(CLASS_PAGE);
+    framebuffer::write_atomic(&index, class_page(graded, &links).as_bytes())?;
+    Ok(Gradebook { csv, json, index, reports })
+}
+
+/// Reads a `gradebook.json` (or the `gradebook.json` in a folder): the array of graded submissions.
+/// Every entry must have this build's [`SCHEMA_VERSION`].
+pub fn read_gradebook(path: &Path) -> Result<Vec<Graded>, ReportError> {
+    let file = if path.is_dir() { path.join(GRADEBOOK_JSON) } else { path.to_path_buf() };
+    let text = std::fs::read_to_string(&file).map_err(|source| ReportError::Read { path: file.clone(), source })?;
+    // The schema is checked before the full parse, so a newer gradebook gets the schema message.
+    let loose: Vec<serde_json::Value> =
+        serde_json::from_str(&text).map_err(|source| ReportError::Parse { path: file.clone(), source })?;
+    for entry in &loose {
+        let found = entry.get("schema").and_then(|s| s.as_u64()).unwrap_or(0);
+        if found != u64::from(SCHEMA_VERSION) {
+            let student = entry.get("student").and_then(|s| s.as_str()).unwrap_or("?").to_string();
+            return Err(ReportError::Schema {
+                path: file,
+                student,
+                found: u32::try_from(found).unwrap_or(u32::MAX),
+                expected: SCHEMA_VERSION,
+            });
+        }
+    }
+    serde_json::from_str(&text).map_err(|source| ReportError::Parse { path: file, source })
+}
+
+/// Joins the gradebooks of shards (each path a `gradebook.json` or a folder holding one): one entry per
+/// student, sorted by student name. A student in several shards keeps the entry of the last path given
+/// (a shard re-run after the first supersedes it).
+pub fn merge_gradebooks(paths: &[PathBuf]) -> Result<Vec<Graded>, ReportError> {
+    let mut by_student: BTreeMap<String, Graded> = BTreeMap::new();
+    for path in paths {
+        for graded in read_gradebook(path)? {
+            by_student.insert(graded.student.clone(), graded);
+        }
+    }
+    Ok(by_student.into_values().collect())
+}

@@ -1,0 +1,269 @@
+//! The HTML report of one submission (`--report DIR`): `DIR/index.html`, one self-contained page.
+//!
+//! Choice: the images are embedded as `data:` URIs of 8-bit sRGB PNGs (see [`crate::png`]), so the page
+//! is one file that can be mailed, uploaded to a course platform or opened from a zip, and a content
+//! security policy forbids it to fetch anything. Per scene it shows the reference, the submission and the
+//! diff heat map side by side, the numbers and the verdict; above them the summary and score, the
+//! problems of a rejected submission (file:line:column and the source line) and the hint.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use grade::message::sci;
+use grade::{Diagnosis, Graded, Hint, Lang, Localizer, Message, Problem, SceneImages, SceneResult};
+
+use crate::escape::escape;
+use crate::labels::{labels, Labels};
+use crate::page::{close, open, scene_badge, status_badge};
+use crate::png::{display_png, ImageKind};
+use crate::text::{
+    error_text, exempt_text, location_text, non_finite_text, points_text, ratio, ratio_text, scene_test_name,
+    source_excerpt, stage_code,
+};
+use crate::ReportError;
+
+/// The file that marks a folder as one shadecheck writes reports into.
+pub const REPORT_MARKER: &str = ".shadecheck-report";
+
+/// The report page's file name inside the report folder.
+pub const REPORT_PAGE: &str = "index.html";
+
+/// Takes `dir` as a report folder, or refuses it: a missing folder is created, an empty one taken, and
+/// each marked with [`REPORT_MARKER`]; one already marked is ours. A folder of other files with no
+/// marker (`--report ~`) is an error naming it, and nothing is written. [`write_html_report`] and
+/// [`crate::write_gradebook`] call it; call it first to write other files (images) into the folder.
+pub fn claim_report_dir(dir: &Path) -> Result<(), ReportError> {
+    let note = "shadecheck writes grading reports (index.html, gradebooks) here and may overwrite them.\n";
+    Ok(framebuffer::claim_dir(dir, REPORT_MARKER, note)?)
+}
+
+/// Writes the report of `graded` to `dir/index.html` (atomically, in a folder claimed by
+/// [`claim_report_dir`]) and returns that path. Images that cannot be read are shown as such, with the
+/// reason; they do not stop the report.
+pub fn write_html_report(graded: &Graded, dir: &Path) -> Result<PathBuf, ReportError> {
+    claim_report_dir(dir)?;
+    let path = dir.join(REPORT_PAGE);
+    framebuffer::write_atomic(&path, html_report(graded).as_bytes())?;
+    Ok(path)
+}
+
+/// The report page of `graded` as HTML (what [`write_html_report`] writes).
+pub fn html_report(graded: &Graded) -> String {
+    let lang = graded.lang;
+    let l = labels(lang);
+    let mut out = String::with_capacity(64 * 1024);
+    open(&mut out, lang, &format!("{} — {}", graded.student, l.report_title));
+
+    let _ = writeln!(out, "<header>\n<h1>{} {}</h1>", escape(&graded.student), status_badge(graded.status, lang, true));
+    let _ = writeln!(out, "<p class=\"summary\">{}</p>", escape(&graded.summary.text));
+    facts(&mut out, graded, l);
+    out.push_str("</header>\n");
+
+    if !graded.problems.is_empty() {
+        let _ = writeln!(out, "<section id=\"problems\">\n<h2>{} ({})</h2>", l.problems, graded.problems.len());
+        for problem in &graded.problems {
+            problem_panel(&mut out, problem, l);
+        }
+        out.push_str("</section>\n");
+    }
+    if let Some(hint) = &graded.hint {
+        hint_panel(&mut out, hint, lang, l);
+    }
+    if !graded.scenes.is_empty() {
+        let _ = writeln!(out, "<section id=\"scenes\">\n<h2>{}</h2>", l.scenes);
+        scene_table(&mut out, graded, l);
+        for (i, scene) in graded.scenes.iter().enumerate() {
+            scene_card(&mut out, i, scene, graded, l);
+        }
+        out.push_str("</section>\n");
+    }
+    close(&mut out, lang, &graded.tool_version);
+    out
+}
+
+fn facts(out: &mut String, graded: &Graded, l: &Labels) {
+    let mut rows: Vec<(&str, String)> = vec![
+        (l.score, format!("{} / {}", points_text(graded.score), points_text(graded.max_score))),
+        (l.scenes_passed, format!("{} / {}", graded.passed_scenes(), graded.scenes.len())),
+        (l.file, graded.file.clone()),
+    ];
+    if let Some(model) = &graded.expected_model {
+        rows.push((l.expected_model, model.clone()));
+    }
+    if let Some(model) = &graded.judged_model {
+        rows.push((l.judged_model, model.clone()));
+    }
+    if let Some(adapter) = &graded.adapter {
+        rows.push((l.adapter, adapter.clone()));
+    }
+    rows.push((l.time, format!("{:.2} s", crate::text::seconds(graded.seconds))));
+    out.push_str("<dl class=\"facts\">\n");
+    for (name, value) in rows {
+        let _ = writeln!(out, "<dt>{}</dt><dd>{}</dd>", escape(name), escape(&value));
+    }
+    out.push_str("</dl>\n");
+}
+
+fn problem_panel(out: &mut String, problem: &Problem, l: &Labels) {
+    out.push_str("<div class=\"panel problem\">\n");
+    let _ = write!(out, "<p><span class=\"muted\">{} {}</span>", l.stage, stage_code(problem.stage));
+    if let Some(at) = location_text(problem) {
+        let _ = write!(out, " · <span class=\"where\">{}</span>", escape(&at));
+    }
+    out.push_str("</p>\n");
+    let _ = writeln!(out, "<p>{}</p>", escape(&problem.message.text));
+    if let Some(excerpt) = source_excerpt(problem) {
+        let _ = writeln!(out, "<pre>{}</pre>", escape(&excerpt));
+    }
+    if let Some(detail) = problem.detail.as_deref().filter(|d| !d.trim().is_empty()) {
+        let _ = writeln!(out, "<pre>{}</pre>", escape(detail.trim_end()));
+    }
+    out.push_str("</div>\n");
+}
+
+fn hint_panel(out: &mut String, hint: &Hint, lang: Lang, l: &Labels) {
+    let _ = writeln!(out, "<section id=\"hint\">\n<h2>{}</h2>\n<div class=\"panel hint\">", l.hint);
+    let _ = writeln!(out, "<h3>{}</h3>", escape(&hint.name.text));
+    let _ = writeln!(out, "<p>{}</p>", escape(&hint.advice.text));
+    let diagnosis = match &hint.diagnosis {
+        Diagnosis::Mistake { id } => id.clone(),
+        Diagnosis::WrongModel { submitted, expected } => format!("wrong model: {submitted} for {expected}"),
+        Diagnosis::Term { term, factor } => format!("{term} × {factor:.3}"),
+        Diagnosis::Unfinished => "unfinished (ambient only)".to_string(),
+        Diagnosis::Unexplained => "unexplained".to_string(),
+    };
+    let mut rows: Vec<(&str, String)> = vec![
+        (l.confidence, hint.confidence.clone()),
+        (l.distance, format!("{} {} {}", sci(hint.distance), l.distance_against, sci(hint.reference_distance))),
+        (l.diagnosis, diagnosis),
+    ];
+    if let Some(region) = &hint.region {
+        rows.push((l.region, region_text(region, lang)));
+    }
+    if !hint.scenes.is_empty() {
+        rows.push((l.measured_on, hint.scenes.join(", ")));
+    }
+    if !hint.runners_up.is_empty() {
+        let list: Vec<String> = hint.runners_up.iter().map(|(id, d)| format!("{id} ({})", sci(*d))).collect();
+        rows.push((l.runners_up, list.join(", ")));
+    }
+    out.push_str("<dl class=\"facts\">\n");
+    for (name, value) in rows {
+        let _ = writeln!(out, "<dt>{}</dt><dd>{}</dd>", escape(name), escape(&value));
+    }
+    out.push_str("</dl>\n</div>\n</section>\n");
+}
+
+fn scene_table(out: &mut String, graded: &Graded, l: &Labels) {
+    let _ = writeln!(
+        out,
+        "<table>\n<thead><tr><th>{}</th><th>{}</th><th class=\"num\">{}</th><th class=\"num\">{}</th>\
+         <th class=\"num\">{}</th><th class=\"num\">{}</th><th class=\"num\">{}</th><th class=\"num\">{}</th>\
+         <th class=\"num\">{}</th></tr></thead>\n<tbody>",
+        l.scene, l.verdict, l.max_error, l.tolerance, l.ratio, l.rmse, l.exempt, l.non_finite, l.points
+    );
+    for (i, s) in graded.scenes.iter().enumerate() {
+        let _ = writeln!(
+            out,
+            "<tr><td><a href=\"#scene-{}\">{}</a></td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>\
+             <td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>\
+             <td class=\"num\">{} / {}</td></tr>",
+            i + 1,
+            escape(&scene_test_name(s)),
+            scene_badge(s.status, graded.lang),
+            escape(&error_text(s.max_error)),
+            escape(&error_text(s.tolerance)),
+            escape(&ratio_text(ratio(s))),
+            escape(&error_text(s.rmse)),
+            escape(&exempt_text(s)),
+            escape(&non_finite_text(s, graded.lang)),
+            points_text(s.points),
+            points_text(s.max_points),
+        );
+    }
+    out.push_str("</tbody>\n</table>\n");
+}
+
+fn scene_card(out: &mut String, index: usize, scene: &SceneResult, graded: &Graded, l: &Labels) {
+    let _ = writeln!(
+        out,
+        "<article class=\"scene\" id=\"scene-{}\">\n<h3>{} {}</h3>",
+        index + 1,
+        escape(&scene_test_name(scene)),
+        scene_badge(scene.status, graded.lang)
+    );
+    if !scene.description.is_empty() {
+        let _ = writeln!(out, "<p class=\"muted\">{}</p>", escape(&scene.description));
+    }
+    let _ = writeln!(out, "<p>{}</p>", escape(&scene.message.text));
+    match &scene.images {
+        Some(images) => image_row(out, images, l),
+        None => {
+            let _ = writeln!(out, "<p class=\"muted\">{}</p>", l.no_images);
+        }
+    }
+    let mut rows: Vec<(&str, String)> = vec![
+        (l.max_error, error_text(scene.max_error)),
+        (l.tolerance, error_text(scene.tolerance)),
+        (l.ratio, ratio_text(ratio(scene))),
+        (l.rmse, error_text(scene.rmse)),
+        (l.compared, scene.compared.to_string()),
+        (l.exempt, exempt_text(scene)),
+        (l.non_finite, non_finite_text(scene, graded.lang)),
+    ];
+    if let Some((x, y)) = scene.worst_pixel {
+        rows.push((l.worst_pixel, format!("({x}, {y})")));
+    }
+    if let Some(reading) = &scene.reading {
+        rows.push((l.reading, reading.clone()));
+    }
+    rows.push((l.model, scene.model.clone()));
+    rows.push((l.points, format!("{} / {}", points_text(scene.points), points_text(scene.max_points))));
+    rows.push((l.time, format!("{:.3} s", crate::text::seconds(scene.seconds))));
+    out.push_str("<dl class=\"numbers\">\n");
+    for (name, value) in rows {
+        let _ = writeln!(out, "<div><dt>{}</dt><dd>{}</dd></div>", escape(name), escape(&value));
+    }
+    out.push_str("</dl>\n</article>\n");
+}
+
+fn image_row(out: &mut String, images: &SceneImages, l: &Labels) {
+    out.push_str("<div class=\"images\">\n");
+    for (label, path, kind) in [
+        (l.reference, &images.reference, ImageKind::Linear),
+        (l.submission, &images.submission, ImageKind::Linear),
+        (l.diff, &images.diff, ImageKind::HeatMap),
+    ] {
+        out.push_str("<figure>");
+        match display_png(path, kind) {
+            Ok(image) => {
+                let _ = write!(
+                    out,
+                    "<img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"{}\">",
+                    image.data_uri(),
+                    image.width,
+                    image.height,
+                    escape(label)
+                );
+            }
+            Err(e) => {
+                let _ =
+                    write!(out, "<div class=\"unavailable\">{}: {}</div>", l.image_unavailable, escape(&e.to_string()));
+            }
+        }
+        let _ = writeln!(out, "<figcaption>{}</figcaption></figure>", escape(label));
+    }
+    out.push_str("</div>\n");
+}
+
+/// A region id (`lit-side`) in the report's language (`lit side`), through the grader's `region-<id>`
+/// messages; the id itself where there is no such message.
+fn region_text(region: &str, lang: Lang) -> String {
+    let id = format!("region-{region}");
+    let localizer = Localizer::get(lang);
+    if localizer.has(&id) {
+        localizer.render(&Message::new(id))
+    } else {
+        region.to_string()
+    }
+}

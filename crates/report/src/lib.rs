@@ -1,0 +1,50 @@
+//! Reports of graded submissions ([`grade::Graded`]): the course platforms' formats, an HTML page per
+//! submission, and a whole class's gradebook.
+//!
+//! Every function takes plain data and returns a string, or writes files atomically
+//! ([`framebuffer::write_atomic`]) into a folder it claims ([`claim_report_dir`]). None panics on odd
+//! input: names with quotes, markup, accents, newlines or control characters are escaped (HTML, XML),
+//! quoted (CSV) or sanitised (file names, [`sanitise_name`]).
+//!
+//! | function | output |
+//! |---|---|
+//! | [`gradescope`] | Gradescope autograder `results.json` |
+//! | [`prairielearn`] | PrairieLearn external grading `results.json`, images as `data:` URIs |
+//! | [`github_classroom`] | GitHub Classroom autograding result (`version: 1`) |
+//! | [`junit`] | JUnit XML, one `<testsuite>` per submission |
+//! | [`write_html_report`] | `DIR/index.html`, one self-contained page per submission |
+//! | [`write_gradebook`] | `gradebook.csv`, `gradebook.json`, `index.html` and `students/<name>/index.html` |
+//! | [`merge_gradebooks`] | the shards' `gradebook.json` joined, one entry per student |
+
+#![warn(missing_docs)]
+
+mod class_page;
+mod csv;
+mod error;
+mod escape;
+mod github_classroom;
+mod gradebook;
+mod gradescope;
+mod html;
+mod json;
+mod junit;
+mod labels;
+mod names;
+mod page;
+pub mod png;
+mod prairielearn;
+mod text;
+
+pub use crate::csv::CSV_COLUMNS;
+pub use crate::error::ReportError;
+pub use crate::github_classroom::github_classroom;
+pub use crate::gradebook::{
+    merge_gradebooks, read_gradebook, write_gradebook, Gradebook, CLASS_PAGE, GRADEBOOK_CSV, GRADEBOOK_JSON,
+    STUDENTS_DIR,
+};
+pub use crate::gradescope::gradescope;
+pub use crate::html::{claim_report_dir, html_report, write_html_report, REPORT_MARKER, REPORT_PAGE};
+pub use crate::junit::junit;
+pub use crate::names::{sanitise_name, unique_names, EMPTY_NAME, MAX_NAME_BYTES};
+pub use crate::prairielearn::{prairielearn, IMAGE_BUDGET as PRAIRIELEARN_IMAGE_BUDGET};
+pub use crate::text::hint_id;

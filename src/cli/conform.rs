@@ -1,0 +1,57 @@
+//! `conform`: the project's (or given) shaders over the catalog on every adapter.
+
+use std::process::ExitCode;
+use std::time::Instant;
+
+use anyhow::Result;
+use scene::ShadingModel;
+
+use super::render::{models, read_shader};
+use super::{filter_note, ConformArgs};
+
+pub(crate) fn conform(args: ConformArgs) -> Result<ExitCode> {
+    let adapters = gpu::adapters();
+    if adapters.is_empty() {
+        println!("no GPU adapter found{}: nothing to conform", filter_note());
+        return Ok(ExitCode::FAILURE);
+    }
+    let ConformArgs { scenes, golden, gouraud, phong, model, json, artifacts, flip } = args;
+    let (scenes, golden_dir, artifacts) = (scenes.as_path(), golden.as_path(), artifacts.as_path());
+    // Found before the run, not after it: an unwritable --json, an artifacts folder that is not ours.
+    if let Some(path) = json.as_deref() {
+        framebuffer::check_writable(path)?;
+    }
+    compare::Artifacts::claim(artifacts)?;
+    for skipped in scene::catalog_with_skipped(scenes)?.skipped {
+        println!("skipped {}: {}", skipped.path.display(), skipped.reason);
+    }
+    let model: Option<ShadingModel> = model.map(Into::into);
+    let perceptual = if flip { grade::Perceptual::Always } else { grade::Perceptual::OnFailure };
+    let mut shaders = grade::ShaderPair::project();
+    if let Some(p) = gouraud {
+        shaders.gouraud = read_shader(&p)?;
+    }
+    if let Some(p) = phong {
+        shaders.phong = read_shader(&p)?;
+    }
+    let cases = golden::catalog_cases(scenes)?.into_iter().filter(|c| models(model).contains(&c.model)).collect();
+    let started = Instant::now();
+    let expected = grade::Expected::prepare(cases, Some(golden_dir))?;
+    println!("reference renders: {} cases in {:.2} s", expected.len(), started.elapsed().as_secs_f64());
+    let mut report = grade::Report::default();
+    for adapter in &adapters {
+        let t = Instant::now();
+        match gpu::Gpu::open(adapter) {
+            Ok(g) => report.results.extend(grade::conform(&expected, &g, &shaders, artifacts, perceptual)),
+            Err(e) => println!("{adapter}: could not open: {e}"),
+        }
+        println!("{adapter}: {:.2} s", t.elapsed().as_secs_f64());
+    }
+    print!("{}", report.table());
+    if let Some(path) = json.as_deref() {
+        let text = serde_json::to_string_pretty(&report)?;
+        framebuffer::write_atomic(path, text.as_bytes())?;
+        println!("wrote {}", path.display());
+    }
+    Ok(if report.passed() { ExitCode::SUCCESS } else { ExitCode::FAILURE })
+}

@@ -1,0 +1,187 @@
+//! The command line: one subcommand per job, each a few calls into the libraries (one file each).
+
+mod bless;
+mod conform;
+mod grade;
+mod render;
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{bail, Result};
+use clap::{Parser, Subcommand, ValueEnum};
+use scene::ShadingModel;
+
+/// The repository's own catalog and goldens: the defaults when no directory is given.
+const REPO: &str = env!("CARGO_MANIFEST_DIR");
+
+#[derive(Parser)]
+#[command(
+    name = "shadecheck",
+    version,
+    about = "Conformance suite for classic lighting shaders (Gouraud, Phong) in WGSL"
+)]
+pub struct Args {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub(crate) enum Model {
+    Gouraud,
+    Phong,
+}
+
+impl From<Model> for ShadingModel {
+    fn from(m: Model) -> Self {
+        match m {
+            Model::Gouraud => ShadingModel::Gouraud,
+            Model::Phong => ShadingModel::Phong,
+        }
+    }
+}
+
+#[derive(clap::Args)]
+pub(crate) struct ConformArgs {
+    /// The scene catalog: every *.toml in it, with both models.
+    #[arg(long, default_value_os_t = Path::new(REPO).join("scenes"))]
+    pub(crate) scenes: PathBuf,
+    /// The goldens each render is also held to.
+    #[arg(long, default_value_os_t = Path::new(REPO).join("golden"))]
+    pub(crate) golden: PathBuf,
+    /// The Gouraud shader to judge (default: shaders/gouraud.wgsl).
+    #[arg(long)]
+    pub(crate) gouraud: Option<PathBuf>,
+    /// The Phong shader to judge (default: shaders/phong.wgsl).
+    #[arg(long)]
+    pub(crate) phong: Option<PathBuf>,
+    /// Only the given shading model.
+    #[arg(long, value_enum)]
+    pub(crate) model: Option<Model>,
+    /// Also write the results as JSON to this file.
+    #[arg(long)]
+    pub(crate) json: Option<PathBuf>,
+    /// Where failures leave their expected/actual/diff images.
+    #[arg(long, default_value = "target/shadecheck")]
+    pub(crate) artifacts: PathBuf,
+    /// Compute the FLIP perceptual score for every case, not only for failures (~0.25 s per case).
+    #[arg(long)]
+    pub(crate) flip: bool,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render one scene (or the whole catalog) with the CPU reference, or with `--gpu` on an adapter.
+    Render {
+        /// The scene file (TOML); omit with --all.
+        scene: Option<PathBuf>,
+        /// Render every scene of the catalog with both models (or --model) into --out-dir.
+        #[arg(long, conflicts_with = "scene")]
+        all: bool,
+        /// The shading model; default phong (with --all: both).
+        #[arg(long, value_enum)]
+        model: Option<Model>,
+        /// Render on a GPU adapter (WGPU_BACKEND / WGPU_ADAPTER_NAME select it; default: the first listed).
+        #[arg(long)]
+        gpu: bool,
+        /// The WGSL to render with --gpu (default: the project's shader for the model).
+        #[arg(long, requires = "gpu")]
+        shader: Option<PathBuf>,
+        /// The output PNG (16-bit RGBA, linear values) for a single scene.
+        #[arg(long, conflicts_with = "all")]
+        out: Option<PathBuf>,
+        /// The output directory for --all.
+        #[arg(long, default_value = "target/shadecheck/renders")]
+        out_dir: PathBuf,
+        /// The catalog directory for --all.
+        #[arg(long, default_value_os_t = Path::new(REPO).join("scenes"))]
+        scenes: PathBuf,
+    },
+    /// Regenerate the golden images that are not current (rewrites only what changed, atomically).
+    Bless {
+        /// The scene catalog: every *.toml in it, with both models.
+        #[arg(long, default_value_os_t = Path::new(REPO).join("scenes"))]
+        scenes: PathBuf,
+        /// The golden directory (PNGs, masks, manifest.toml).
+        #[arg(long, default_value_os_t = Path::new(REPO).join("golden"))]
+        golden: PathBuf,
+        /// Only report what is not current; write nothing (implied when CI is set).
+        #[arg(long)]
+        check: bool,
+    },
+    /// Run the project's shaders (or --gouraud/--phong) over the catalog on every adapter and judge them.
+    Conform(ConformArgs),
+    /// Grade a student's shader (or a folder of them) over the catalog: verdicts, hints, reports.
+    Grade(grade::GradeArgs),
+    /// Join the gradebooks of `grade DIR --shard I/N` runs into one folder.
+    Merge {
+        /// The folder to write the joined gradebook, class page and reports into.
+        #[arg(long)]
+        out: PathBuf,
+        /// The shards' report folders (or their gradebook.json files).
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
+    },
+    /// The sandboxed worker `grade` starts for each submission (reads a job on stdin).
+    #[command(name = "__grade-worker", hide = true)]
+    GradeWorker,
+    /// List the adapters wgpu sees (after WGPU_BACKEND / WGPU_ADAPTER_NAME filtering).
+    Adapters,
+}
+
+pub fn run(args: Args) -> Result<ExitCode> {
+    match args.command {
+        Command::Render { scene, all, model, gpu, shader, out, out_dir, scenes } => {
+            if all {
+                render::render_all(&scenes, model.map(Into::into), gpu, &out_dir)
+            } else {
+                let Some(scene) = scene else {
+                    bail!("name a scene file (e.g. scenes/directional.toml), or pass --all")
+                };
+                let out = out.unwrap_or_else(|| PathBuf::from(format!("{}.png", file_stem(&scene))));
+                render::render_one(&scene, model.map_or(ShadingModel::Phong, Into::into), gpu, shader.as_deref(), &out)
+            }
+        }
+        Command::Bless { scenes, golden, check } => bless::bless(&scenes, &golden, check),
+        Command::Conform(args) => conform::conform(args),
+        Command::Grade(args) => grade::grade(args),
+        Command::Merge { out, shards } => grade::merge(&out, &shards),
+        Command::GradeWorker => {
+            ::grade::grader::sandbox::serve(std::io::stdin().lock(), std::io::stdout().lock())?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Adapters => {
+            let list = gpu::adapters();
+            if list.is_empty() {
+                println!("no adapter found{}", filter_note());
+                return Ok(ExitCode::FAILURE);
+            }
+            for a in list {
+                println!("{a} ({})", a.device_type);
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+    }
+}
+
+pub(crate) fn file_stem(path: &Path) -> String {
+    path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "render".into())
+}
+
+pub(crate) fn filter_note() -> String {
+    let filters: Vec<String> = ["WGPU_BACKEND", "WGPU_ADAPTER_NAME"]
+        .iter()
+        .filter_map(|v| std::env::var(v).ok().map(|val| format!("{v}={val}")))
+        .collect();
+    if filters.is_empty() {
+        "; on Debian, `apt-get install mesa-vulkan-drivers` provides Vulkan lavapipe".into()
+    } else {
+        format!(" matching {}", filters.join(", "))
+    }
+}
+
+/// Opens the first adapter the environment selects.
+pub(crate) fn first_gpu() -> Result<std::sync::Arc<gpu::Gpu>> {
+    let Some(adapter) = gpu::adapters().into_iter().next() else { bail!("no GPU adapter found{}", filter_note()) };
+    Ok(gpu::Gpu::open(&adapter)?)
+}

@@ -1,0 +1,114 @@
+//! `render`: one scene or the whole catalog, with the CPU reference or on a GPU adapter.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use scene::{Scene, ShadingModel};
+
+use super::first_gpu;
+
+pub(crate) fn read_shader(path: &Path) -> Result<(String, String)> {
+    let source =
+        std::fs::read_to_string(path).with_context(|| format!("{}: cannot read the shader", path.display()))?;
+    Ok((path.display().to_string(), source))
+}
+
+pub(crate) fn render_one(
+    scene_path: &Path,
+    model: ShadingModel,
+    on_gpu: bool,
+    shader: Option<&Path>,
+    out: &Path,
+) -> Result<ExitCode> {
+    let frame = Scene::load(scene_path)?.frame()?;
+    // A path that cannot be written is found before the render, not after it.
+    framebuffer::check_writable(out)?;
+    let started = Instant::now();
+    let image = if on_gpu {
+        let gpu = first_gpu()?;
+        let (path, source) = match shader {
+            Some(p) => read_shader(p)?,
+            None => {
+                let (p, s) = shaders::reference(model);
+                (p.to_string(), s.to_string())
+            }
+        };
+        let render = gpu.render(&frame, &source, &path, Some(frame.specialisation()))?;
+        println!(
+            "rendered {} ({model}) with {path} on {} into {}",
+            scene_path.display(),
+            render.adapter,
+            render.format
+        );
+        render.image
+    } else {
+        let render = reference::render(&frame, &reference::Options::new(model))
+            .with_context(|| format!("{}: the CPU reference cannot render it", scene_path.display()))?;
+        println!(
+            "rendered {} ({model}) with the CPU reference: {} triangles drawn, {} pixels covered, {} exempt",
+            scene_path.display(),
+            render.stats.front,
+            render.stats.pixels,
+            render.mask.count()
+        );
+        render.image
+    };
+    framebuffer::write_rgba16_png(out, &image)?;
+    println!("wrote {} ({:.1} ms)", out.display(), started.elapsed().as_secs_f64() * 1e3);
+    Ok(ExitCode::SUCCESS)
+}
+
+pub(crate) fn models(only: Option<ShadingModel>) -> Vec<ShadingModel> {
+    only.map_or(ShadingModel::ALL.to_vec(), |m| vec![m])
+}
+
+/// Renders the catalog into `out_dir`, all or nothing: every scene is loaded and resolved, every output
+/// path checked, and every image rendered and encoded before the first file is written, so a scene that
+/// fails leaves no partial set behind.
+pub(crate) fn render_all(
+    scenes_dir: &Path,
+    model: Option<ShadingModel>,
+    on_gpu: bool,
+    out_dir: &Path,
+) -> Result<ExitCode> {
+    let cases: Vec<golden::Case> =
+        golden::catalog_cases(scenes_dir)?.into_iter().filter(|c| models(model).contains(&c.model)).collect();
+    let outs: Vec<PathBuf> = cases.iter().map(|case| out_dir.join(format!("{}.png", case.stem()))).collect();
+    for out in &outs {
+        framebuffer::check_writable(out)?;
+    }
+    let gpu = if on_gpu { Some(first_gpu()?) } else { None };
+    match &gpu {
+        Some(g) => println!("rendering {} cases on {} ({})", cases.len(), g.adapter(), g.format()),
+        None => println!("rendering {} cases with the CPU reference", cases.len()),
+    }
+    let started = Instant::now();
+    let mut encoded = Vec::with_capacity(cases.len());
+    for (case, out) in cases.iter().zip(&outs) {
+        let t = Instant::now();
+        let image: Result<framebuffer::Image> = match &gpu {
+            Some(g) => {
+                let (path, source) = shaders::reference(case.model);
+                g.render(&case.frame, source, path, Some(case.frame.specialisation()))
+                    .map(|r| r.image)
+                    .map_err(Into::into)
+            }
+            None => reference::render(&case.frame, &reference::Options::new(case.model))
+                .map(|r| r.image)
+                .map_err(Into::into),
+        };
+        let image = image.with_context(|| {
+            format!("{} ({}): cannot render it, so nothing was written", case.scene_path.display(), case.model)
+        })?;
+        // Only the encoded PNG is held until every case has rendered: a fraction of the float image.
+        encoded.push(framebuffer::encode_rgba16_png(out, &image)?);
+        println!("  {:<34} {:>7.1} ms", case.stem(), t.elapsed().as_secs_f64() * 1e3);
+    }
+    for (out, png) in outs.iter().zip(&encoded) {
+        framebuffer::write_atomic(out, png)?;
+    }
+    println!("{} renders in {:.2} s into {}", cases.len(), started.elapsed().as_secs_f64(), out_dir.display());
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,129 @@
+//! The example submissions in `examples/submissions/`: one folder per "student", each a model answer
+//! with one known mistake made (so every catalog mistake has one), the other model handed in, and
+//! correct answers in other styles. `expected.toml` says what grading each must give; this test
+//! grades them all and holds the grader to it — every mistake rejected *and* named, no hint for a
+//! correct one. `UPDATE_EXAMPLES=1 cargo test --test examples` rewrites the mistake files after the
+//! model answers or the catalog of mistakes changed.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use grade::grader::{grade_file, GradeOptions, Isolation};
+use grade::mistakes::KNOWN;
+use grade::Status;
+use scene::ShadingModel;
+
+fn examples() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/submissions")
+}
+
+#[derive(serde::Deserialize, Debug)]
+struct Expectation {
+    status: String,
+    hint: Option<String>,
+}
+
+/// `(folder, file, contents)` of every example generated from a mistake.
+fn generated() -> Vec<(String, String, String)> {
+    let templates = ShadingModel::ALL.map(|model| {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("templates/{}.wgsl", model.name()));
+        let template = std::fs::read_to_string(path).expect("the template exists");
+        (format!("template-{}", model.name()), format!("{}.wgsl", model.name()), template)
+    });
+    KNOWN
+        .iter()
+        .map(|m| {
+            let model = m.models[m.models.len() - 1];
+            let (_, answer) = shaders::reference(model);
+            let source = m.apply(answer).expect("the mistake applies to its model answer");
+            let header = format!(
+                "// Example submission with one known mistake: {} (see crates/grade/locales/en/mistakes.ftl).\n",
+                m.id
+            );
+            (m.id.to_string(), format!("{}.wgsl", model.name()), header + &source)
+        })
+        .chain(templates)
+        .collect()
+}
+
+#[test]
+fn every_mistake_has_a_current_example_and_an_expectation() {
+    let update = std::env::var("UPDATE_EXAMPLES").is_ok_and(|v| v == "1");
+    let expected: BTreeMap<String, Expectation> =
+        toml::from_str(&std::fs::read_to_string(examples().join("expected.toml")).unwrap()).unwrap();
+    for (folder, file, contents) in generated() {
+        let path = examples().join(&folder).join(&file);
+        if update {
+            std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+            std::fs::write(&path, &contents).unwrap();
+        }
+        let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            on_disk == contents,
+            "{} is not current: run UPDATE_EXAMPLES=1 cargo test --test examples",
+            path.display()
+        );
+        let e = expected.get(&folder).unwrap_or_else(|| panic!("expected.toml has no [{folder}]"));
+        let own = if folder.starts_with("template-") { "unfinished" } else { folder.as_str() };
+        assert_eq!(e.hint.as_deref(), Some(own), "[{folder}] must expect its own hint");
+    }
+    for folder in expected.keys() {
+        assert!(examples().join(folder).is_dir(), "expected.toml names {folder}, which is not in examples/submissions");
+    }
+}
+
+#[test]
+fn every_example_gets_its_expected_verdict_and_hint() {
+    if gpu::adapters().is_empty() {
+        assert!(std::env::var("SHADECHECK_REQUIRE_GPU").is_err(), "no GPU adapter, and SHADECHECK_REQUIRE_GPU is set");
+        println!("no GPU adapter: the examples were not graded");
+        return;
+    }
+    let expected: BTreeMap<String, Expectation> =
+        toml::from_str(&std::fs::read_to_string(examples().join("expected.toml")).unwrap()).unwrap();
+    let mut failures = Vec::new();
+    for (folder, e) in &expected {
+        for model in ShadingModel::ALL {
+            let path = examples().join(folder).join(format!("{}.wgsl", model.name()));
+            if !path.exists() {
+                continue;
+            }
+            let options = GradeOptions {
+                expect: Some(model.name().to_string()),
+                isolation: Isolation::InProcess,
+                ..GradeOptions::new(PathBuf::new())
+            };
+            let graded = grade_file(&path, folder, &options);
+            let hint = graded.hint.as_ref().map(|h| h.id());
+            println!(
+                "{folder}/{}: {} {} hint {:?} ({:?}, distance {:.2e} vs {:.2e})",
+                model.name(),
+                graded.status.code(),
+                graded.summary.text,
+                hint,
+                graded.hint.as_ref().map(|h| h.confidence.as_str()),
+                graded.hint.as_ref().map_or(0.0, |h| h.distance),
+                graded.hint.as_ref().map_or(0.0, |h| h.reference_distance),
+            );
+            let named = hint == e.hint
+                || graded
+                    .hint
+                    .as_ref()
+                    .is_some_and(|h| e.hint.as_ref().is_some_and(|want| h.equivalent.contains(want)));
+            if graded.status.code() != e.status || !named {
+                failures.push(format!(
+                    "{folder}/{}: expected {} with hint {:?}, got {} with {:?}",
+                    model.name(),
+                    e.status,
+                    e.hint,
+                    graded.status.code(),
+                    hint
+                ));
+            }
+            if graded.status == Status::Passed {
+                assert!(graded.hint.is_none(), "{folder}: a passing submission got a hint");
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
