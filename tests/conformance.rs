@@ -123,7 +123,7 @@ fn a_wrong_shader_is_rejected() {
                         gpu,
                         &pair,
                         &artifacts().join("mistakes"),
-                        Perceptual::OnFailure,
+                        Perceptual::Never,
                     )
                     .remove(0);
                     // A NaN or infinite pixel is infinitely wrong (max_error covers finite pixels only).

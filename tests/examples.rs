@@ -81,49 +81,62 @@ fn every_example_gets_its_expected_verdict_and_hint() {
     }
     let expected: BTreeMap<String, Expectation> =
         toml::from_str(&std::fs::read_to_string(examples().join("expected.toml")).unwrap()).unwrap();
-    let mut failures = Vec::new();
-    for (folder, e) in &expected {
-        for model in ShadingModel::ALL {
-            let path = examples().join(folder).join(format!("{}.wgsl", model.name()));
-            if !path.exists() {
-                continue;
-            }
-            let options = GradeOptions {
-                expect: Some(model.name().to_string()),
-                isolation: Isolation::InProcess,
-                ..GradeOptions::new(PathBuf::new())
-            };
-            let graded = grade_file(&path, folder, &options);
-            let hint = graded.hint.as_ref().map(|h| h.id());
-            println!(
-                "{folder}/{}: {} {} hint {:?} ({:?}, distance {:.2e} vs {:.2e})",
-                model.name(),
-                graded.status.code(),
-                graded.summary.text,
-                hint,
-                graded.hint.as_ref().map(|h| h.confidence.as_str()),
-                graded.hint.as_ref().map_or(0.0, |h| h.distance),
-                graded.hint.as_ref().map_or(0.0, |h| h.reference_distance),
-            );
-            let named = hint == e.hint
-                || graded
-                    .hint
-                    .as_ref()
-                    .is_some_and(|h| e.hint.as_ref().is_some_and(|want| h.equivalent.contains(want)));
-            if graded.status.code() != e.status || !named {
-                failures.push(format!(
-                    "{folder}/{}: expected {} with hint {:?}, got {} with {:?}",
-                    model.name(),
-                    e.status,
-                    e.hint,
-                    graded.status.code(),
-                    hint
-                ));
-            }
-            if graded.status == Status::Passed {
-                assert!(graded.hint.is_none(), "{folder}: a passing submission got a hint");
-            }
+    // Two at a time: the CPU reference of one overlaps the other's GPU draws.
+    let work: Vec<(&String, &Expectation, ShadingModel)> = expected
+        .iter()
+        .flat_map(|(folder, e)| ShadingModel::ALL.into_iter().map(move |m| (folder, e, m)))
+        .filter(|(folder, _, m)| examples().join(folder).join(format!("{}.wgsl", m.name())).exists())
+        .collect();
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let failures = std::sync::Mutex::new(Vec::new());
+    std::thread::scope(|scope| {
+        for _ in 0..2 {
+            scope.spawn(|| loop {
+                let k = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+                let Some(&(folder, e, model)) = work.get(k) else { break };
+                if let Some(f) = grade_one(folder, e, model) {
+                    failures.lock().unwrap().push(f);
+                }
+            });
         }
-    }
+    });
+    let failures = failures.into_inner().unwrap();
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Grades one example; `Some(why)` when it does not get what `expected.toml` says.
+fn grade_one(folder: &str, e: &Expectation, model: ShadingModel) -> Option<String> {
+    let path = examples().join(folder).join(format!("{}.wgsl", model.name()));
+    let options = GradeOptions {
+        expect: Some(model.name().to_string()),
+        isolation: Isolation::InProcess,
+        ..GradeOptions::new(PathBuf::new())
+    };
+    let graded = grade_file(&path, folder, &options);
+    let hint = graded.hint.as_ref().map(|h| h.id());
+    println!(
+        "{folder}/{}: {} {} hint {:?} ({:?}, distance {:.2e} vs {:.2e})",
+        model.name(),
+        graded.status.code(),
+        graded.summary.text,
+        hint,
+        graded.hint.as_ref().map(|h| h.confidence.as_str()),
+        graded.hint.as_ref().map_or(0.0, |h| h.distance),
+        graded.hint.as_ref().map_or(0.0, |h| h.reference_distance),
+    );
+    if graded.status == Status::Passed && graded.hint.is_some() {
+        return Some(format!("{folder}: a passing submission got a hint"));
+    }
+    let named = hint == e.hint
+        || graded.hint.as_ref().is_some_and(|h| e.hint.as_ref().is_some_and(|want| h.equivalent.contains(want)));
+    (graded.status.code() != e.status || !named).then(|| {
+        format!(
+            "{folder}/{}: expected {} with hint {:?}, got {} with {:?}",
+            model.name(),
+            e.status,
+            e.hint,
+            graded.status.code(),
+            hint
+        )
+    })
 }

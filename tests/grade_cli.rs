@@ -6,7 +6,8 @@ use std::process::{Command, Output};
 use std::time::{Duration, Instant};
 
 fn shadecheck(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_shadecheck")).args(args).output().expect("the binary runs")
+    // English whatever the machine's locale: the assertions read English text.
+    Command::new(env!("CARGO_BIN_EXE_shadecheck")).args(args).env("LC_ALL", "C").output().expect("the binary runs")
 }
 
 fn scratch(name: &str) -> PathBuf {
@@ -77,7 +78,8 @@ fn a_passing_and_a_failing_submission_with_its_hint() {
     }
     let run = shadecheck(&["grade", &repo("examples/submissions/correct-phong/phong.wgsl"), "--expect", "phong"]);
     assert_eq!(run.status.code(), Some(0), "{}", text(&run));
-    assert!(text(&run).contains("PASSED: all 17 scenes pass"), "{}", text(&run));
+    let scenes = scene::builtin_catalog().unwrap().len();
+    assert!(text(&run).contains(&format!("PASSED: all {scenes} scenes pass")), "{}", text(&run));
 
     let dir = scratch("failing");
     let json = dir.join("result.json");

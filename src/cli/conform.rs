@@ -15,8 +15,11 @@ pub(crate) fn conform(args: ConformArgs) -> Result<ExitCode> {
         println!("no GPU adapter found{}: nothing to conform", filter_note());
         return Ok(ExitCode::FAILURE);
     }
-    let ConformArgs { scenes, golden, gouraud, phong, model, json, artifacts, flip } = args;
+    let ConformArgs { scenes, golden, gouraud, phong, model, json, artifacts, flip, timeout } = args;
     let (scenes, golden_dir, artifacts) = (scenes.as_path(), golden.as_path(), artifacts.as_path());
+    if !(timeout.is_finite() && timeout > 0.0) {
+        anyhow::bail!("--timeout must be a positive number of seconds, not {timeout}");
+    }
     // Found before the run, not after it: an unwritable --json, an artifacts folder that is not ours.
     if let Some(path) = json.as_deref() {
         framebuffer::check_writable(path)?;
@@ -34,19 +37,32 @@ pub(crate) fn conform(args: ConformArgs) -> Result<ExitCode> {
     if let Some(p) = phong {
         shaders.phong = read_shader(&p)?;
     }
-    let cases = golden::catalog_cases(scenes)?.into_iter().filter(|c| models(model).contains(&c.model)).collect();
+    let cases: Vec<golden::Case> =
+        golden::catalog_cases(scenes)?.into_iter().filter(|c| models(model).contains(&c.model)).collect();
+    // Each adapter's device once; one that cannot be opened still gets a row (an error) per case.
+    let devices: Vec<(gpu::AdapterDescription, Result<std::sync::Arc<gpu::Gpu>, String>)> = adapters
+        .iter()
+        .map(|a| {
+            let device = gpu::Gpu::open(a).map_err(|e| e.to_string());
+            if let Ok(g) = &device {
+                g.set_draw_timeout(std::time::Duration::from_secs_f64(timeout));
+            }
+            (a.clone(), device)
+        })
+        .collect();
     let started = Instant::now();
-    let expected = grade::Expected::prepare(cases, Some(golden_dir))?;
-    println!("reference renders: {} cases in {:.2} s", expected.len(), started.elapsed().as_secs_f64());
     let mut report = grade::Report::default();
-    for adapter in &adapters {
-        let t = Instant::now();
-        match gpu::Gpu::open(adapter) {
-            Ok(g) => report.results.extend(grade::conform(&expected, &g, &shaders, artifacts, perceptual)),
-            Err(e) => println!("{adapter}: could not open: {e}"),
+    // One case at a time, on every adapter: peak memory is one scene's renders, whatever the catalog.
+    for case in cases {
+        let expected = grade::Expected::prepare(vec![case], Some(golden_dir))?;
+        for (adapter, device) in &devices {
+            match device {
+                Ok(g) => report.results.extend(grade::conform(&expected, g, &shaders, artifacts, perceptual)),
+                Err(e) => report.results.extend(grade::unopened(&expected, &adapter.to_string(), e)),
+            }
         }
-        println!("{adapter}: {:.2} s", t.elapsed().as_secs_f64());
     }
+    println!("{} cases in {:.2} s", report.results.len(), started.elapsed().as_secs_f64());
     print!("{}", report.table());
     if let Some(path) = json.as_deref() {
         let text = serde_json::to_string_pretty(&report)?;

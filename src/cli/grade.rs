@@ -72,6 +72,9 @@ pub(crate) struct GradeArgs {
     /// Where failing scenes leave their reference / submission / diff images.
     #[arg(long, default_value = "target/shadecheck/grade")]
     pub(crate) artifacts: PathBuf,
+    /// The language of every message to the student: `en` or `pt-BR` (default: from LC_ALL / LANG).
+    #[arg(long)]
+    pub(crate) lang: Option<String>,
     /// Do not look for the mistake a failing submission shows.
     #[arg(long)]
     pub(crate) no_hints: bool,
@@ -96,13 +99,19 @@ pub(crate) struct GradeArgs {
     pub(crate) in_process: bool,
 }
 
-fn lang() -> Lang {
-    ["LC_ALL", "LC_MESSAGES", "LANG"]
+fn lang(asked: Option<&str>) -> Result<Lang> {
+    if let Some(tag) = asked {
+        return Lang::parse(tag).ok_or_else(|| {
+            let known: Vec<&str> = Lang::ALL.iter().map(|l| l.tag()).collect();
+            anyhow::anyhow!("--lang {tag}: no translation; the languages are {}", known.join(", "))
+        });
+    }
+    Ok(["LC_ALL", "LC_MESSAGES", "LANG"]
         .iter()
         .filter_map(|v| std::env::var(v).ok())
         .find(|v| !v.is_empty())
         .and_then(|v| Lang::parse(&v))
-        .unwrap_or_default()
+        .unwrap_or_default())
 }
 
 fn options(args: &GradeArgs) -> Result<GradeOptions> {
@@ -124,7 +133,7 @@ fn options(args: &GradeArgs) -> Result<GradeOptions> {
         all_images: false,
         rubric,
         hints: !args.no_hints,
-        lang: lang(),
+        lang: lang(args.lang.as_deref())?,
         max_bytes: args.max_bytes,
         isolation: if args.in_process { Isolation::InProcess } else { Isolation::Worker { exe, limits } },
     })

@@ -61,12 +61,15 @@ pub(crate) struct ConformArgs {
     /// Also write the results as JSON to this file.
     #[arg(long)]
     pub(crate) json: Option<PathBuf>,
-    /// Where failures leave their expected/actual/diff images.
-    #[arg(long, default_value = "target/shadecheck")]
+    /// Where failures leave their expected/actual/diff images (a folder of shadecheck's own).
+    #[arg(long, default_value = "target/shadecheck/conform")]
     pub(crate) artifacts: PathBuf,
     /// Compute the FLIP perceptual score for every case, not only for failures (~0.25 s per case).
     #[arg(long)]
     pub(crate) flip: bool,
+    /// How long one draw may take, in seconds, before its case is an error (the run goes on).
+    #[arg(long, default_value_t = 20.0)]
+    pub(crate) timeout: f64,
 }
 
 #[derive(Subcommand)]

@@ -28,10 +28,11 @@ pub enum GpuError {
     /// wgpu reported an error while drawing or reading back.
     #[error("{adapter}: {path}: drawing failed:\n{message}")]
     Draw { adapter: String, path: String, message: String },
-    /// The draw did not finish in time (a shader loop that never ends, or a hung driver).
+    /// The draw did not finish in time (a shader loop that never ends, or a hung driver). The device
+    /// draws nothing else until it has ended ([`GpuError::Busy`]).
     #[error(
-        "{adapter}: {path}: the draw did not finish within {seconds} s; check the shader's loops end, \
-         then open the adapter again (this device may be unusable)"
+        "{adapter}: {path}: the draw did not finish within {seconds} s; check the shader's loops end \
+         (this device draws nothing else until that draw has ended)"
     )]
     Timeout { adapter: String, path: String, seconds: u64 },
     /// An earlier draw on this device exceeded its time limit and has not ended: the device draws

@@ -68,9 +68,7 @@ impl Gpu {
         let waiter = std::thread::Builder::new().name("shadecheck-draw".into()).spawn(move || {
             // Dropped here, after the draw: freeing them earlier would wait on the draw (GL) anyway.
             let _kept = (resources, readback);
-            let t0 = Instant::now();
             queue.submit([commands]);
-            eprintln!("DEBUG submit took {:?}", t0.elapsed());
             let _ = sender.send(Step::Submitted);
             let result = loop {
                 match device.poll(wgpu::PollType::Wait { submission_index: None, timeout: Some(POLL_SLICE) }) {
@@ -79,7 +77,6 @@ impl Gpu {
                     Err(e) => break Err(e.to_string()),
                 }
             };
-            eprintln!("DEBUG ended after {:?}", t0.elapsed());
             // In this order on both threads (`ended`, then `runaway`), so a caller that gives up
             // just as the draw ends either sees it ended or leaves a mark that is cleared here.
             let mut ended = ended_there.lock().unwrap_or_else(|p| p.into_inner());

@@ -117,6 +117,8 @@ pub enum Perceptual {
     OnFailure,
     /// For every case (reports, the time-vs-error study).
     Always,
+    /// Never (tests that only need the verdict: FLIP would be most of their time).
+    Never,
 }
 
 /// A file-name-safe form of an adapter description.
@@ -139,6 +141,28 @@ pub fn conform(
     let adapter = gpu.adapter().to_string();
     let dir: PathBuf = artifacts_dir.join(slug(&adapter));
     expected.iter().map(|e| judge(e, gpu, shaders, &adapter, &dir, perceptual)).collect()
+}
+
+/// The rows of `expected` on an adapter whose device could not be opened: one error each, so an
+/// adapter never drops out of a run silently.
+pub fn unopened(expected: &[Expected], adapter: &str, why: &str) -> Vec<CaseResult> {
+    expected
+        .iter()
+        .map(|e| CaseResult {
+            scene: e.case.scene.clone(),
+            model: e.case.model.name().to_string(),
+            adapter: adapter.to_string(),
+            format: String::new(),
+            shader: String::new(),
+            reference: None,
+            reading: None,
+            golden: None,
+            verdict: Verdict::Error { message: format!("the adapter could not be opened: {why}") },
+            perceptual: None,
+            artifacts: None,
+            flip_map: None,
+        })
+        .collect()
 }
 
 fn judge(
@@ -229,7 +253,7 @@ fn judge(
             }
         }
     }
-    if perceptual == Perceptual::Always || !result.verdict.passed() {
+    if perceptual == Perceptual::Always || (perceptual == Perceptual::OnFailure && !result.verdict.passed()) {
         if let Ok(flip) = compare::perceptual(&e.reference.image, &render.image, &e.reference.mask) {
             result.perceptual = Some(flip.score);
             if !result.verdict.passed() {

@@ -13,7 +13,7 @@ pub mod outcome;
 mod tolerance;
 mod verdict;
 
-pub use conformance::{conform, Expected, GradeError, Perceptual, ShaderPair};
+pub use conformance::{conform, unopened, Expected, GradeError, Perceptual, ShaderPair};
 pub use grader::{assert_passes, check_shader, grade_file, GradeOptions, Isolation};
 pub use message::{Arg, Lang, Localizer, Message};
 pub use outcome::{

@@ -76,25 +76,31 @@ pub enum Lang {
     #[default]
     #[serde(rename = "en")]
     En,
+    /// Brazilian Portuguese, the language of the lecture ("Sombreamento e Iluminação").
+    #[serde(rename = "pt-BR")]
+    PtBr,
 }
 
 impl Lang {
     /// Every language with a translation.
-    pub const ALL: [Lang; 1] = [Lang::En];
+    pub const ALL: [Lang; 2] = [Lang::En, Lang::PtBr];
 
-    /// The BCP 47 tag: `en`.
+    /// The BCP 47 tag: `en`, `pt-BR`.
     pub fn tag(self) -> &'static str {
         match self {
             Lang::En => "en",
+            Lang::PtBr => "pt-BR",
         }
     }
 
-    /// The language named by a tag or a POSIX locale (`en`, `en_US.UTF-8`); `None` when there is no
-    /// translation for it.
+    /// The language named by a tag or a POSIX locale (`en`, `en_US.UTF-8`, `pt-BR`, `pt_BR.UTF-8`);
+    /// `None` when there is no translation for it. Every Portuguese (`pt`, `pt_PT`) gets pt-BR, the
+    /// only Portuguese there is.
     pub fn parse(text: &str) -> Option<Lang> {
         let primary = text.split(['_', '-', '.', '@']).next().unwrap_or("").to_ascii_lowercase();
         match primary.as_str() {
             "en" | "c" | "posix" => Some(Lang::En),
+            "pt" => Some(Lang::PtBr),
             _ => None,
         }
     }
@@ -105,6 +111,10 @@ impl Lang {
             Lang::En => &[
                 ("en/grade.ftl", include_str!("../locales/en/grade.ftl")),
                 ("en/mistakes.ftl", include_str!("../locales/en/mistakes.ftl")),
+            ],
+            Lang::PtBr => &[
+                ("pt-BR/grade.ftl", include_str!("../locales/pt-BR/grade.ftl")),
+                ("pt-BR/mistakes.ftl", include_str!("../locales/pt-BR/mistakes.ftl")),
             ],
         }
     }
@@ -120,8 +130,10 @@ impl Localizer {
     /// The localizer for `lang`, built once per process.
     pub fn get(lang: Lang) -> &'static Localizer {
         static EN: OnceLock<Localizer> = OnceLock::new();
+        static PT_BR: OnceLock<Localizer> = OnceLock::new();
         match lang {
             Lang::En => EN.get_or_init(|| Localizer::build(Lang::En)),
+            Lang::PtBr => PT_BR.get_or_init(|| Localizer::build(Lang::PtBr)),
         }
     }
 
@@ -199,5 +211,20 @@ mod tests {
         assert_eq!(Lang::parse("en_US.UTF-8"), Some(Lang::En));
         assert_eq!(Lang::parse("C"), Some(Lang::En));
         assert_eq!(Lang::parse("xx_YY"), None);
+        for pt in ["pt", "pt-BR", "pt_BR.UTF-8", "pt_PT", "PT_br@euro"] {
+            assert_eq!(Lang::parse(pt), Some(Lang::PtBr), "{pt}");
+        }
+        for lang in Lang::ALL {
+            assert_eq!(Lang::parse(lang.tag()), Some(lang));
+        }
+    }
+
+    #[test]
+    fn languages_serialize_as_their_tags() {
+        for lang in Lang::ALL {
+            let json = serde_json::to_string(&lang).unwrap();
+            assert_eq!(json, format!("\"{}\"", lang.tag()));
+            assert_eq!(serde_json::from_str::<Lang>(&json).unwrap(), lang);
+        }
     }
 }

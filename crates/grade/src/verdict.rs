@@ -90,6 +90,12 @@ impl Report {
         );
         for r in &self.results {
             let (max, rmse, exempt, tol) = match &r.reference {
+                Some(c) if c.non_finite > 0 => (
+                    format!("{} NaN/Inf", c.non_finite),
+                    format!("{:.2e}", c.max_rmse()),
+                    c.exempt.total.to_string(),
+                    format!("{:.1e}", c.tolerance.max_abs),
+                ),
                 Some(c) => (
                     format!("{:.2e}", c.max_error()),
                     format!("{:.2e}", c.max_rmse()),
@@ -110,10 +116,20 @@ impl Report {
                 r.verdict.label()
             );
         }
+        // Each failure explained below the table; an error shared by many cases (a shader that does
+        // not compile fails every case the same way) is printed once, with the cases it cost.
+        let mut errors: Vec<(&str, Vec<String>)> = Vec::new();
         for r in self.results.iter().filter(|r| !r.verdict.passed()) {
             let why = match &r.verdict {
                 Verdict::Fail { reason } => reason.clone(),
-                Verdict::Error { message } => message.clone(),
+                Verdict::Error { message } => {
+                    let case = format!("{} {} on {}", r.scene, r.model, r.adapter);
+                    match errors.iter_mut().find(|(m, _)| *m == message.as_str()) {
+                        Some((_, cases)) => cases.push(case),
+                        None => errors.push((message.as_str(), vec![case])),
+                    }
+                    continue;
+                }
                 Verdict::Pass => unreachable!(),
             };
             out += &format!("\n{} {} on {}: {}\n", r.scene, r.model, r.adapter, why);
@@ -131,6 +147,11 @@ impl Report {
             if let Some(flip) = &r.flip_map {
                 out += &format!("  FLIP map: {}\n", flip.display());
             }
+        }
+        for (message, cases) in &errors {
+            let which =
+                if cases.len() == 1 { cases[0].clone() } else { format!("{} cases ({} …)", cases.len(), cases[0]) };
+            out += &format!("\n{which}: {message}\n");
         }
         let passed = self.results.iter().filter(|r| r.verdict.passed()).count();
         out += &format!("\n{passed} of {} cases passed\n", self.results.len());
@@ -173,6 +194,19 @@ mod tests {
         assert_eq!(serde_json::from_str::<Report>(&text).unwrap(), report);
         assert!(!report.passed());
         assert!(!Report::default().passed(), "an empty run proves nothing and does not pass");
+    }
+
+    #[test]
+    fn an_error_shared_by_many_cases_is_printed_once() {
+        let error = || {
+            let mut r = result(Verdict::Error { message: "student.wgsl:1:1: expected global item".into() });
+            r.reference = None;
+            r
+        };
+        let report = Report { results: vec![error(), error(), error()] };
+        let table = report.table();
+        assert_eq!(table.matches("expected global item").count(), 1, "{table}");
+        assert!(table.contains("3 cases (directional-one phong on vulkan/llvmpipe …)"), "{table}");
     }
 
     #[test]

@@ -4,20 +4,21 @@
 /// The largest WGSL source, in bytes, that [`crate::validate`] parses.
 ///
 /// naga 30's front end is quadratic on long functions and long expressions, and it recurses once per
-/// operator of a chain like `!!!…x` or `a+a+…`. Measured on this project's 2-core machine (release
-/// build, the machine shared with other builds), parse + validate of generated worst cases:
+/// operator of a chain like `~~…~x` or `a+a+…`. Parse + validate of generated worst cases on this
+/// project's 2-core machine (naga optimised; first figure with the machine idle, second with other
+/// builds running; `cargo run --release -p shadecheck-shaders --example source_size` repeats it):
 ///
-/// | shape (one function)          | 32 KiB  | 64 KiB  | 128 KiB | 1 MiB  |
-/// |-------------------------------|---------|---------|---------|--------|
-/// | `x+=1;` repeated              | 0.28 s  | 0.83 s  |         |        |
-/// | `x = x * 1.0001 + 0.5;`       | 0.04 s  | 0.09 s  | 0.19 s  | 15.2 s |
-/// | `let y = a+a+…+a;`            | 0.21 s  | 0.67 s  |         |        |
-/// | `const c = 1.+1.+…;`          | 0.23 s  | 0.61 s  |         |        |
-/// | `let y = !!…!a;` (64 Ki deep) | 0.03 s  | 0.09 s  |         |        |
+/// | shape (one function or one `const`) | 32 KiB        | 64 KiB        | 1 MiB  |
+/// |--------------------------------------|---------------|---------------|--------|
+/// | `x+=1;` repeated                     | 0.11 / 0.28 s | 0.50 / 0.83 s |        |
+/// | `let y = a+a+…+a;`                   | 0.12 / 0.21 s | 0.38 / 0.67 s |        |
+/// | `const c = 1.+1.+…;`                 | 0.11 / 0.23 s | 0.37 / 0.61 s |        |
+/// | `x = x * 1.0001 + 0.5;` repeated     | 0.02 / 0.04 s | 0.06 / 0.09 s | 15.2 s |
+/// | `let y = ~~…~a;` (64 Ki deep)        | 0.04 s        | 0.07 s        |        |
 ///
-/// 64 KiB keeps every shape under a second (issue 9 saw 1.1 s at 270 KB and 14.6 s at 1 MB), and is
-/// 16 times the project's own shaders (about 4 KB each): no hand-written lighting shader comes near.
-/// `cargo run --release -p shadecheck-shaders --example source_size` repeats the measurement.
+/// 64 KiB keeps every shape under a second (issue 9 saw 1.1 s at 270 KB and 14.6 s at 1 MB, and the
+/// quadratic shapes take 4 × as long at each doubling), and is 16 times the project's own shaders
+/// (about 4 KB each): no hand-written lighting shader comes near it.
 pub const MAX_SOURCE_BYTES: usize = 64 * 1024;
 
 /// The stack naga runs on: the deepest operator chain that fits in [`MAX_SOURCE_BYTES`] (`!!…!x`, one

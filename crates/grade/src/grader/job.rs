@@ -137,7 +137,7 @@ fn trace(what: &str, since: Instant) {
     }
 }
 
-fn render_and_judge(job: &Job, _validated: &shaders::Validated, emit: &mut dyn FnMut(Event)) -> Result<(), String> {
+fn render_and_judge(job: &Job, validated: &shaders::Validated, emit: &mut dyn FnMut(Event)) -> Result<(), String> {
     let t0 = Instant::now();
     let expect = job.expect.as_deref().map(|m| model(m).ok_or_else(|| format!("unknown model `{m}`"))).transpose()?;
     let mut scenes = load_scenes(&job.scenes)?;
@@ -165,7 +165,7 @@ fn render_and_judge(job: &Job, _validated: &shaders::Validated, emit: &mut dyn F
     for (index, s) in scenes.iter().enumerate() {
         emit(Event::SceneStart { scene: s.name.clone() });
         let started = Instant::now();
-        let render = gpu.render(&s.frame, &job.source, &job.file, None).map_err(|e| e.to_string())?;
+        let render = gpu.render_validated(&s.frame, validated, None).map_err(|e| e.to_string())?;
         let mut results = Vec::new();
         for (k, &m) in models.iter().enumerate() {
             let expected = references.get(&scenes, index, m)?;

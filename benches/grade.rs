@@ -1,0 +1,98 @@
+//! `cargo bench --bench grade`: process start to verdict of `shadecheck grade` on the default adapter —
+//! one passing submission, one failing with its hint, a never-ending one stopped by its limit, and a
+//! class of 50 — with the peak memory of the grader and its workers. A bench binary (not criterion):
+//! each figure is a whole process, timed from the outside as a user sees it.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+fn exe() -> &'static str {
+    env!("CARGO_BIN_EXE_shadecheck")
+}
+
+fn repo(path: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
+}
+
+/// Largest resident set of any waited-for descendant so far, in MiB.
+fn peak_children_mib() -> f64 {
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    // SAFETY: getrusage writes into the struct we own.
+    unsafe { libc::getrusage(libc::RUSAGE_CHILDREN, &mut usage) };
+    usage.ru_maxrss as f64 / 1024.0
+}
+
+fn run(args: &[&str]) -> (Duration, i32) {
+    let started = Instant::now();
+    let out = Command::new(exe()).args(args).output().expect("the binary runs");
+    (started.elapsed(), out.status.code().unwrap_or(-1))
+}
+
+/// Median wall time of `n` runs.
+fn median(n: usize, args: &[&str]) -> (Duration, i32) {
+    let mut times: Vec<(Duration, i32)> = (0..n).map(|_| run(args)).collect();
+    times.sort();
+    times[n / 2]
+}
+
+fn main() {
+    let adapters = Command::new(exe()).arg("adapters").output().expect("the binary runs");
+    let adapters = String::from_utf8_lossy(&adapters.stdout).into_owned();
+    if adapters.trim().is_empty() || adapters.starts_with("no adapter") {
+        println!("no GPU adapter: nothing to measure");
+        return;
+    }
+    println!("adapters:\n{adapters}");
+    let scratch = std::env::temp_dir().join(format!("shadecheck-bench-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&scratch);
+    std::fs::create_dir_all(&scratch).unwrap();
+    let artifacts = scratch.join("artifacts");
+    let artifacts = artifacts.to_str().unwrap();
+
+    let pass = repo("examples/submissions/correct-phong/phong.wgsl");
+    let (t, code) = median(7, &["grade", pass.to_str().unwrap(), "--expect", "phong", "--artifacts", artifacts]);
+    println!("| one passing submission, whole catalog | {:.3} s | exit {code} |", t.as_secs_f64());
+    let fail = repo("examples/submissions/normal-by-modelview/phong.wgsl");
+    let (t, code) = median(7, &["grade", fail.to_str().unwrap(), "--expect", "phong", "--artifacts", artifacts]);
+    println!("| one failing submission with its hint | {:.3} s | exit {code} |", t.as_secs_f64());
+    let worst = repo("examples/submissions/constant-colour/phong.wgsl");
+    let (t, code) = median(3, &["grade", worst.to_str().unwrap(), "--expect", "phong", "--artifacts", artifacts]);
+    println!("| failing every scene, no known mistake (hint's worst case) | {:.3} s | exit {code} |", t.as_secs_f64());
+    let slow = scratch.join("slow.wgsl");
+    std::fs::write(
+        &slow,
+        shaders::PHONG_WGSL.replace(
+            "    return vec4<f32>(shade(in.eye_position, normalize(in.normal)), 1.0);  // lighting per fragment",
+            "    var c = in.eye_position.x;\n    for (var i = 0u; i < 1000000000u; i++) { c = sin(c) + 1e-7; }\n    return vec4<f32>(shade(in.eye_position, normalize(in.normal)) + c * 1e-9, 1.0);",
+        ),
+    )
+    .unwrap();
+    let (t, code) =
+        run(&["grade", slow.to_str().unwrap(), "--expect", "phong", "--timeout", "2", "--artifacts", artifacts]);
+    println!("| never-ending shader, --timeout 2 | {:.3} s | exit {code} |", t.as_secs_f64());
+
+    // A class of 50: the example submissions over and over (passing, failing, rejected alike).
+    let class = scratch.join("class");
+    let examples: Vec<PathBuf> = std::fs::read_dir(repo("examples/submissions"))
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.is_dir())
+        .collect();
+    let mut examples = examples;
+    examples.sort();
+    for k in 0..50 {
+        let from = &examples[k % examples.len()];
+        let student = class.join(format!("student-{k:02}"));
+        std::fs::create_dir_all(&student).unwrap();
+        for entry in std::fs::read_dir(from).unwrap().flatten() {
+            std::fs::copy(entry.path(), student.join(entry.file_name())).unwrap();
+        }
+    }
+    let report = scratch.join("grades");
+    let (t, code) = run(&["grade", class.to_str().unwrap(), "--report", report.to_str().unwrap()]);
+    println!("| a class of 50 folders (--report, 2 jobs) | {:.3} s | exit {code} |", t.as_secs_f64());
+    println!("peak resident memory of any grader or worker process: {:.0} MiB", peak_children_mib());
+    let _ = std::fs::remove_dir_all(&scratch);
+}
