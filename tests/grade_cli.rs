@@ -118,7 +118,7 @@ fn a_submission_that_runs_too_long_is_stopped_in_its_scene() {
     assert_eq!(run.status.code(), Some(1), "{}", text(&run));
     let out = text(&run);
     assert!(out.contains("timed out in scene ambient-only after 2.0 s"), "{out}");
-    assert!(out.contains("NOT-RUN"), "{out}");
+    assert!(out.contains("NOT RUN"), "{out}");
     assert!(took < Duration::from_secs(8), "the grader took {took:?} to stop a 2 s submission");
     let _ = std::fs::remove_dir_all(&dir);
 }

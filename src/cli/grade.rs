@@ -131,6 +131,8 @@ fn options(args: &GradeArgs) -> Result<GradeOptions> {
         adapter: args.adapter.clone(),
         images: Some(args.artifacts.clone()),
         all_images: false,
+        max_images: None,
+        cache: None,
         rubric,
         hints: !args.no_hints,
         lang: lang(args.lang.as_deref())?,
@@ -194,10 +196,15 @@ fn emit(text: &str, out: Option<&std::path::Path>) -> Result<()> {
     Ok(())
 }
 
+/// How many failing scenes of each submission in a class get images (the worst first): writing and
+/// embedding them is most of a failing submission's time (~35 ms a scene).
+const CLASS_IMAGES: usize = 4;
+
 /// A class folder: every submission, in parallel, into a gradebook.
 fn grade_class(args: GradeArgs) -> Result<ExitCode> {
-    let options = options(&args)?;
+    // A class's pages show the images of each student's worst failures; every scene's numbers.
     let out = args.report.clone().unwrap_or_else(|| PathBuf::from("grades"));
+    let options = GradeOptions { max_images: Some(CLASS_IMAGES), cache: Some(out.join(".cache")), ..options(&args)? };
     report::claim_report_dir(&out)?;
     let entries = grader::batch::shard(grader::batch::discover(&args.path).map_err(anyhow::Error::msg)?, args.shard);
     if entries.is_empty() {
@@ -218,6 +225,10 @@ fn grade_class(args: GradeArgs) -> Result<ExitCode> {
         None => println!("[{done}/{total}] {} ({}): {} — {}", g.student, g.file, g.status.code(), g.summary.text),
     };
     let graded = grader::batch::grade_all(&entries, &options, jobs, &images_for, &progress);
+    // The mistakes' renders are only worth keeping for one batch (they are ~1 MB each).
+    if let Some(cache) = &options.cache {
+        let _ = std::fs::remove_dir_all(cache);
+    }
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
@@ -267,8 +278,11 @@ pub(crate) fn merge(out: &std::path::Path, shards: &[PathBuf]) -> Result<ExitCod
     Ok(ExitCode::SUCCESS)
 }
 
-/// The terminal text: problems with their source lines, one line per scene, the verdict, the hint.
+/// The terminal text: problems with their source lines, one line per scene, the verdict, the hint —
+/// every word in the report's language.
 fn terminal(g: &Graded) -> String {
+    use grade::{Localizer, Message};
+    let l = Localizer::get(g.lang);
     let mut out = String::new();
     for p in &g.problems {
         out += &format!("{}\n", p.message.text);
@@ -277,20 +291,28 @@ fn terminal(g: &Graded) -> String {
         }
     }
     if let Some(a) = &g.adapter {
-        out += &format!("{} as {} on {a}\n", g.file, g.judged_model.as_deref().unwrap_or("?"));
+        let model = g.judged_model.as_deref().unwrap_or("?");
+        let line =
+            Message::new("term-graded-as").arg("file", g.file.as_str()).arg("model", model).arg("adapter", a.as_str());
+        out += &format!("{}\n", l.render(&line));
     }
-    let width = g.scenes.iter().map(|s| s.scene.len()).max().unwrap_or(0);
+    let status = |s: &grade::SceneResult| l.render(&Message::new("term-scene-status").arg("status", s.status.code()));
+    let width = g.scenes.iter().map(|s| s.scene.chars().count()).max().unwrap_or(0);
+    let status_width = g.scenes.iter().map(|s| status(s).chars().count()).max().unwrap_or(0);
     for s in &g.scenes {
-        out += &format!("  {:<width$}  {:<9}  {}\n", s.scene, s.status.code().to_uppercase(), s.message.text);
+        out += &format!("  {:<width$}  {:<status_width$}  {}\n", s.scene, status(s), s.message.text);
     }
-    out += &format!("{}: {}\n", g.status.code().to_uppercase(), g.summary.text);
+    let verdict = l.render(&Message::new("term-status").arg("status", g.status.code()));
+    out += &format!("{verdict}: {}\n", g.summary.text);
     if let Some(h) = &g.hint {
-        out += &format!("hint: {}\n      {}\n", h.name.text, h.advice.text);
+        let word = l.render(&Message::new("term-hint"));
+        let indent = " ".repeat(word.chars().count() + 2);
+        out += &format!("{word}: {}\n{indent}{}\n", h.name.text, h.advice.text);
     }
     let images: Vec<&std::path::Path> =
         g.scenes.iter().filter_map(|s| s.images.as_ref()).filter_map(|i| i.diff.parent()).collect();
     if let Some(dir) = images.first() {
-        out += &format!("images of the failing scenes: {}\n", dir.display());
+        out += &format!("{}\n", l.render(&Message::new("term-images").arg("dir", dir.display().to_string())));
     }
     out += &format!("({:.2} s)\n", g.seconds);
     out

@@ -12,9 +12,12 @@ fn encode_png(
     raw: &[u8],
     color: image::ExtendedColorType,
 ) -> Result<Vec<u8>, IoError> {
+    use image::codecs::png::{CompressionType, FilterType, PngEncoder};
     use image::ImageEncoder;
     let mut out = Vec::new();
-    image::codecs::png::PngEncoder::new(&mut out)
+    // Fast deflate: renders and failure images are written by the dozen per submission, and the
+    // default level was most of a failing grading's time; the files are ~1.5x larger.
+    PngEncoder::new_with_quality(&mut out, CompressionType::Fast, FilterType::Adaptive)
         .write_image(raw, width, height, color)
         .map_err(|source| IoError::Encode { path: path.to_path_buf(), source })?;
     Ok(out)

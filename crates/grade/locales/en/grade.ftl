@@ -73,3 +73,21 @@ region-non-finite = pixels that are NaN or infinite (look for pow of a negative 
 ## A whole class
 batch-outside = { $file }: a link to a file outside the class folder; it is not read — hand in the file itself
 batch-no-shader = { $file }: a student folder without phong.wgsl, gouraud.wgsl or a single .wgsl file
+
+## The terminal's own words
+term-graded-as = { $file } as { $model } on { $adapter }
+term-hint = hint
+term-images = images of the failing scenes: { $dir }
+term-status = { $status ->
+    [passed] PASSED
+    [failed] FAILED
+    [rejected] REJECTED
+   *[other] TOOL ERROR
+  }
+term-scene-status = { $status ->
+    [pass] PASS
+    [fail] FAIL
+    [timed-out] TIMED OUT
+    [not-run] NOT RUN
+   *[other] ERROR
+  }

@@ -91,3 +91,21 @@ region-non-finite = pixels NaN ou infinitos (procure pow de um número negativo,
 ## Uma turma inteira
 batch-outside = { $file }: um link para um arquivo fora da pasta da turma; ele não é lido — entregue o próprio arquivo
 batch-no-shader = { $file }: uma pasta de aluno sem phong.wgsl, gouraud.wgsl ou um único arquivo .wgsl
+
+## As palavras do próprio terminal
+term-graded-as = { $file } como { $model } em { $adapter }
+term-hint = dica
+term-images = imagens das cenas que falharam: { $dir }
+term-status = { $status ->
+    [passed] APROVADO
+    [failed] REPROVADO
+    [rejected] REJEITADO
+   *[other] ERRO DO CORRETOR
+  }
+term-scene-status = { $status ->
+    [pass] PASSOU
+    [fail] FALHOU
+    [timed-out] TEMPO ESGOTADO
+    [not-run] NÃO EXECUTADA
+   *[other] ERRO
+  }

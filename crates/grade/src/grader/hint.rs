@@ -27,6 +27,8 @@ pub struct HintInput<'a> {
     /// … and the model asked for.
     pub expect: Option<ShadingModel>,
     pub lang: Lang,
+    /// Where the known mistakes' renders are kept across a batch (`None`: not kept).
+    pub cache: Option<&'a std::path::Path>,
 }
 
 /// At most this many failing scenes are compared with the candidates.
@@ -125,10 +127,23 @@ pub fn diagnose(
         let mut parts = Vec::new();
         for &i in &failing {
             let s = &input.scenes[i];
-            // Unspecialised, as a student's shader is: a mistake may live in a term the scene skips.
-            let Ok(render) = gpu.render(&s.frame, &source, &label, None) else { break };
+            let cached = input.cache.map(|dir| {
+                let name = format!("{}.{}.{}", mistake.id, s.name, input.model.name());
+                super::cache::path(dir, &gpu.adapter().to_string(), &source, &s.frame.content_hash(), &name)
+            });
+            let image = match cached.as_deref().and_then(super::cache::load) {
+                Some(image) => image,
+                None => {
+                    // Unspecialised, as a student's shader is: a mistake may live in a term the scene skips.
+                    let Ok(render) = gpu.render(&s.frame, &source, &label, None) else { break };
+                    if let Some(path) = &cached {
+                        super::cache::store(path, &render.image);
+                    }
+                    render.image
+                }
+            };
             let r = references.get(input.scenes, i, input.model).ok()?;
-            parts.push(squared(&render.image, &input.images[i], &r.mask));
+            parts.push(squared(&image, &input.images[i], &r.mask));
         }
         if parts.len() != failing.len() {
             continue;

@@ -33,6 +33,9 @@ pub struct Job {
     /// Where scene images go (`None`: nowhere), and whether for every scene or only failures.
     pub images: Option<PathBuf>,
     pub all_images: bool,
+    /// At most this many scenes get images (the worst failures first); `None`: no limit.
+    #[serde(default)]
+    pub max_images: Option<usize>,
     pub rubric: Rubric,
     /// Look for the mistake a failing submission shows.
     pub hints: bool,
@@ -41,6 +44,9 @@ pub struct Job {
     /// only Vulkan saves the GL backend's EGL start (~0.1 s of a 0.3 s grading).
     #[serde(default)]
     pub backends: Option<String>,
+    /// Where the known mistakes' renders are shared across a batch.
+    #[serde(default)]
+    pub cache: Option<PathBuf>,
 }
 
 /// What a worker reports, in order. One JSON object per line on the worker's stdout.
@@ -196,8 +202,21 @@ fn render_and_judge(job: &Job, validated: &shaders::Validated, emit: &mut dyn Fn
     let judged = models[k];
     let mut results = std::mem::take(&mut per_model[k]);
     if let Some(dir) = &job.images {
-        for (index, result) in results.iter_mut().enumerate() {
-            if job.all_images || !result.status.passed() {
+        // Worst first (NaN pixels count as the worst), so a limit keeps the most telling scenes.
+        let badness = |r: &SceneResult| {
+            if r.non_finite.is_some() {
+                f32::INFINITY
+            } else {
+                r.max_error.unwrap_or(0.0) / r.tolerance.unwrap_or(1.0)
+            }
+        };
+        let mut order: Vec<usize> =
+            (0..results.len()).filter(|&i| job.all_images || !results[i].status.passed()).collect();
+        order.sort_by(|&a, &b| badness(&results[b]).total_cmp(&badness(&results[a])).then(a.cmp(&b)));
+        order.truncate(job.max_images.unwrap_or(usize::MAX));
+        for index in order {
+            let result = &mut results[index];
+            {
                 let expected = references.get(&scenes, index, judged)?;
                 result.images = Some(write_images(dir, &result.scene, judged, expected, &images[index], &tolerance)?);
             }
@@ -207,8 +226,15 @@ fn render_and_judge(job: &Job, validated: &shaders::Validated, emit: &mut dyn Fn
     let failing = results.iter().any(|r| !r.status.passed());
     emit(Event::Judged { model: judged.name().to_string(), results: results.clone() });
     if failing && job.hints {
-        let input =
-            HintInput { scenes: &scenes, images: &images, results: &results, model: judged, expect, lang: job.lang };
+        let input = HintInput {
+            scenes: &scenes,
+            images: &images,
+            results: &results,
+            model: judged,
+            expect,
+            lang: job.lang,
+            cache: job.cache.as_deref(),
+        };
         let hint = diagnose(&input, &mut references, &gpu, &tolerance);
         emit(Event::Hint { hint });
         trace("hint", t0);

@@ -6,6 +6,7 @@
 
 mod assemble;
 pub mod batch;
+mod cache;
 mod check;
 mod distance;
 mod hint;
@@ -51,6 +52,10 @@ pub struct GradeOptions {
     /// Where scene images go; `all_images`: for every scene, not only failures.
     pub images: Option<PathBuf>,
     pub all_images: bool,
+    /// At most this many scenes get images, the worst failures first (`None`: every one).
+    pub max_images: Option<usize>,
+    /// Where the known mistakes' renders are shared between the submissions of a batch.
+    pub cache: Option<PathBuf>,
     pub rubric: Rubric,
     pub hints: bool,
     pub lang: Lang,
@@ -69,6 +74,8 @@ impl GradeOptions {
             adapter: None,
             images: None,
             all_images: false,
+            max_images: None,
+            cache: None,
             rubric: Rubric::default(),
             hints: true,
             lang: Lang::En,
@@ -136,9 +143,11 @@ pub fn grade_source(header: &Header, submission: Submission, options: &GradeOpti
         adapter: options.adapter.clone(),
         images: options.images.clone(),
         all_images: options.all_images,
+        max_images: options.max_images,
         rubric: options.rubric.clone(),
         hints: options.hints,
         lang: options.lang,
+        cache: options.cache.clone(),
         backends: (options.adapter.is_none() && vulkan_installed()).then(|| "vulkan".to_string()),
     };
     let (events, ending) = match &options.isolation {

@@ -1,0 +1,2 @@
+// sombreamento
+// iluminação de Phong
