@@ -54,6 +54,25 @@ pub fn store(path: &Path, image: &Image) {
     let _ = framebuffer::write_atomic(path, &bytes);
 }
 
+/// The reference render (image and mask) stored at `path`, if it reads back whole. The mask's flags
+/// follow the image, one byte per pixel.
+pub fn load_render(path: &Path) -> Option<reference::Render> {
+    let image = load(path)?;
+    let flags = std::fs::read(path.with_extension("mask")).ok()?;
+    if flags.len() != image.pixels.len() {
+        return None;
+    }
+    let mask = framebuffer::Mask { width: image.width, height: image.height, flags };
+    Some(reference::Render { image, mask, stats: Default::default() })
+}
+
+/// Stores a reference render at `path` (best effort, like [`store`]). The mask goes first, so a
+/// reader that finds the image finds its mask.
+pub fn store_render(path: &Path, render: &reference::Render) {
+    let _ = framebuffer::write_atomic(&path.with_extension("mask"), &render.mask.flags);
+    store(path, &render.image);
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

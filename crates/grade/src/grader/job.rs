@@ -165,7 +165,7 @@ fn render_and_judge(job: &Job, validated: &shaders::Validated, emit: &mut dyn Fn
         Some(m) => vec![m],
         None => ShadingModel::ALL.to_vec(),
     };
-    let mut references = References::default();
+    let mut references = References::with_cache(job.cache.clone());
     let mut images: Vec<Image> = Vec::with_capacity(scenes.len());
     let mut per_model: Vec<Vec<SceneResult>> = vec![Vec::new(); models.len()];
     for (index, s) in scenes.iter().enumerate() {

@@ -45,20 +45,39 @@ pub fn load_scenes(source: &SceneSource) -> Result<Vec<GradeScene>, String> {
         .collect()
 }
 
-/// Reference renders by (scene index, model), rendered on first use.
+/// Reference renders by (scene index, model), rendered on first use — or read from a batch's cache,
+/// so a class renders each reference once.
 #[derive(Default)]
 pub struct References {
     renders: HashMap<(usize, ShadingModel), Render>,
+    cache: Option<std::path::PathBuf>,
 }
 
 impl References {
+    /// References shared through the cache folder `dir` (`None`: rendered in this process only).
+    pub fn with_cache(dir: Option<std::path::PathBuf>) -> Self {
+        References { renders: HashMap::new(), cache: dir }
+    }
+
     /// The reference render of scene `index` of `scenes` with `model`.
     pub fn get(&mut self, scenes: &[GradeScene], index: usize, model: ShadingModel) -> Result<&Render, String> {
         match self.renders.entry((index, model)) {
             std::collections::hash_map::Entry::Occupied(e) => Ok(e.into_mut()),
             std::collections::hash_map::Entry::Vacant(e) => {
-                let render = reference::render(&scenes[index].frame, &Options::new(model))
-                    .map_err(|err| format!("{}: the CPU reference could not render it: {err}", scenes[index].name))?;
+                let s = &scenes[index];
+                let cached = self.cache.as_deref().map(|dir| {
+                    let name = format!("reference.{}.{}", s.name, model.name());
+                    let version = format!("reference v{}", reference::VERSION);
+                    super::cache::path(dir, &version, "", &s.frame.content_hash(), &name)
+                });
+                if let Some(render) = cached.as_deref().and_then(super::cache::load_render) {
+                    return Ok(e.insert(render));
+                }
+                let render = reference::render(&s.frame, &Options::new(model))
+                    .map_err(|err| format!("{}: the CPU reference could not render it: {err}", s.name))?;
+                if let Some(path) = &cached {
+                    super::cache::store_render(path, &render);
+                }
                 Ok(e.insert(render))
             }
         }
