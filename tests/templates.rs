@@ -19,7 +19,7 @@ fn struct_text<'a>(source: &'a str, name: &str) -> &'a str {
 
 #[test]
 fn templates_validate_and_follow_the_contract() {
-    for name in ["phong.wgsl", "gouraud.wgsl"] {
+    for name in ["phong.wgsl", "gouraud.wgsl", "pt-BR/phong.wgsl", "pt-BR/gouraud.wgsl"] {
         let (path, source) = template(name);
         let validated = shaders::validate(&source, &path).unwrap_or_else(|e| panic!("{path} must validate: {e}"));
         let problems = shaders::check_interface(&shaders::interface(&validated.module));

@@ -16,7 +16,12 @@ pub(crate) fn conform(args: ConformArgs) -> Result<ExitCode> {
         return Ok(ExitCode::FAILURE);
     }
     let ConformArgs { scenes, golden, gouraud, phong, model, json, artifacts, flip, timeout } = args;
-    let (scenes, golden_dir, artifacts) = (scenes.as_path(), golden.as_path(), artifacts.as_path());
+    // Without --golden, the working directory's `golden/` (a checkout's), else no goldens at all.
+    let golden = golden.or_else(|| Some(std::path::PathBuf::from("golden")).filter(|g| g.is_dir()));
+    if golden.is_none() {
+        println!("no golden/ folder here and no --golden: renders are held to the CPU reference only");
+    }
+    let (golden_dir, artifacts) = (golden.as_deref(), artifacts.as_path());
     if !(timeout.is_finite() && timeout > 0.0) {
         anyhow::bail!("--timeout must be a positive number of seconds, not {timeout}");
     }
@@ -25,8 +30,10 @@ pub(crate) fn conform(args: ConformArgs) -> Result<ExitCode> {
         framebuffer::check_writable(path)?;
     }
     compare::Artifacts::claim(artifacts)?;
-    for skipped in scene::catalog_with_skipped(scenes)?.skipped {
-        println!("skipped {}: {}", skipped.path.display(), skipped.reason);
+    if let Some(dir) = scenes.as_deref() {
+        for skipped in scene::catalog_with_skipped(dir)?.skipped {
+            println!("skipped {}: {}", skipped.path.display(), skipped.reason);
+        }
     }
     let model: Option<ShadingModel> = model.map(Into::into);
     let perceptual = if flip { grade::Perceptual::Always } else { grade::Perceptual::OnFailure };
@@ -37,8 +44,13 @@ pub(crate) fn conform(args: ConformArgs) -> Result<ExitCode> {
     if let Some(p) = phong {
         shaders.phong = read_shader(&p)?;
     }
-    let cases: Vec<golden::Case> =
-        golden::catalog_cases(scenes)?.into_iter().filter(|c| models(model).contains(&c.model)).collect();
+    let cases: Vec<golden::Case> = match scenes.as_deref() {
+        Some(d) => golden::catalog_cases(d)?,
+        None => golden::builtin_cases()?,
+    }
+    .into_iter()
+    .filter(|c| models(model).contains(&c.model))
+    .collect();
     // Each adapter's device once; one that cannot be opened still gets a row (an error) per case.
     let devices: Vec<(gpu::AdapterDescription, Result<std::sync::Arc<gpu::Gpu>, String>)> = adapters
         .iter()
@@ -54,7 +66,7 @@ pub(crate) fn conform(args: ConformArgs) -> Result<ExitCode> {
     let mut report = grade::Report::default();
     // One case at a time, on every adapter: peak memory is one scene's renders, whatever the catalog.
     for case in cases {
-        let expected = grade::Expected::prepare(vec![case], Some(golden_dir))?;
+        let expected = grade::Expected::prepare(vec![case], golden_dir)?;
         for (adapter, device) in &devices {
             match device {
                 Ok(g) => report.results.extend(grade::conform(&expected, g, &shaders, artifacts, perceptual)),

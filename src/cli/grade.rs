@@ -48,6 +48,9 @@ pub(crate) struct GradeArgs {
     /// Render on the adapter whose name contains this (default: the first, Vulkan preferred).
     #[arg(long)]
     pub(crate) adapter: Option<String>,
+    /// Grade on every adapter present, one after the other (the exit code is the worst).
+    #[arg(long, conflicts_with = "adapter")]
+    pub(crate) all_adapters: bool,
     /// Wall-clock limit for one submission (parse, validate and every scene), in seconds.
     #[arg(long, default_value_t = 10.0)]
     pub(crate) timeout: f64,
@@ -155,6 +158,9 @@ pub(crate) fn grade(args: GradeArgs) -> Result<ExitCode> {
         options.all_images = true;
     }
     let student = args.path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    if args.all_adapters {
+        return grade_on_every_adapter(&args, options, &student);
+    }
     let graded = grader::grade_file(&args.path, &student, &options);
     match args.format {
         Some(format) => emit(&formatted(format, std::slice::from_ref(&graded)), args.out.as_deref())?,
@@ -169,6 +175,33 @@ pub(crate) fn grade(args: GradeArgs) -> Result<ExitCode> {
         eprintln!("wrote {}", page.display());
     }
     Ok(ExitCode::from(graded.status.exit_code()))
+}
+
+/// `--all-adapters`: the submission graded on each adapter in turn.
+fn grade_on_every_adapter(args: &GradeArgs, options: GradeOptions, student: &str) -> Result<ExitCode> {
+    if let Some(dir) = grader::sandbox::runtime_dir() {
+        // Before the first wgpu instance of this process, which lists the GL backend too.
+        std::env::set_var("XDG_RUNTIME_DIR", dir);
+    }
+    let adapters = gpu::adapters();
+    if adapters.is_empty() {
+        bail!("no GPU adapter found; on Debian, `apt-get install mesa-vulkan-drivers` provides Vulkan lavapipe");
+    }
+    let all: Vec<Graded> = adapters
+        .iter()
+        .map(|a| {
+            grader::grade_file(&args.path, student, &GradeOptions { adapter: Some(a.to_string()), ..options.clone() })
+        })
+        .collect();
+    match args.format {
+        Some(format) => emit(&formatted(format, &all), args.out.as_deref())?,
+        None => all.iter().for_each(|g| print!("{}", terminal(g))),
+    }
+    if let Some(path) = &args.json {
+        framebuffer::write_atomic(path, serde_json::to_string_pretty(&all)?.as_bytes())?;
+        eprintln!("wrote {}", path.display());
+    }
+    Ok(ExitCode::from(all.iter().map(|g| g.status.exit_code()).max().unwrap_or(3)))
 }
 
 /// Fails early, before any grading, when `path` cannot be written (a missing folder is fine: it is made).

@@ -12,9 +12,6 @@ use anyhow::{bail, Result};
 use clap::{Parser, Subcommand, ValueEnum};
 use scene::ShadingModel;
 
-/// The repository's own catalog and goldens: the defaults when no directory is given.
-const REPO: &str = env!("CARGO_MANIFEST_DIR");
-
 #[derive(Parser)]
 #[command(
     name = "shadecheck",
@@ -43,12 +40,12 @@ impl From<Model> for ShadingModel {
 
 #[derive(clap::Args)]
 pub(crate) struct ConformArgs {
-    /// The scene catalog: every *.toml in it, with both models.
-    #[arg(long, default_value_os_t = Path::new(REPO).join("scenes"))]
-    pub(crate) scenes: PathBuf,
-    /// The goldens each render is also held to.
-    #[arg(long, default_value_os_t = Path::new(REPO).join("golden"))]
-    pub(crate) golden: PathBuf,
+    /// The scene catalog: every *.toml in it, with both models (default: the catalog built into the binary).
+    #[arg(long)]
+    pub(crate) scenes: Option<PathBuf>,
+    /// The goldens each render is also held to (default: `golden/` of the working directory, if there is one).
+    #[arg(long)]
+    pub(crate) golden: Option<PathBuf>,
     /// The Gouraud shader to judge (default: shaders/gouraud.wgsl).
     #[arg(long)]
     pub(crate) gouraud: Option<PathBuf>,
@@ -96,17 +93,17 @@ enum Command {
         /// The output directory for --all.
         #[arg(long, default_value = "target/shadecheck/renders")]
         out_dir: PathBuf,
-        /// The catalog directory for --all.
-        #[arg(long, default_value_os_t = Path::new(REPO).join("scenes"))]
-        scenes: PathBuf,
+        /// The catalog directory for --all (default: the catalog built into the binary).
+        #[arg(long)]
+        scenes: Option<PathBuf>,
     },
     /// Regenerate the golden images that are not current (rewrites only what changed, atomically).
     Bless {
-        /// The scene catalog: every *.toml in it, with both models.
-        #[arg(long, default_value_os_t = Path::new(REPO).join("scenes"))]
+        /// The scene catalog: every *.toml in it, with both models (run bless from the repository's root).
+        #[arg(long, default_value = "scenes")]
         scenes: PathBuf,
         /// The golden directory (PNGs, masks, manifest.toml).
-        #[arg(long, default_value_os_t = Path::new(REPO).join("golden"))]
+        #[arg(long, default_value = "golden")]
         golden: PathBuf,
         /// Only report what is not current; write nothing (implied when CI is set).
         #[arg(long)]
@@ -116,6 +113,14 @@ enum Command {
     Conform(ConformArgs),
     /// Grade a student's shader (or a folder of them) over the catalog: verdicts, hints, reports.
     Grade(grade::GradeArgs),
+    /// Print a student template (or the contract) on stdout: `template phong > my_phong.wgsl`.
+    Template {
+        /// `phong`, `gouraud`, or `contract`.
+        which: String,
+        /// `en` or `pt-BR` (the templates' comments and TODOs).
+        #[arg(long, default_value = "en")]
+        lang: String,
+    },
     /// Join the gradebooks of `grade DIR --shard I/N` runs into one folder.
     Merge {
         /// The folder to write the joined gradebook, class page and reports into.
@@ -136,7 +141,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
     match args.command {
         Command::Render { scene, all, model, gpu, shader, out, out_dir, scenes } => {
             if all {
-                render::render_all(&scenes, model.map(Into::into), gpu, &out_dir)
+                render::render_all(scenes.as_deref(), model.map(Into::into), gpu, &out_dir)
             } else {
                 let Some(scene) = scene else {
                     bail!("name a scene file (e.g. scenes/directional.toml), or pass --all")
@@ -149,6 +154,18 @@ pub fn run(args: Args) -> Result<ExitCode> {
         Command::Conform(args) => conform::conform(args),
         Command::Grade(args) => grade::grade(args),
         Command::Merge { out, shards } => grade::merge(&out, &shards),
+        Command::Template { which, lang } => {
+            if which == "contract" {
+                print!("{}", shaders::CONTRACT_WGSL);
+                return Ok(ExitCode::SUCCESS);
+            }
+            let lang = ::grade::Lang::parse(&lang).map(|l| l.tag()).unwrap_or("en");
+            match shaders::TEMPLATES.iter().find(|(l, m, _)| *l == lang && m.name() == which) {
+                Some((_, _, source)) => print!("{source}"),
+                None => bail!("no template `{which}`: choose phong, gouraud or contract"),
+            }
+            Ok(ExitCode::SUCCESS)
+        }
         Command::GradeWorker => {
             ::grade::grader::sandbox::serve(std::io::stdin().lock(), std::io::stdout().lock())?;
             Ok(ExitCode::SUCCESS)

@@ -68,13 +68,18 @@ pub(crate) fn models(only: Option<ShadingModel>) -> Vec<ShadingModel> {
 /// path checked, and every image rendered and encoded before the first file is written, so a scene that
 /// fails leaves no partial set behind.
 pub(crate) fn render_all(
-    scenes_dir: &Path,
+    scenes_dir: Option<&Path>,
     model: Option<ShadingModel>,
     on_gpu: bool,
     out_dir: &Path,
 ) -> Result<ExitCode> {
-    let cases: Vec<golden::Case> =
-        golden::catalog_cases(scenes_dir)?.into_iter().filter(|c| models(model).contains(&c.model)).collect();
+    let cases: Vec<golden::Case> = match scenes_dir {
+        Some(d) => golden::catalog_cases(d)?,
+        None => golden::builtin_cases()?,
+    }
+    .into_iter()
+    .filter(|c| models(model).contains(&c.model))
+    .collect();
     let outs: Vec<PathBuf> = cases.iter().map(|case| out_dir.join(format!("{}.png", case.stem()))).collect();
     for out in &outs {
         framebuffer::check_writable(out)?;

@@ -51,8 +51,18 @@ impl Case {
 
 /// Every scene of the catalog in `scenes_dir` × both shading models, sorted by scene then model.
 pub fn catalog_cases(scenes_dir: &Path) -> Result<Vec<Case>, GoldenError> {
+    cases_of(scene::catalog(scenes_dir)?)
+}
+
+/// The cases of the catalog compiled into the binary ([`scene::builtin_catalog`]): the same as
+/// [`catalog_cases`] of the repository's `scenes/`, wherever the binary runs.
+pub fn builtin_cases() -> Result<Vec<Case>, GoldenError> {
+    cases_of(scene::builtin_catalog()?)
+}
+
+fn cases_of(scenes: Vec<(std::path::PathBuf, scene::Scene)>) -> Result<Vec<Case>, GoldenError> {
     let mut cases = Vec::new();
-    for (path, scene) in scene::catalog(scenes_dir)? {
+    for (path, scene) in scenes {
         let frame = scene.frame()?;
         let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
         for model in ShadingModel::ALL {

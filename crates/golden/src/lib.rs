@@ -21,7 +21,7 @@ mod status;
 mod temporaries;
 
 pub use bless::{bless, BlessReport};
-pub use case::{catalog_cases, Case};
+pub use case::{builtin_cases, catalog_cases, Case};
 pub use check::check;
 pub use error::GoldenError;
 pub use expected::{load_expected, require_expected};

@@ -65,3 +65,12 @@ pub fn reference(model: scene::ShadingModel) -> (&'static str, &'static str) {
         scene::ShadingModel::Phong => (PHONG_PATH, PHONG_WGSL),
     }
 }
+
+/// What students start from, compiled in so an installed `shadecheck` can hand them out
+/// (`shadecheck template`): `(language tag, model, source)` for `templates/[<lang>/]<model>.wgsl`.
+pub const TEMPLATES: [(&str, scene::ShadingModel, &str); 4] = [
+    ("en", scene::ShadingModel::Phong, include_str!("../../../templates/phong.wgsl")),
+    ("en", scene::ShadingModel::Gouraud, include_str!("../../../templates/gouraud.wgsl")),
+    ("pt-BR", scene::ShadingModel::Phong, include_str!("../../../templates/pt-BR/phong.wgsl")),
+    ("pt-BR", scene::ShadingModel::Gouraud, include_str!("../../../templates/pt-BR/gouraud.wgsl")),
+];

@@ -33,6 +33,20 @@ impl Default for Limits {
     }
 }
 
+/// A private runtime folder for Mesa's EGL when the environment has none (`None` when it has one):
+/// without it EGL prints "XDG_RUNTIME_DIR is invalid" on every GL device, which reads as a failure.
+pub fn runtime_dir() -> Option<PathBuf> {
+    if std::env::var_os("XDG_RUNTIME_DIR").is_some() {
+        return None;
+    }
+    // SAFETY: getuid has no preconditions.
+    let dir = std::env::temp_dir().join(format!("shadecheck-xdg-{}", unsafe { libc::getuid() }));
+    std::fs::create_dir_all(&dir).ok()?;
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o700)).ok()?;
+    Some(dir)
+}
+
 /// The worker's side: reads one [`Job`] as JSON from `input`, grades it, writes each [`Event`] as one
 /// JSON line to `output` as it happens.
 pub fn serve(input: impl Read, mut output: impl Write) -> std::io::Result<()> {
@@ -57,14 +71,8 @@ pub fn run_sandboxed(job: &Job, exe: &PathBuf, limits: &Limits) -> (Vec<Event>, 
     let started = Instant::now();
     let mut command = Command::new(exe);
     command.arg(WORKER_COMMAND).stdin(Stdio::piped()).stdout(Stdio::piped()).stderr(Stdio::piped());
-    if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
-        // Mesa's EGL prints "XDG_RUNTIME_DIR is invalid" on every GL device without one.
-        let dir = std::env::temp_dir().join(format!("shadecheck-xdg-{}", unsafe { libc::getuid() }));
-        if std::fs::create_dir_all(&dir).is_ok() {
-            use std::os::unix::fs::PermissionsExt;
-            let _ = std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o700));
-            command.env("XDG_RUNTIME_DIR", dir);
-        }
+    if let Some(dir) = runtime_dir() {
+        command.env("XDG_RUNTIME_DIR", dir);
     }
     let memory = limits.memory_bytes;
     // SAFETY: only async-signal-safe calls (setrlimit) between fork and exec.
