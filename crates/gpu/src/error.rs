@@ -22,6 +22,10 @@ pub enum GpuError {
     /// contract's bindings, attributes or entry points). `problems` lists what the interface check found.
     #[error("{adapter}: {path}: the render pipeline could not be created:\n{message}{}", hints(problems))]
     Pipeline { adapter: String, path: String, message: String, problems: Vec<shaders::InterfaceProblem> },
+    /// The module does not follow the student contract (checked before any pipeline is built, so
+    /// wgpu's own messages never come first); `problems` say what to change, in the lecture's words.
+    #[error("{path}: the shader does not follow shaders/contract.wgsl:\n{}", list(problems))]
+    Contract { path: String, problems: Vec<shaders::InterfaceProblem> },
     /// The frame itself cannot be drawn (size, mismatched vertex arrays, indices out of range).
     #[error("the frame cannot be drawn: {0}; fix the scene (or the mesh) that produced it")]
     Frame(String),

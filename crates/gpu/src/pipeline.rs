@@ -61,6 +61,11 @@ impl Gpu {
         if !problems.is_empty() {
             return Err(GpuError::Refused { path: path.to_string(), problems });
         }
+        // The contract's words, before wgpu's: a pipeline is built only for a module that follows it.
+        let problems = shaders::check_interface(&shaders::interface(&validated.module));
+        if !problems.is_empty() {
+            return Err(GpuError::Contract { path: path.to_string(), problems });
+        }
         let module = validated.for_pipeline(specialisation)?;
         // The constants are folded into `module` already.
         let options = wgpu::PipelineCompilationOptions { constants: &[], zero_initialize_workgroup_memory: false };
