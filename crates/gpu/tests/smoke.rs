@@ -201,12 +201,14 @@ fn smoke(report: &mut Report) {
     )
     .replace("return vec4<f32>(shade(", "return extra + vec4<f32>(shade(");
     match gpu.render(&frame, &extra_binding, "extra_binding.wgsl", None) {
-        Err(e @ GpuError::Pipeline { .. }) => {
+        // Refused before any pipeline is built, in the contract's words (no wgpu text first).
+        Err(e @ GpuError::Contract { .. }) => {
             let text = e.to_string();
-            if text.contains("@binding(3)") {
-                report.say(format!("a shader outside the contract's bindings is a pipeline error:\n{text}"));
+            if text.contains("@binding(3)") && !text.contains("Validation Error") {
+                report
+                    .say(format!("a shader outside the contract's bindings is refused by the contract check:\n{text}"));
             } else {
-                report.fail(format!("the pipeline error does not name @binding(3):\n{text}"));
+                report.fail(format!("the contract error does not name @binding(3), or quotes wgpu:\n{text}"));
             }
         }
         other => report.fail(format!("an extra binding gave {:?}", other.map(|r| r.format))),
