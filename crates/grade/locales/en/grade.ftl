@@ -14,8 +14,62 @@ validate-error-nowhere = { $file }: the shader is not valid WGSL: { $what }
 validate-too-large = { $file }: { $bytes } bytes of WGSL is more than this grader parses ({ $limit } bytes); hand in only the shader
 
 ## Interface stage (static checks and the contract)
-# `what` starts with file:line:column.
-lint-problem = { $what }
+# One message per problem of the shaders crate (`lint-{id}`, `interface-{id}`), its fields as arguments:
+# an absent field is `none`, a stage is vertex, fragment, compute or other.
+lint-loop-never-ends = { $file }:{ $line }:{ $column }: this loop never ends: nothing in it leaves the loop (no `break`, `break if`, `return` or `discard` can be reached), so on a GPU `{ $function }` would never finish; give the loop a condition that becomes false
+lint-function-memory-too-large = { $file }:{ $line }:{ $column }: the variables of `{ $function }` take { $bytes } bytes for every vertex or pixel (`{ $variable }` is the largest), but a shader may use at most { $limit }; make the array smaller
+lint-private-memory-too-large = { $file }:{ $line }:{ $column }: the `var<private>` variables take { $bytes } bytes for every vertex or pixel (`{ $variable }` is the largest), but a shader may use at most { $limit }; make the array smaller
+interface-missing-entry-point = { $file }: the { $stage ->
+    [vertex] vertex shader
+   *[other] fragment shader
+  } must be the entry point `{ $stage ->
+    [vertex] @vertex
+    [fragment] @fragment
+    [compute] @compute
+   *[other] (another stage)
+  } fn { $name }`; none is declared
+interface-wrong-stage = { $file }: `{ $name }` must be declared with { $expected ->
+    [vertex] @vertex
+    [fragment] @fragment
+    [compute] @compute
+   *[other] (another stage)
+  } (it is declared with { $found ->
+    [vertex] @vertex
+    [fragment] @fragment
+    [compute] @compute
+   *[other] (another stage)
+  })
+interface-missing-uniform = { $file }: the uniform block `{ $block }` must be declared as `@group({ $group }) @binding({ $binding }) var<uniform>` (copy the declaration from shaders/contract.wgsl)
+interface-not-uniform = { $file }: @group({ $group }) @binding({ $binding }) must be the uniform `var<uniform>` of type `{ $block }`, not `var<{ $found }>`
+interface-wrong-layout = { $file }: the uniform at @group({ $group }) @binding({ $binding }) must have the layout of the contract's `{ $block }` (copy the struct from shaders/contract.wgsl): { $detail }
+interface-unexpected-binding = { $file }: @group({ $group }) @binding({ $binding }) (`{ $type }`) is not in the contract: the renderer only provides the uniforms at @group(0) @binding(0), (1) and (2); remove it
+interface-missing-attribute = { $file }: the vertex shader must read the per-vertex { $attribute } attribute at @location({ $location }) (the lecture's { $attribute } ARRAY BUFFER)
+interface-wrong-attribute-type = { $file }: the { $attribute } attribute at @location({ $location }) must be read as `vec3<f32>`, not `{ $found }`
+interface-unexpected-attribute = { $file }: the vertex shader reads an attribute at @location({ $location }) (`{ $type }`), but the only ARRAY BUFFERs are the position at @location(0) and the normal at @location(1)
+interface-missing-clip-position = { $file }: the vertex shader must write the clip-space position to an output marked `@builtin(position)`
+interface-varying-not-written = { $file }: the fragment shader reads the varying @location({ $location }) (`{ $fragment }`), but the vertex shader does not write it: every varying must be written by `vs_main`
+interface-varying-type-mismatch = { $file }: the varying @location({ $location }) is written by the vertex shader as `{ $vertex }` but read by the fragment shader as `{ $fragment }`: both sides must use the same type
+interface-wrong-colour-output = { $file }: the fragment shader must return the colour as `@location(0) vec4<f32>` (alpha 1){ $found ->
+    [none] ; it returns nothing at @location(0)
+   *[other] , not `{ $found }`
+  }
+interface-wrong-member-name = { $file }: in the uniform `{ $block }` at @group({ $group }) @binding({ $binding }), { $found-belongs-at ->
+    [none] the field at byte { $offset } must be called `{ $expected }`{ $meaning ->
+        [none] {""}
+       *[other] {" "}({ $meaning })
+      }, not `{ $found }` (copy the struct from shaders/contract.wgsl)
+   *[other] byte { $offset } holds `{ $found }`, but the contract puts `{ $expected }`{ $meaning ->
+        [none] {""}
+       *[other] {" "}({ $meaning })
+      } there and `{ $found }` at byte { $found-belongs-at }: `{ $expected }` and `{ $found }` are in each other's place (copy the struct from shaders/contract.wgsl)
+  }
+interface-wrong-member-type = { $file }: in the uniform `{ $block }` at @group({ $group }) @binding({ $binding }), `{ $member }`{ $meaning ->
+    [none] {""}
+   *[other] {" "}({ $meaning })
+  } must be `{ $expected }`, not `{ $found }`: the renderer writes it as `{ $expected }` (copy the struct from shaders/contract.wgsl)
+interface-uniform-not-bound = { $file }: `{ $name }` is declared as a `{ $kind }`, so the values the renderer sets for each scene never reach it: the { $block-lowercase } must be the uniform `@group({ $group }) @binding({ $binding }) var<uniform> { $variable }: { $block }` (copy the declaration from shaders/contract.wgsl)
+interface-colour-at-wrong-location = { $file }: the fragment shader returns its colour at @location({ $location }) (`{ $type }`), but the renderer reads the colour only from @location(0): declare it as `-> @location(0) vec4<f32>`
+# Any other problem, already in words (`what`).
 interface-problem = { $file }: { $what }
 
 ## Scenes

@@ -15,8 +15,67 @@ validate-error-nowhere = { $file }: o shader não é WGSL válido: { $what }
 validate-too-large = { $file }: { $bytes } bytes de WGSL é mais do que este corretor analisa ({ $limit } bytes); entregue apenas o shader
 
 ## Etapa de interface (verificações estáticas e o contrato)
-# `what` começa com arquivo:linha:coluna.
-lint-problem = { $what }
+# Uma mensagem por problema do crate shaders (`lint-{id}`, `interface-{id}`), com seus campos como
+# argumentos: um campo ausente é `none`, um estágio é vertex, fragment, compute ou other.
+lint-loop-never-ends = { $file }:{ $line }:{ $column }: este laço nunca termina: nada nele sai do laço (nenhum `break`, `break if`, `return` ou `discard` pode ser alcançado), então numa GPU `{ $function }` nunca terminaria; dê ao laço uma condição que se torne falsa
+lint-function-memory-too-large = { $file }:{ $line }:{ $column }: as variáveis de `{ $function }` ocupam { $bytes } bytes para cada vértice ou pixel (`{ $variable }` é a maior), mas um shader pode usar no máximo { $limit }; diminua o array
+lint-private-memory-too-large = { $file }:{ $line }:{ $column }: as variáveis `var<private>` ocupam { $bytes } bytes para cada vértice ou pixel (`{ $variable }` é a maior), mas um shader pode usar no máximo { $limit }; diminua o array
+interface-missing-entry-point = { $file }: o { $stage ->
+    [vertex] vertex shader
+   *[other] fragment shader
+  } deve ser o ponto de entrada `{ $stage ->
+    [vertex] @vertex
+    [fragment] @fragment
+    [compute] @compute
+   *[other] (outro estágio)
+  } fn { $name }`; nenhum está declarado
+interface-wrong-stage = { $file }: `{ $name }` deve ser declarado com { $expected ->
+    [vertex] @vertex
+    [fragment] @fragment
+    [compute] @compute
+   *[other] (outro estágio)
+  } (está declarado com { $found ->
+    [vertex] @vertex
+    [fragment] @fragment
+    [compute] @compute
+   *[other] (outro estágio)
+  })
+interface-missing-uniform = { $file }: o bloco uniform `{ $block }` deve ser declarado como `@group({ $group }) @binding({ $binding }) var<uniform>` (copie a declaração de shaders/contract.wgsl)
+interface-not-uniform = { $file }: @group({ $group }) @binding({ $binding }) deve ser o uniform `var<uniform>` do tipo `{ $block }`, não `var<{ $found }>`
+interface-wrong-layout = { $file }: o uniform em @group({ $group }) @binding({ $binding }) deve ter o layout do `{ $block }` do contrato (copie a struct de shaders/contract.wgsl): { $detail }
+interface-unexpected-binding = { $file }: @group({ $group }) @binding({ $binding }) (`{ $type }`) não está no contrato: o renderizador só fornece os uniforms em @group(0) @binding(0), (1) e (2); remova-o
+interface-missing-attribute = { $file }: o vertex shader deve ler o atributo por vértice { $attribute } em @location({ $location }) (o ARRAY BUFFER { $attribute } da aula)
+interface-wrong-attribute-type = { $file }: o atributo { $attribute } em @location({ $location }) deve ser lido como `vec3<f32>`, não `{ $found }`
+interface-unexpected-attribute = { $file }: o vertex shader lê um atributo em @location({ $location }) (`{ $type }`), mas os únicos ARRAY BUFFERs são a posição em @location(0) e a normal em @location(1)
+interface-missing-clip-position = { $file }: o vertex shader deve escrever a posição no espaço de recorte (clip space) numa saída marcada `@builtin(position)`
+interface-varying-not-written = { $file }: o fragment shader lê o varying @location({ $location }) (`{ $fragment }`), mas o vertex shader não o escreve: todo varying deve ser escrito por `vs_main`
+interface-varying-type-mismatch = { $file }: o varying @location({ $location }) é escrito pelo vertex shader como `{ $vertex }`, mas lido pelo fragment shader como `{ $fragment }`: os dois lados precisam usar o mesmo tipo
+interface-wrong-colour-output = { $file }: o fragment shader deve retornar a cor como `@location(0) vec4<f32>` (alfa 1){ $found ->
+    [none] ; ele não retorna nada em @location(0)
+   *[other] , não `{ $found }`
+  }
+interface-wrong-member-name = { $file }: no uniform `{ $block }` em @group({ $group }) @binding({ $binding }), { $found-belongs-at ->
+    [none] o campo no byte { $offset } deve se chamar `{ $expected }`{ $meaning ->
+        [none] {""}
+       *[other] {" "}({ $meaning })
+      }, não `{ $found }` (copie a struct de shaders/contract.wgsl)
+   *[other] o byte { $offset } guarda `{ $found }`, mas o contrato põe `{ $expected }`{ $meaning ->
+        [none] {""}
+       *[other] {" "}({ $meaning })
+      } ali e `{ $found }` no byte { $found-belongs-at }: `{ $expected }` e `{ $found }` estão um no lugar do outro (copie a struct de shaders/contract.wgsl)
+  }
+interface-wrong-member-type = { $file }: no uniform `{ $block }` em @group({ $group }) @binding({ $binding }), `{ $member }`{ $meaning ->
+    [none] {""}
+   *[other] {" "}({ $meaning })
+  } deve ser `{ $expected }`, não `{ $found }`: o renderizador o escreve como `{ $expected }` (copie a struct de shaders/contract.wgsl)
+interface-uniform-not-bound = { $file }: `{ $name }` está declarado como `{ $kind }`, então os valores que o renderizador define para cada cena nunca chegam a ele: { $block-lowercase ->
+    [transforms] as transformações
+    [lighting] a iluminação
+    [material] o material
+   *[other] { $block-lowercase }
+  } deve ser o uniform `@group({ $group }) @binding({ $binding }) var<uniform> { $variable }: { $block }` (copie a declaração de shaders/contract.wgsl)
+interface-colour-at-wrong-location = { $file }: o fragment shader retorna sua cor em @location({ $location }) (`{ $type }`), mas o renderizador lê a cor só de @location(0): declare-a como `-> @location(0) vec4<f32>`
+# Qualquer outro problema, já em palavras (`what`).
 interface-problem = { $file }: { $what }
 
 ## Cenas
