@@ -157,7 +157,13 @@ pub(crate) fn grade(args: GradeArgs) -> Result<ExitCode> {
         options.images = Some(dir.join("images"));
         options.all_images = true;
     }
-    let student = args.path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    // `ana/phong.wgsl` is Ana's: a file named after its model takes its folder's name.
+    let stem = args.path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let folder = args.path.parent().and_then(|p| p.file_name()).map(|n| n.to_string_lossy().into_owned());
+    let student = match folder {
+        Some(f) if scene::ShadingModel::from_name(&stem).is_some() && !f.is_empty() => f,
+        _ => stem,
+    };
     if args.all_adapters {
         return grade_on_every_adapter(&args, options, &student);
     }

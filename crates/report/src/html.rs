@@ -10,7 +10,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use grade::message::sci;
-use grade::{Diagnosis, Graded, Hint, Lang, Localizer, Message, Problem, SceneImages, SceneResult};
+use grade::{Graded, Hint, Lang, Localizer, Message, Problem, SceneImages, SceneResult};
 
 use crate::escape::escape;
 use crate::labels::{labels, Labels};
@@ -125,15 +125,9 @@ fn hint_panel(out: &mut String, hint: &Hint, lang: Lang, l: &Labels) {
     let _ = writeln!(out, "<section id=\"hint\">\n<h2>{}</h2>\n<div class=\"panel hint\">", l.hint);
     let _ = writeln!(out, "<h3>{}</h3>", escape(&hint.name.text));
     let _ = writeln!(out, "<p>{}</p>", escape(&hint.advice.text));
-    let diagnosis = match &hint.diagnosis {
-        Diagnosis::Mistake { id } => id.clone(),
-        Diagnosis::WrongModel { submitted, expected } => format!("wrong model: {submitted} for {expected}"),
-        Diagnosis::Term { term, factor } => format!("{term} × {factor:.3}"),
-        Diagnosis::Unfinished => "unfinished (ambient only)".to_string(),
-        Diagnosis::Unexplained => "unexplained".to_string(),
-    };
+    let diagnosis = crate::text::diagnosis_text(hint, lang);
     let mut rows: Vec<(&str, String)> = vec![
-        (l.confidence, hint.confidence.clone()),
+        (l.confidence, crate::text::confidence_text(hint, lang)),
         (l.distance, format!("{} {} {}", sci(hint.distance), l.distance_against, sci(hint.reference_distance))),
         (l.diagnosis, diagnosis),
     ];

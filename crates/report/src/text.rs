@@ -171,6 +171,29 @@ pub fn hint_id(hint: &Hint) -> String {
     hint.id()
 }
 
+/// How sure the hint is, in `lang` (`sure`, `likely`, `weak` are the stable codes in the JSON).
+pub(crate) fn confidence_text(hint: &Hint, lang: grade::Lang) -> String {
+    grade::Localizer::get(lang)
+        .render(&grade::Message::new("hint-confidence").arg("confidence", hint.confidence.as_str()))
+}
+
+/// What the hint diagnosed, in `lang`: the mistake's id, or the kind of diagnosis in words.
+pub(crate) fn diagnosis_text(hint: &Hint, lang: grade::Lang) -> String {
+    use grade::{Diagnosis, Message};
+    let message = match &hint.diagnosis {
+        Diagnosis::Mistake { id } => return id.clone(),
+        Diagnosis::WrongModel { submitted, expected } => Message::new("diagnosis-wrong-model")
+            .arg("submitted", submitted.as_str())
+            .arg("expected", expected.as_str()),
+        Diagnosis::Term { term, factor } => {
+            Message::new("diagnosis-term").arg("term", term.as_str()).arg("factor", format!("{factor:.3}"))
+        }
+        Diagnosis::Unfinished => Message::new("diagnosis-unfinished"),
+        Diagnosis::Unexplained => Message::new("diagnosis-unexplained"),
+    };
+    grade::Localizer::get(lang).render(&message)
+}
+
 /// The hint as text: its name and advice, then how well it matched.
 pub(crate) fn hint_text(hint: &Hint, lang: grade::Lang) -> String {
     let l = labels(lang);
@@ -178,7 +201,7 @@ pub(crate) fn hint_text(hint: &Hint, lang: grade::Lang) -> String {
     out.push_str(&format!(
         "\n{}: {}; {}: {} {} {}",
         l.confidence,
-        hint.confidence,
+        confidence_text(hint, lang),
         l.distance,
         sci(hint.distance),
         l.distance_against,

@@ -155,3 +155,48 @@ fn a_failing_report_with_a_hint_draws_its_badges_and_images_in_chromium() {
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }
+
+/// The page as Chromium parsed it (`--dump-dom`): what a person's browser makes of the bytes.
+fn parsed_dom(browser: &Path, page: &Path, profile: &Path) -> String {
+    let out = Command::new(browser)
+        .args(["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking"])
+        .args(["--disable-component-update", "--disable-sync", "--no-first-run", "--dump-dom"])
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .arg(format!("file://{}", page.display()))
+        .stdin(Stdio::null())
+        .output()
+        .expect("chromium starts");
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+#[test]
+fn a_portuguese_report_in_a_folder_with_accents_reaches_chromium_as_utf8() {
+    let Some(browser) = find_browser() else {
+        assert!(
+            std::env::var("SHADECHECK_REQUIRE_BROWSER").as_deref() != Ok("1"),
+            "SHADECHECK_REQUIRE_BROWSER=1 but chromium is not on PATH (apt-get install chromium)"
+        );
+        return;
+    };
+    let dir = scratch("browser-pt");
+    let images = write_images(&dir.join("artifacts"), "nus", 32);
+    let mut graded = failing_with_hint("João Açaí", Some(images));
+    graded.lang = grade::Lang::PtBr;
+    let page = report::write_html_report(&graded, &dir.join("relatório-ção")).unwrap();
+    let dom = parsed_dom(&browser, &page, &dir.join("profile"));
+    assert!(dom.contains("lang=\"pt-BR\""), "no pt-BR page:\n{}", &dom[..dom.len().min(400)]);
+    // Mis-decoded UTF-8 would read "JoÃ£o AÃ§aÃ­".
+    assert!(
+        dom.contains("João Açaí") && !dom.contains("Ã"),
+        "the accents did not survive:\n{}",
+        &dom[..dom.len().min(800)]
+    );
+    for label in ["Dica", "Confiança", "Diagnóstico", "Distância"] {
+        assert!(dom.contains(label), "no {label} in the Portuguese page");
+    }
+    let shot = dir.join("shot.png");
+    screenshot(&browser, &page, &shot, &dir.join("profile2"), (1200, 1600), Duration::from_secs(60));
+    let image = image::open(&shot).unwrap().to_rgb8();
+    let ink = image.pixels().filter(|p| !close(p.0, [255, 255, 255], 8)).count();
+    assert!(ink > 10_000, "the Portuguese page looks blank ({ink} pixels of ink)");
+}

@@ -145,3 +145,14 @@ term-scene-status = { $status ->
     [not-run] NOT RUN
    *[other] ERROR
   }
+
+## Hint details (reports)
+hint-confidence = { $confidence ->
+    [sure] sure
+    [likely] likely
+   *[other] weak
+  }
+diagnosis-wrong-model = the { $submitted } model handed in for { $expected }
+diagnosis-term = { $term } term × { $factor }
+diagnosis-unfinished = unfinished (the ambient term only)
+diagnosis-unexplained = unexplained

@@ -168,3 +168,24 @@ term-scene-status = { $status ->
     [not-run] NÃO EXECUTADA
    *[other] ERRO
   }
+
+## Detalhes da dica (relatórios)
+hint-confidence = { $confidence ->
+    [sure] certa
+    [likely] provável
+   *[other] fraca
+  }
+diagnosis-wrong-model = o modelo { $submitted ->
+    [gouraud] de Gouraud
+   *[phong] de Phong
+  } entregue no lugar do { $expected ->
+    [gouraud] de Gouraud
+   *[phong] de Phong
+  }
+diagnosis-term = componente { $term ->
+    [ambient] ambiente
+    [diffuse] difusa
+   *[specular] especular
+  } × { $factor }
+diagnosis-unfinished = inacabado (só a componente ambiente)
+diagnosis-unexplained = sem explicação
