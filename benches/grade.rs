@@ -92,7 +92,10 @@ fn main() {
     }
     let report = scratch.join("grades");
     let (t, code) = run(&["grade", class.to_str().unwrap(), "--report", report.to_str().unwrap()]);
-    println!("| a class of 50 folders (--report, 2 jobs) | {:.3} s | exit {code} |", t.as_secs_f64());
+    println!(
+        "| a class of 50 folders (--report, default --jobs: cores + 1) | {:.3} s | exit {code} |",
+        t.as_secs_f64()
+    );
     println!("peak resident memory of any grader or worker process: {:.0} MiB", peak_children_mib());
     let _ = std::fs::remove_dir_all(&scratch);
 }
