@@ -45,8 +45,11 @@ proptest! {
     #[test]
     fn triangles_sharing_an_edge_neither_overlap_nor_leave_a_gap(a in end(), b in end(), c in point(), d in point()) {
         let (sc, sd) = (cross(a, b, c), cross(a, b, d));
-        // c and d strictly on opposite sides of the line ab.
-        prop_assume!(sc * sd < 0.0);
+        // c and d strictly on opposite sides of the line ab, by more than snapping to 1/256 px can undo:
+        // each coordinate moves by at most 1/512 px, which changes a cross product of points within
+        // this 24 px window by less than 0.2 px² — so a nearly flat triangle (found by proptest:
+        // a = (9.24, 10.25), b = (8.75, 12), d = (6.56, 19.91)) may turn back-facing and be culled.
+        prop_assume!(sc * sd < 0.0 && sc.abs() > 0.5 && sd.abs() > 0.5);
         // Window space is y down: front faces (CCW in NDC) have negative window area.
         let (a, b) = if sc > 0.0 { (b, a) } else { (a, b) };
         let verts: Vec<[f32; 3]> = [a, b, c, d].iter().map(|p| [p[0] as f32, p[1] as f32, 0.5]).collect();
