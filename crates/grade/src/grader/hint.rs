@@ -119,17 +119,22 @@ pub fn diagnose(
     }
     let (answer_path, answer) = shaders::reference(input.model);
     let settled = candidates.iter().any(|c| is_sure(c.distance));
-    let trace = std::env::var_os("SHADECHECK_TRACE").is_some();
+    // The scenes' frame hashes name the cached renders: computed once, not per candidate.
+    let frame_hashes: Vec<String> = match input.cache {
+        Some(_) => failing.iter().map(|&i| input.scenes[i].frame.content_hash()).collect(),
+        None => Vec::new(),
+    };
+    let adapter = gpu.adapter().to_string();
     for mistake in KNOWN.iter().filter(|m| !settled && plausible(m, input)) {
         let t = std::time::Instant::now();
         let Some(source) = mistake.apply(answer) else { continue };
         let label = format!("{answer_path} with {}", mistake.id);
         let mut parts = Vec::new();
-        for &i in &failing {
+        for (k, &i) in failing.iter().enumerate() {
             let s = &input.scenes[i];
             let cached = input.cache.map(|dir| {
                 let name = format!("{}.{}.{}", mistake.id, s.name, input.model.name());
-                super::cache::path(dir, &gpu.adapter().to_string(), &source, &s.frame.content_hash(), &name)
+                super::cache::path(dir, &adapter, &source, &frame_hashes[k], &name)
             });
             let image = match cached.as_deref().and_then(super::cache::load) {
                 Some(image) => image,
@@ -148,9 +153,7 @@ pub fn diagnose(
         if parts.len() != failing.len() {
             continue;
         }
-        if trace {
-            eprintln!("hint: {} rendered on {} scenes in {:.3} s", mistake.id, parts.len(), t.elapsed().as_secs_f64());
-        }
+        super::job::trace(&format!("hint candidate {} ({} scenes)", mistake.id, parts.len()), t);
         candidates.push(Candidate {
             id: mistake.id.to_string(),
             diagnosis: Diagnosis::Mistake { id: mistake.id.to_string() },

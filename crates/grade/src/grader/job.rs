@@ -137,7 +137,7 @@ pub fn run(job: &Job, emit: &mut dyn FnMut(Event)) {
 }
 
 /// `SHADECHECK_TRACE=1`: the time of each phase on stderr (the worker's stderr is not shown).
-fn trace(what: &str, since: Instant) {
+pub(crate) fn trace(what: &str, since: Instant) {
     if std::env::var_os("SHADECHECK_TRACE").is_some() {
         eprintln!("trace: {what} at {:.3} s", since.elapsed().as_secs_f64());
     }
