@@ -111,10 +111,12 @@ impl Lang {
             Lang::En => &[
                 ("en/grade.ftl", include_str!("../locales/en/grade.ftl")),
                 ("en/mistakes.ftl", include_str!("../locales/en/mistakes.ftl")),
+                ("en/glsl.ftl", include_str!("../locales/en/glsl.ftl")),
             ],
             Lang::PtBr => &[
                 ("pt-BR/grade.ftl", include_str!("../locales/pt-BR/grade.ftl")),
                 ("pt-BR/mistakes.ftl", include_str!("../locales/pt-BR/mistakes.ftl")),
+                ("pt-BR/glsl.ftl", include_str!("../locales/pt-BR/glsl.ftl")),
             ],
         }
     }

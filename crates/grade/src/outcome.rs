@@ -269,6 +269,23 @@ pub struct Graded {
     pub lang: Lang,
     /// Process start (or the batch's dispatch) to verdict, in seconds.
     pub seconds: f64,
+    /// What the submission was written in, when not WGSL: the GLSL ES version and the interface it
+    /// follows, with how many scenes that interface can draw.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub language: Option<Text>,
+    /// Remarks that cost no points (`mediump` in a fragment shader).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<Problem>,
+    /// Catalog scenes not graded because the submission's interface cannot draw them, with why.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub skipped: Vec<Skipped>,
+}
+
+/// A scene left out of the grading, and why (its interface has one directional light, …).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Skipped {
+    pub scene: String,
+    pub reason: Text,
 }
 
 impl Graded {

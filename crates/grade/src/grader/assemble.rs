@@ -50,6 +50,9 @@ pub fn assemble(header: &Header, events: &[Event], ending: &Ending, seconds: f64
         adapter: None,
         lang,
         seconds,
+        language: None,
+        notes: Vec::new(),
+        skipped: Vec::new(),
     };
     let mut plan: Vec<(String, String)> = Vec::new();
     let mut started: Option<String> = None;
@@ -65,6 +68,11 @@ pub fn assemble(header: &Header, events: &[Event], ending: &Ending, seconds: f64
             Event::Plan { scenes } => {
                 graded.stage = Stage::Render;
                 plan = scenes.clone();
+            }
+            Event::Glsl { language, notes, skipped } => {
+                graded.language = Some(language.clone());
+                graded.notes = notes.clone();
+                graded.skipped = skipped.clone();
             }
             Event::Adapter { name } => graded.adapter = Some(name.clone()),
             Event::SceneStart { scene } => started = Some(scene.clone()),

@@ -14,7 +14,7 @@ use super::hint::{diagnose, HintInput};
 use super::judge::judge;
 use super::rubric::Rubric;
 use super::scenes::{load_scenes, References, SceneSource};
-use crate::outcome::{Hint, Problem, SceneImages, SceneResult};
+use crate::outcome::{Hint, Problem, SceneImages, SceneResult, Skipped, Text};
 use crate::{tolerance_for, Lang};
 
 /// Everything a worker needs to grade one read submission.
@@ -23,6 +23,9 @@ pub struct Job {
     /// The submission's path as given (diagnostics use it) and its text.
     pub file: String,
     pub source: String,
+    /// A GLSL ES submission's two stages (then `source` is empty): translated in the worker.
+    #[serde(default)]
+    pub glsl: Option<glsl::Sources>,
     /// The model asked for; `None`: judge as whichever the images match.
     pub expect: Option<String>,
     pub scenes: SceneSource,
@@ -83,6 +86,13 @@ pub enum Event {
     Hint {
         hint: Option<Hint>,
     },
+    /// A GLSL ES submission's language and interface, its notes, and the scenes its interface cannot
+    /// draw (before the plan).
+    Glsl {
+        language: Text,
+        notes: Vec<Problem>,
+        skipped: Vec<Skipped>,
+    },
     /// The tool failed (no adapter, the catalog, I/O).
     ToolError {
         what: String,
@@ -122,15 +132,37 @@ pub fn run(job: &Job, emit: &mut dyn FnMut(Event)) {
         // Before wgpu's instance exists (it reads the variable once), in a process of its own.
         std::env::set_var("WGPU_BACKEND", backends);
     }
-    let validated = match super::check::check(&job.file, &job.source, job.lang) {
+    // A GLSL ES submission is validated and translated here, in the worker: glslang and naga's GLSL
+    // front end see the student's text only inside the sandbox.
+    let translated = match &job.glsl {
+        None => None,
+        Some(sources) => match glsl::front_end(sources) {
+            Ok(t) => Some(t),
+            Err(problems) => {
+                let problems = problems.iter().map(|p| super::read_glsl::problem(p, job.lang)).collect();
+                emit(Event::Rejected { problems });
+                emit(Event::Done);
+                return;
+            }
+        },
+    };
+    let source = translated.as_ref().map_or(job.source.as_str(), |t| t.wgsl.as_str());
+    let validated = match super::check::check(&job.file, source, job.lang) {
         Ok(v) => v,
+        Err(problems) if translated.is_some() => {
+            // The translation follows the contract by construction; a problem here is the grader's.
+            let what: Vec<String> = problems.iter().map(|p| p.message.text.clone()).collect();
+            emit(Event::ToolError { what: format!("the GLSL translation broke the contract: {}", what.join("; ")) });
+            emit(Event::Done);
+            return;
+        }
         Err(problems) => {
             emit(Event::Rejected { problems });
             emit(Event::Done);
             return;
         }
     };
-    if let Err(what) = render_and_judge(job, &validated, emit) {
+    if let Err(what) = render_and_judge(job, &validated, translated.as_ref(), emit) {
         emit(Event::ToolError { what });
     }
     emit(Event::Done);
@@ -143,12 +175,20 @@ pub(crate) fn trace(what: &str, since: Instant) {
     }
 }
 
-fn render_and_judge(job: &Job, validated: &shaders::Validated, emit: &mut dyn FnMut(Event)) -> Result<(), String> {
+fn render_and_judge(
+    job: &Job,
+    validated: &shaders::Validated,
+    translated: Option<&glsl::Translated>,
+    emit: &mut dyn FnMut(Event),
+) -> Result<(), String> {
     let t0 = Instant::now();
     let expect = job.expect.as_deref().map(|m| model(m).ok_or_else(|| format!("unknown model `{m}`"))).transpose()?;
     let mut scenes = load_scenes(&job.scenes)?;
     if !job.only_scenes.is_empty() {
         scenes.retain(|s| job.only_scenes.contains(&s.name));
+    }
+    if let Some(t) = translated {
+        emit(glsl_event(t, &mut scenes, job.lang));
     }
     if scenes.is_empty() {
         return Err("no scene to grade on (the catalog is empty, or --scenes names no scene of it)".into());
@@ -240,6 +280,32 @@ fn render_and_judge(job: &Job, validated: &shaders::Validated, emit: &mut dyn Fn
         trace("hint", t0);
     }
     Ok(())
+}
+
+/// The GLSL event of `translated`: its language, notes, and the scenes its interface cannot draw,
+/// which are taken out of `scenes`.
+fn glsl_event(translated: &glsl::Translated, scenes: &mut Vec<super::scenes::GradeScene>, lang: crate::Lang) -> Event {
+    use crate::message::Message;
+    let total = scenes.len();
+    let mut skipped = Vec::new();
+    scenes.retain(|s| match translated.profile.expresses(&s.frame) {
+        Ok(()) => true,
+        Err(why) => {
+            let reason = match why {
+                glsl::profile::Unexpressible::Lights(n) => Message::new("glsl-skip-lights").arg("count", n),
+                glsl::profile::Unexpressible::Positional => Message::new("glsl-skip-positional"),
+            };
+            skipped.push(Skipped { scene: s.name.clone(), reason: Text::new(reason, lang) });
+            false
+        }
+    });
+    let language = Message::new("glsl-language")
+        .arg("version", translated.versions[0])
+        .arg("profile", translated.profile.name())
+        .arg("graded", scenes.len())
+        .arg("total", total);
+    let notes = translated.notes.iter().map(|n| super::read_glsl::problem(n, lang)).collect();
+    Event::Glsl { language: Text::new(language, lang), notes, skipped }
 }
 
 /// Writes the reference, the submission and the diff heat map of one scene into `dir`.

@@ -13,6 +13,7 @@ mod hint;
 mod job;
 mod judge;
 mod read;
+mod read_glsl;
 mod rubric;
 pub mod sandbox;
 mod scenes;
@@ -96,10 +97,19 @@ pub fn grade_file(path: &Path, student: &str, options: &GradeOptions) -> Graded 
         max_score: max_score(options),
     };
     let model = options.expect.as_deref().unwrap_or("phong");
-    let submission = match read_submission(path, options.max_bytes, model, options.lang) {
+    let read = if read_glsl::is_glsl(path) {
+        read_glsl::read_glsl(path, options.max_bytes, model, options.lang).map(|sources| Submission {
+            file: path.display().to_string(),
+            source: String::new(),
+            glsl: Some(sources),
+        })
+    } else {
+        read_submission(path, options.max_bytes, model, options.lang).map_err(|p| vec![*p])
+    };
+    let submission = match read {
         Ok(s) => s,
-        Err(problem) => {
-            let events = [Event::Rejected { problems: vec![*problem] }, Event::Done];
+        Err(problems) => {
+            let events = [Event::Rejected { problems }, Event::Done];
             return assemble(&header, &events, &Ending::Finished, started.elapsed().as_secs_f64());
         }
     };
@@ -137,6 +147,7 @@ pub fn grade_source(header: &Header, submission: Submission, options: &GradeOpti
     let job = Job {
         file: submission.file,
         source: submission.source,
+        glsl: submission.glsl,
         expect: options.expect.clone(),
         scenes: options.scenes.clone(),
         only_scenes: options.only_scenes.clone(),

@@ -16,6 +16,8 @@ pub const DEFAULT_MAX_BYTES: u64 = 1 << 20;
 pub struct Submission {
     pub file: String,
     pub source: String,
+    /// A GLSL ES submission's two stages (then `source` is empty).
+    pub glsl: Option<glsl::Sources>,
 }
 
 fn problem(message: Message, lang: Lang, location: Option<Location>) -> Box<Problem> {
@@ -63,7 +65,7 @@ pub fn from_bytes(
     if source.trim().is_empty() {
         return Err(problem(Message::new("read-empty").arg("file", file).arg("model", model), lang, None));
     }
-    Ok(Submission { file: file.to_string(), source })
+    Ok(Submission { file: file.to_string(), source, glsl: None })
 }
 
 fn too_large(file: &str, bytes: u64, limit: u64) -> Message {

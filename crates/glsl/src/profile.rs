@@ -1,0 +1,262 @@
+//! The two interfaces a GLSL ES submission may follow, in the WebGL Beginner's Guide's names:
+//! **book** (chapter 3 exactly: one directional light, `uLightDirection`) and **lights** (the book's
+//! naming extended to the full model the catalog needs: up to four lights, directional or positional,
+//! with attenuation). The profile is recognised from the declarations; every name is then held to it.
+
+use serde::{Deserialize, Serialize};
+
+use crate::declarations::{Globals, Storage};
+use crate::problem::GlslProblem;
+use crate::source::{Sources, Stage};
+
+/// Which interface a submission follows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Profile {
+    /// One directional light: `uLightDirection` (eye space, the way the light travels),
+    /// `uLightAmbient`, `uLightDiffuse`, `uLightSpecular`.
+    Book,
+    /// Up to four lights: `uNumLights`, `uLightPosition[4]` (w = 0: directional, xyz the way the light
+    /// travels; w = 1: positional at xyz), `uLightDiffuse[4]`, `uLightSpecular[4]`,
+    /// `uLightAttenuation[4]` (kc, kl, kq), and one `uLightAmbient`.
+    Lights,
+}
+
+/// The largest light count of the lights profile (its arrays' length).
+pub const MAX_LIGHTS: u32 = 4;
+
+/// One name of a profile: what it may be declared as.
+#[derive(Clone, Copy, Debug)]
+pub struct Name {
+    pub name: &'static str,
+    /// The types accepted (the book's examples declare colours as `vec3` or `vec4`).
+    pub types: &'static [&'static str],
+    /// `Some(4)`: an array of that length.
+    pub array: Option<u32>,
+    /// What it holds, in the lecture's words (for messages).
+    pub meaning: &'static str,
+}
+
+const COLOUR: &[&str] = &["vec4", "vec3"];
+
+const fn name(name: &'static str, types: &'static [&'static str], meaning: &'static str) -> Name {
+    Name { name, types, array: None, meaning }
+}
+const fn array(name: &'static str, types: &'static [&'static str], meaning: &'static str) -> Name {
+    Name { name, types, array: Some(MAX_LIGHTS), meaning }
+}
+
+/// The vertex inputs of both profiles, with their locations in the contract's vertex buffers.
+pub const ATTRIBUTES: [(Name, u32); 2] = [
+    (name("aVertexPosition", &["vec3", "vec4"], "the vertex position, object space"), 0),
+    (name("aVertexNormal", &["vec3"], "the vertex normal, object space, unit length"), 1),
+];
+
+const COMMON: [Name; 8] = [
+    name("uMVMatrix", &["mat4"], "M, the modelview matrix: object space to eye space"),
+    name("uPMatrix", &["mat4"], "the perspective matrix, OpenGL conventions (z in [-w, w])"),
+    name("uNMatrix", &["mat4", "mat3"], "K = (M^-1)^T, the normal matrix"),
+    name("uLightAmbient", COLOUR, "I_a, the scene's ambient light"),
+    name("uMaterialAmbient", COLOUR, "C of the ambient term"),
+    name("uMaterialDiffuse", COLOUR, "C_m of the diffuse term"),
+    name("uMaterialSpecular", COLOUR, "C_m of the specular term"),
+    name("uShininess", &["float"], "n, the shininess"),
+];
+
+const BOOK: [Name; 3] = [
+    name("uLightDirection", &["vec3"], "the way the light travels, eye space"),
+    name("uLightDiffuse", COLOUR, "C_l of the diffuse term"),
+    name("uLightSpecular", COLOUR, "C_l of the specular term"),
+];
+
+const LIGHTS: [Name; 5] = [
+    name("uNumLights", &["int"], "the lights in use, 0 to 4"),
+    array("uLightPosition", &["vec4"], "eye space; w = 0: directional (xyz the way it travels), w = 1: positional"),
+    array("uLightDiffuse", COLOUR, "C_l of the diffuse term, per light"),
+    array("uLightSpecular", COLOUR, "C_l of the specular term, per light"),
+    array("uLightAttenuation", &["vec3"], "(kc, kl, kq): positional lights are scaled by 1 / (kc + kl d + kq d^2)"),
+];
+
+impl Profile {
+    /// `book` or `lights`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Profile::Book => "book",
+            Profile::Lights => "lights",
+        }
+    }
+
+    /// Every uniform the profile defines.
+    pub fn uniforms(self) -> impl Iterator<Item = &'static Name> + Clone {
+        let own: &'static [Name] = match self {
+            Profile::Book => &BOOK,
+            Profile::Lights => &LIGHTS,
+        };
+        COMMON.iter().chain(own)
+    }
+
+    /// The uniform `name` of this profile.
+    pub fn uniform(self, name: &str) -> Option<&'static Name> {
+        self.uniforms().find(|n| n.name == name)
+    }
+
+    /// Whether a scene can be drawn through this interface: the book's has one directional light (a
+    /// scene without lights is drawn with that light black); the lights profile takes every scene.
+    pub fn expresses(self, frame: &scene::Frame) -> Result<(), Unexpressible> {
+        let lighting = &frame.uniforms.lighting;
+        match self {
+            Profile::Lights => Ok(()),
+            Profile::Book if lighting.count > 1 => Err(Unexpressible::Lights(lighting.count)),
+            Profile::Book if lighting.count == 1 && lighting.lights[0].position[3] != 0.0 => {
+                Err(Unexpressible::Positional)
+            }
+            Profile::Book => Ok(()),
+        }
+    }
+}
+
+/// Why a profile cannot draw a scene.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Unexpressible {
+    /// The scene has this many lights; the book's interface has one.
+    Lights(u32),
+    /// The scene's light is positional; the book's is directional.
+    Positional,
+}
+
+/// The uniforms `globals` declares that only the lights profile has (its arrays, `uNumLights`).
+fn lights_only(globals: &Globals) -> bool {
+    globals.declarations.iter().any(|d| {
+        d.storage == Storage::Uniform
+            && (matches!(d.name.as_str(), "uNumLights" | "uLightPosition" | "uLightAttenuation") || d.array.is_some())
+    })
+}
+
+/// The profile the two stages follow — the lights profile when either declares one of its own names,
+/// else the book's — or every declaration that fits neither.
+pub fn recognise(sources: &Sources, globals: [&Globals; 2]) -> Result<Profile, Vec<GlslProblem>> {
+    let profile = if globals.iter().any(|g| lights_only(g)) { Profile::Lights } else { Profile::Book };
+    let mut problems = Vec::new();
+    for (stage, g) in [Stage::Vertex, Stage::Fragment].into_iter().zip(globals) {
+        let source = sources.stage(stage);
+        for d in &g.declarations {
+            let at = || source.place(d.at);
+            match (d.storage, stage) {
+                (Storage::Uniform, _) if d.block => problems
+                    .push(GlslProblem::new("uniform-block", at()).arg("name", &d.name).arg("profile", profile.name())),
+                (Storage::Uniform, _) => match profile.uniform(&d.name) {
+                    None => problems.push(
+                        unknown("unknown-uniform", &d.name, profile.uniforms().map(|n| n.name), at())
+                            .arg("profile", profile.name()),
+                    ),
+                    Some(n) => {
+                        let length = d.array.as_deref().map(|a| g.array_len(a));
+                        let shape_ok = match (n.array, length) {
+                            (None, None) => true,
+                            (Some(want), Some(Some(got))) => want == got,
+                            _ => false,
+                        };
+                        if !n.types.contains(&d.base_type.as_str()) || !shape_ok {
+                            problems.push(
+                                GlslProblem::new("uniform-type", at())
+                                    .arg("name", &d.name)
+                                    .arg("declared", declared(&d.base_type, d.array.as_deref()))
+                                    .arg("expected", expected(n))
+                                    .arg("meaning", n.meaning)
+                                    .arg("profile", profile.name()),
+                            );
+                        }
+                    }
+                },
+                (Storage::Attribute | Storage::In, Stage::Vertex) => {
+                    match ATTRIBUTES.iter().find(|(a, _)| a.name == d.name) {
+                        None => problems.push(unknown(
+                            "unknown-attribute",
+                            &d.name,
+                            ATTRIBUTES.iter().map(|(a, _)| a.name),
+                            at(),
+                        )),
+                        Some((a, _)) if !a.types.contains(&d.base_type.as_str()) || d.array.is_some() => problems.push(
+                            GlslProblem::new("attribute-type", at())
+                                .arg("name", &d.name)
+                                .arg("declared", declared(&d.base_type, d.array.as_deref()))
+                                .arg("expected", expected(a))
+                                .arg("meaning", a.meaning),
+                        ),
+                        Some(_) => {}
+                    }
+                }
+                (Storage::Attribute, Stage::Fragment) => {
+                    problems.push(GlslProblem::new("attribute-in-fragment", at()).arg("name", &d.name))
+                }
+                _ => {}
+            }
+        }
+    }
+    if problems.is_empty() {
+        Ok(profile)
+    } else {
+        Err(problems)
+    }
+}
+
+fn declared(ty: &str, array: Option<&str>) -> String {
+    match array {
+        Some(a) => format!("{ty}[{a}]"),
+        None => ty.to_string(),
+    }
+}
+
+fn expected(n: &Name) -> String {
+    let types = n.types.join(" or ");
+    match n.array {
+        Some(len) => format!("{types}[{len}]"),
+        None => types,
+    }
+}
+
+/// A name the profile does not have, with the nearest one it does (a typo, most likely): the problem
+/// `id`, or `id-near` with the argument `nearest`.
+fn unknown<'a>(
+    id: &'static str,
+    name: &str,
+    known: impl Iterator<Item = &'a str> + Clone,
+    at: crate::problem::Place,
+) -> GlslProblem {
+    let distance = |k: &str| edit_distance(&k.to_lowercase(), &name.to_lowercase());
+    let nearest = known.clone().min_by_key(|k| distance(k)).filter(|k| distance(k) <= 3);
+    let list: Vec<&str> = known.collect();
+    match nearest {
+        Some(n) => GlslProblem::new(&format!("{id}-near"), at).arg("name", name).arg("nearest", n),
+        None => GlslProblem::new(id, at).arg("name", name),
+    }
+    .arg("names", list.join(", "))
+}
+
+/// Levenshtein distance, for "did you mean".
+pub(crate) fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut previous = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let substitution = previous + usize::from(ca != *cb);
+            previous = row[j + 1];
+            row[j + 1] = substitution.min(row[j] + 1).min(previous + 1);
+        }
+    }
+    row[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn edit_distance_counts_single_edits() {
+        assert_eq!(edit_distance("ulightdir", "ulightdirection"), 6);
+        assert_eq!(edit_distance("umvmatrx", "umvmatrix"), 1);
+        assert_eq!(edit_distance("", "abc"), 3);
+    }
+}

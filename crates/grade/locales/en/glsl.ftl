@@ -1,0 +1,65 @@
+# The grader's messages about GLSL ES submissions (WebGL 1 and 2, the WebGL Beginner's Guide's names), in
+# English. Every identifier here must exist in every other language's glsl.ftl with the same arguments.
+
+## Reading the files
+glsl-html-missing = { $file }: the page has no { $stage ->
+    [vertex] vertex
+   *[other] fragment
+  } shader; put it in a <script type="{ $type }"> element, as the book's examples do
+glsl-html-several = { $file }:{ $line }:{ $column }: the page has { $count } { $stage ->
+    [vertex] vertex
+   *[other] fragment
+  } shaders ({ $ids }); hand in a page with one vertex and one fragment shader
+glsl-pair-missing = { $file }: the { $stage ->
+    [vertex] vertex
+   *[other] fragment
+  } shader { $partner } is missing; a GLSL submission is a pair of files with the same name (phong.vert and phong.frag) or one HTML page
+
+## Validation as a browser does it
+glsl-version = { $file }:{ $line }:{ $column }: `#version { $version }` is not a WebGL version; write `#version 300 es` (WebGL 2) or no #version line (WebGL 1, GLSL ES 1.00)
+glsl-version-mismatch = { $file }: the vertex shader is { $vertex } and the fragment shader { $fragment }; WebGL links only shaders of the same version
+glsl-es = { $file }:{ $line }:{ $column }: the { $stage ->
+    [vertex] vertex
+   *[other] fragment
+  } shader is not valid { $version }: { $message }
+glsl-es-whole = { $file }: the { $stage ->
+    [vertex] vertex
+   *[other] fragment
+  } shader is not valid { $version }: { $message }
+glsl-es-link = { $file }: the two shaders do not link: { $message }
+glsl-es-unavailable = { $file }: the GLSL ES compiler could not start; this is a fault of the grader, tell your instructor
+glsl-no-main = { $file }: the { $stage ->
+    [vertex] vertex
+   *[other] fragment
+  } shader has no `void main()`
+
+## The interface (the book's names)
+glsl-uniform-block = { $file }:{ $line }:{ $column }: `uniform { $name } {"{"} … {"}"}` is a uniform block; the { $profile } interface has only loose uniforms (uniform mat4 uMVMatrix; …)
+glsl-unknown-uniform = { $file }:{ $line }:{ $column }: the { $profile } interface has no uniform `{ $name }`, so the grader cannot set it; its uniforms are { $names }
+glsl-unknown-uniform-near = { $file }:{ $line }:{ $column }: the { $profile } interface has no uniform `{ $name }` (did you mean `{ $nearest }`?), so the grader cannot set it; its uniforms are { $names }
+glsl-unknown-attribute = { $file }:{ $line }:{ $column }: there is no vertex attribute `{ $name }`; the attributes are { $names }
+glsl-unknown-attribute-near = { $file }:{ $line }:{ $column }: there is no vertex attribute `{ $name }` (did you mean `{ $nearest }`?); the attributes are { $names }
+glsl-uniform-type = { $file }:{ $line }:{ $column }: `{ $name }` ({ $meaning }) is declared { $declared }; the { $profile } interface declares it { $expected }
+glsl-attribute-type = { $file }:{ $line }:{ $column }: the attribute `{ $name }` ({ $meaning }) is declared { $declared }; declare it { $expected }
+glsl-attribute-in-fragment = { $file }:{ $line }:{ $column }: `attribute { $name }` in the fragment shader: attributes belong to the vertex shader; pass the value on in a varying
+glsl-varying-missing = { $file }:{ $line }:{ $column }: the fragment shader reads the varying `{ $name }`, which the vertex shader ({ $vertex }) never declares; declare it there with the same name and type
+glsl-varying-type = { $file }:{ $line }:{ $column }: the varying `{ $name }` is { $fragment-type } here and { $vertex-type } in the vertex shader; a varying must have the same type in both
+
+## Translation to the GPU
+glsl-translate = { $file }:{ $line }:{ $column }: the grader cannot run this { $stage ->
+    [vertex] vertex
+   *[other] fragment
+  } shader on the GPU: { $message }; rewrite this line more simply (a browser may accept it)
+glsl-translate-internal = { $file }: the grader failed to translate the { $stage ->
+    [vertex] vertex
+   *[other] fragment
+  } shader ({ $message }); this is a fault of the grader, tell your instructor
+
+## Notes and skipped scenes
+glsl-mediump = { $file }:{ $line }:{ $column }: note: `mediump` is 32-bit here, but on many phones it is 16-bit, and a sharp highlight shows bands; use `precision highp float;` in fragment shaders that light
+glsl-language = { $version }, { $profile ->
+    [book] book interface (one directional light)
+   *[other] lights interface (up to four lights)
+  }: { $graded } of { $total } scenes can be drawn through it
+glsl-skip-lights = needs { $count } lights; this interface has one
+glsl-skip-positional = needs a positional light; this interface has one directional light

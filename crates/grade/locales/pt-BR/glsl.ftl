@@ -1,0 +1,65 @@
+# Mensagens do avaliador sobre submissões em GLSL ES (WebGL 1 e 2, nomes do WebGL Beginner's Guide), em
+# português do Brasil. Mesmos identificadores e argumentos de en/glsl.ftl.
+
+## Leitura dos arquivos
+glsl-html-missing = { $file }: a página não tem shader de { $stage ->
+    [vertex] vértice
+   *[other] fragmento
+  }; coloque-o num elemento <script type="{ $type }">, como nos exemplos do livro
+glsl-html-several = { $file }:{ $line }:{ $column }: a página tem { $count } shaders de { $stage ->
+    [vertex] vértice
+   *[other] fragmento
+  } ({ $ids }); entregue uma página com um shader de vértice e um de fragmento
+glsl-pair-missing = { $file }: falta o shader de { $stage ->
+    [vertex] vértice
+   *[other] fragmento
+  } { $partner }; uma submissão em GLSL é um par de arquivos com o mesmo nome (phong.vert e phong.frag) ou uma página HTML
+
+## Validação como a de um navegador
+glsl-version = { $file }:{ $line }:{ $column }: `#version { $version }` não é uma versão de WebGL; escreva `#version 300 es` (WebGL 2) ou nenhuma linha #version (WebGL 1, GLSL ES 1.00)
+glsl-version-mismatch = { $file }: o shader de vértice é { $vertex } e o de fragmento { $fragment }; o WebGL só liga shaders da mesma versão
+glsl-es = { $file }:{ $line }:{ $column }: o shader de { $stage ->
+    [vertex] vértice
+   *[other] fragmento
+  } não é { $version } válido: { $message }
+glsl-es-whole = { $file }: o shader de { $stage ->
+    [vertex] vértice
+   *[other] fragmento
+  } não é { $version } válido: { $message }
+glsl-es-link = { $file }: os dois shaders não se ligam: { $message }
+glsl-es-unavailable = { $file }: o compilador de GLSL ES não iniciou; é uma falha do avaliador, avise o professor
+glsl-no-main = { $file }: o shader de { $stage ->
+    [vertex] vértice
+   *[other] fragmento
+  } não tem `void main()`
+
+## A interface (os nomes do livro)
+glsl-uniform-block = { $file }:{ $line }:{ $column }: `uniform { $name } {"{"} … {"}"}` é um bloco de uniforms; a interface { $profile } só tem uniforms soltos (uniform mat4 uMVMatrix; …)
+glsl-unknown-uniform = { $file }:{ $line }:{ $column }: a interface { $profile } não tem o uniform `{ $name }`, então o avaliador não consegue defini-lo; os uniforms dela são { $names }
+glsl-unknown-uniform-near = { $file }:{ $line }:{ $column }: a interface { $profile } não tem o uniform `{ $name }` (você quis dizer `{ $nearest }`?), então o avaliador não consegue defini-lo; os uniforms dela são { $names }
+glsl-unknown-attribute = { $file }:{ $line }:{ $column }: não existe o atributo de vértice `{ $name }`; os atributos são { $names }
+glsl-unknown-attribute-near = { $file }:{ $line }:{ $column }: não existe o atributo de vértice `{ $name }` (você quis dizer `{ $nearest }`?); os atributos são { $names }
+glsl-uniform-type = { $file }:{ $line }:{ $column }: `{ $name }` ({ $meaning }) está declarado como { $declared }; a interface { $profile } o declara como { $expected }
+glsl-attribute-type = { $file }:{ $line }:{ $column }: o atributo `{ $name }` ({ $meaning }) está declarado como { $declared }; declare-o como { $expected }
+glsl-attribute-in-fragment = { $file }:{ $line }:{ $column }: `attribute { $name }` no shader de fragmento: atributos pertencem ao shader de vértice; repasse o valor numa varying
+glsl-varying-missing = { $file }:{ $line }:{ $column }: o shader de fragmento lê a varying `{ $name }`, que o shader de vértice ({ $vertex }) nunca declara; declare-a lá com o mesmo nome e tipo
+glsl-varying-type = { $file }:{ $line }:{ $column }: a varying `{ $name }` é { $fragment-type } aqui e { $vertex-type } no shader de vértice; uma varying tem o mesmo tipo nos dois
+
+## Tradução para a GPU
+glsl-translate = { $file }:{ $line }:{ $column }: o avaliador não consegue executar este shader de { $stage ->
+    [vertex] vértice
+   *[other] fragmento
+  } na GPU: { $message }; reescreva esta linha de forma mais simples (um navegador talvez a aceite)
+glsl-translate-internal = { $file }: o avaliador falhou ao traduzir o shader de { $stage ->
+    [vertex] vértice
+   *[other] fragmento
+  } ({ $message }); é uma falha do avaliador, avise o professor
+
+## Observações e cenas puladas
+glsl-mediump = { $file }:{ $line }:{ $column }: observação: `mediump` tem 32 bits aqui, mas em muitos celulares tem 16, e um brilho especular concentrado aparece em faixas; use `precision highp float;` em shaders de fragmento que iluminam
+glsl-language = { $version }, { $profile ->
+    [book] interface do livro (uma luz direcional)
+   *[other] interface lights (até quatro luzes)
+  }: { $graded } de { $total } cenas podem ser desenhadas por ela
+glsl-skip-lights = precisa de { $count } luzes; esta interface tem uma
+glsl-skip-positional = precisa de uma luz pontual; esta interface tem uma luz direcional

@@ -1,0 +1,86 @@
+//! Stage 1 for GLSL ES: the files of a submission — an HTML page with `<script type="x-shader/…">`
+//! elements, or a `.vert`/`.frag` pair — each read under the same limits as a WGSL file, and the two
+//! stages taken out of them. Also the conversion of the GLSL front end's problems into the grader's.
+
+use std::path::Path;
+
+use glsl::pair::Kind;
+
+use crate::message::Message;
+use crate::outcome::{Location, Problem, Stage, Text};
+use crate::Lang;
+
+use super::read::read_submission;
+
+/// Whether `path` names a GLSL ES submission (by its name: `.html`, `.vert`, `.fs`, …).
+pub fn is_glsl(path: &Path) -> bool {
+    glsl::pair::kind(path).is_some()
+}
+
+/// The grader's problem for one of the GLSL front end's: message `glsl-{id}` with its arguments
+/// (line, column and count as numbers), at its place.
+pub fn problem(p: &glsl::GlslProblem, lang: Lang) -> Problem {
+    let mut message = Message::new(format!("glsl-{}", p.id));
+    for (name, value) in &p.args {
+        message = match (name.as_str(), value.parse::<f64>()) {
+            ("line" | "column" | "count", Ok(n)) => message.arg(name, n),
+            _ => message.arg(name, value.as_str()),
+        };
+    }
+    let stage = match p.id.as_str() {
+        id if id.starts_with("html-") || id.starts_with("pair-") => Stage::Read,
+        "es" | "es-whole" | "es-link" | "es-unavailable" | "version" | "version-mismatch" | "no-main" | "translate"
+        | "translate-internal" => Stage::Validate,
+        _ => Stage::Interface,
+    };
+    Problem {
+        stage,
+        message: Text::new(message, lang),
+        location: p.at.as_ref().map(|at| Location {
+            file: at.file.clone(),
+            line: at.line,
+            column: at.column,
+            source_line: at.source_line.clone(),
+        }),
+        detail: p.detail.clone(),
+    }
+}
+
+/// Reads the GLSL ES submission at `path`: an HTML page, or one file of a pair (its partner beside it).
+pub fn read_glsl(path: &Path, max_bytes: u64, model: &str, lang: Lang) -> Result<glsl::Sources, Vec<Problem>> {
+    let read = |p: &Path| read_submission(p, max_bytes, model, lang).map_err(|e| vec![*e]);
+    match glsl::pair::kind(path) {
+        Some(Kind::Html) => {
+            let page = read(path)?;
+            glsl::html::extract(&page.file, &page.source)
+                .map_err(|problems| problems.iter().map(|p| problem(p, lang)).collect())
+        }
+        Some(Kind::Stage(stage)) => {
+            let other = glsl::pair::partner(path).unwrap_or_else(|| path.to_path_buf());
+            let other_stage = match stage {
+                glsl::Stage::Vertex => glsl::Stage::Fragment,
+                glsl::Stage::Fragment => glsl::Stage::Vertex,
+            };
+            if !other.exists() {
+                let p = glsl::GlslProblem::whole("pair-missing", &path.display().to_string())
+                    .arg("partner", other.display().to_string())
+                    .arg("stage", other_stage.name());
+                return Err(vec![problem(&p, lang)]);
+            }
+            let (this, that) = (read(path)?, read(&other)?);
+            let as_stage = |stage, s: super::read::Submission| glsl::StageSource::file(stage, &s.file, s.source);
+            let (this, that) = (as_stage(stage, this), as_stage(other_stage, that));
+            Ok(match stage {
+                glsl::Stage::Vertex => glsl::Sources { vertex: this, fragment: that },
+                glsl::Stage::Fragment => glsl::Sources { vertex: that, fragment: this },
+            })
+        }
+        // Not a GLSL file's name: nothing to pair it with.
+        None => {
+            let p = glsl::GlslProblem::whole("pair-missing", &path.display().to_string())
+                .arg("partner", "(a .vert or .frag file)")
+                .arg("stage", "fragment");
+            Err(vec![problem(&p, lang)])
+        }
+    }
+}
