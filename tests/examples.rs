@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 
 use grade::grader::{grade_file, GradeOptions, Isolation};
 use grade::mistakes::KNOWN;
+use grade::mistakes_glsl::GLSL_KNOWN;
 use grade::Status;
 use scene::ShadingModel;
 
@@ -43,7 +44,31 @@ fn generated() -> Vec<(String, String, String)> {
             (m.id.to_string(), format!("{}.wgsl", model.name()), header + &source)
         })
         .chain(templates)
+        .chain(GLSL_KNOWN.iter().flat_map(|m| {
+            let sources = m.apply().expect("the mistake applies to its GLSL model answer");
+            let header = format!(
+                "// Example submission with one known mistake: {} (see crates/grade/src/mistakes_glsl.rs).\n",
+                m.id
+            );
+            let model = m.model.name();
+            // `#version 300 es` must stay the first line (WebGL 2 and glslang insist).
+            let with_header = |text: String| match text.split_once('\n') {
+                Some((first, rest)) if first.starts_with("#version") => format!("{first}\n{header}{rest}"),
+                _ => header.clone() + &text,
+            };
+            [("vert", sources.vertex.text), ("frag", sources.fragment.text)]
+                .map(|(ext, text)| (m.example_name(), format!("{model}.{ext}"), with_header(text)))
+        }))
         .collect()
+}
+
+/// The file of `folder` that holds its `model` submission: `<model>.wgsl`, `.vert` (with its `.frag`)
+/// or `.html`.
+fn submission(folder: &str, model: ShadingModel) -> Option<PathBuf> {
+    ["wgsl", "vert", "html"]
+        .iter()
+        .map(|ext| examples().join(folder).join(format!("{}.{ext}", model.name())))
+        .find(|p| p.exists())
 }
 
 #[test]
@@ -64,7 +89,11 @@ fn every_mistake_has_a_current_example_and_an_expectation() {
             path.display()
         );
         let e = expected.get(&folder).unwrap_or_else(|| panic!("expected.toml has no [{folder}]"));
-        let own = if folder.starts_with("template-") { "unfinished" } else { folder.as_str() };
+        let own = match folder.strip_prefix("glsl-") {
+            _ if folder.starts_with("template-") => "unfinished",
+            Some(rest) => GLSL_KNOWN.iter().find(|m| m.example_name() == folder).map_or(rest, |m| m.id),
+            None => folder.as_str(),
+        };
         assert_eq!(e.hint.as_deref(), Some(own), "[{folder}] must expect its own hint");
     }
     for folder in expected.keys() {
@@ -85,7 +114,7 @@ fn every_example_gets_its_expected_verdict_and_hint() {
     let work: Vec<(&String, &Expectation, ShadingModel)> = expected
         .iter()
         .flat_map(|(folder, e)| ShadingModel::ALL.into_iter().map(move |m| (folder, e, m)))
-        .filter(|(folder, _, m)| examples().join(folder).join(format!("{}.wgsl", m.name())).exists())
+        .filter(|(folder, _, m)| submission(folder, *m).is_some())
         .collect();
     let next = std::sync::atomic::AtomicUsize::new(0);
     let failures = std::sync::Mutex::new(Vec::new());
@@ -106,9 +135,18 @@ fn every_example_gets_its_expected_verdict_and_hint() {
 
 /// Grades one example; `Some(why)` when it does not get what `expected.toml` says.
 fn grade_one(folder: &str, e: &Expectation, model: ShadingModel) -> Option<String> {
-    let path = examples().join(folder).join(format!("{}.wgsl", model.name()));
+    let path = submission(folder, model).expect("only folders with a submission are graded");
+    // A GLSL mistake's example is graded on the scenes that expose the mistake (the WGSL examples
+    // already cover the rest of the catalog; this keeps the test's time down).
+    let only_scenes = GLSL_KNOWN
+        .iter()
+        .find(|m| m.example_name() == folder)
+        .and_then(|m| KNOWN.iter().find(|k| k.id == m.id))
+        .map(|k| k.exposed_by.iter().map(|s| s.to_string()).collect())
+        .unwrap_or_default();
     let options = GradeOptions {
         expect: Some(model.name().to_string()),
+        only_scenes,
         isolation: Isolation::InProcess,
         ..GradeOptions::new(PathBuf::new())
     };

@@ -324,11 +324,28 @@ fn terminal(g: &Graded) -> String {
             Message::new("term-graded-as").arg("file", g.file.as_str()).arg("model", model).arg("adapter", a.as_str());
         out += &format!("{}\n", l.render(&line));
     }
+    if let Some(language) = &g.language {
+        out += &format!("  {}\n", language.text);
+    }
+    for n in &g.notes {
+        out += &format!("{}\n", n.message.text);
+    }
     let status = |s: &grade::SceneResult| l.render(&Message::new("term-scene-status").arg("status", s.status.code()));
-    let width = g.scenes.iter().map(|s| s.scene.chars().count()).max().unwrap_or(0);
+    let width = g
+        .scenes
+        .iter()
+        .map(|s| &s.scene)
+        .chain(g.skipped.iter().map(|s| &s.scene))
+        .map(|s| s.chars().count())
+        .max()
+        .unwrap_or(0);
     let status_width = g.scenes.iter().map(|s| status(s).chars().count()).max().unwrap_or(0);
     for s in &g.scenes {
         out += &format!("  {:<width$}  {:<status_width$}  {}\n", s.scene, status(s), s.message.text);
+    }
+    let skipped = l.render(&Message::new("term-skipped"));
+    for s in &g.skipped {
+        out += &format!("  {:<width$}  {:<status_width$}  {}\n", s.scene, skipped, s.reason.text);
     }
     let verdict = l.render(&Message::new("term-status").arg("status", g.status.code()));
     out += &format!("{verdict}: {}\n", g.summary.text);

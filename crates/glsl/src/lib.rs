@@ -8,6 +8,7 @@
 //! The stages, in order: [`html::extract`] or [`pair`] → [`front_end`] (= [`es::validate`] →
 //! [`profile::recognise`] → [`lower::lower`] → [`translate::translate`]).
 
+pub mod answers;
 pub mod declarations;
 pub mod es;
 pub mod html;

@@ -9,6 +9,7 @@ mod conformance;
 pub mod grader;
 pub mod message;
 pub mod mistakes;
+pub mod mistakes_glsl;
 pub mod outcome;
 mod tolerance;
 mod verdict;

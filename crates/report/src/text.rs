@@ -216,8 +216,18 @@ pub(crate) fn hint_text(hint: &Hint, lang: grade::Lang) -> String {
 /// The whole submission as text: summary, hint, problems and adapter, for a platform's overall output.
 pub(crate) fn overview(graded: &Graded) -> String {
     let mut parts = vec![graded.summary.text.clone()];
+    if let Some(language) = &graded.language {
+        parts.push(language.text.clone());
+    }
     if let Some(hint) = &graded.hint {
         parts.push(hint_text(hint, graded.lang));
+    }
+    for note in &graded.notes {
+        parts.push(note.message.text.clone());
+    }
+    if !graded.skipped.is_empty() {
+        let lines: Vec<String> = graded.skipped.iter().map(|s| format!("{}: {}", s.scene, s.reason.text)).collect();
+        parts.push(lines.join("\n"));
     }
     if !graded.problems.is_empty() {
         parts.push(problems_text(graded));

@@ -13,7 +13,7 @@ out vec3 vPosition;
 
 void main(void) {
     vec4 vertex = uMVMatrix * vec4(aVertexPosition, 1.0);
-    vNormal = vec3(uNMatrix * vec4(aVertexNormal, 0.0));
+    vNormal = normalize(vec3(uNMatrix * vec4(aVertexNormal, 0.0)));
     vPosition = vertex.xyz;
     gl_Position = uPMatrix * vertex;
 }

@@ -145,6 +145,7 @@ term-scene-status = { $status ->
     [not-run] NOT RUN
    *[other] ERROR
   }
+term-skipped = SKIPPED
 
 ## Hint details (reports)
 hint-confidence = { $confidence ->

@@ -168,6 +168,7 @@ term-scene-status = { $status ->
     [not-run] NÃO EXECUTADA
    *[other] ERRO
   }
+term-skipped = PULADA
 
 ## Detalhes da dica (relatórios)
 hint-confidence = { $confidence ->
