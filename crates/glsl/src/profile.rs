@@ -223,8 +223,11 @@ fn unknown<'a>(
     known: impl Iterator<Item = &'a str> + Clone,
     at: crate::problem::Place,
 ) -> GlslProblem {
-    let distance = |k: &str| edit_distance(&k.to_lowercase(), &name.to_lowercase());
-    let nearest = known.clone().min_by_key(|k| distance(k)).filter(|k| distance(k) <= 3);
+    let lower = name.to_lowercase();
+    let distance = |k: &str| edit_distance(&k.to_lowercase(), &lower);
+    // A few letters off, or a shortened name (`uLightDir` for `uLightDirection`).
+    let close = |k: &str| distance(k) <= 3 || (lower.len() >= 4 && k.to_lowercase().starts_with(&lower));
+    let nearest = known.clone().filter(|k| close(k)).min_by_key(|k| distance(k));
     let list: Vec<&str> = known.collect();
     match nearest {
         Some(n) => GlslProblem::new(&format!("{id}-near"), at).arg("name", name).arg("nearest", n),

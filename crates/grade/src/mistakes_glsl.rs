@@ -116,13 +116,14 @@ pub const GLSL_KNOWN: &[GlslMistake] = &[
         &[("for (int i = 0; i < MAX_LIGHTS; i++) {", "for (int i = 0; i < 1; i++) {")],
     ),
     lights_phong("ignores-light-count", Stage::Fragment, &[("        if (i >= uNumLights) break;\n", "")]),
-    // The book's own sign: `uLightDirection` is the way the light travels, so n·l is dot(N, -L).
+    // The book's own sign: `uLightDirection` is the way the light travels (n·l is dot(N, -L)); taken as
+    // pointing towards the light, every use of L flips.
     GlslMistake {
         id: "directional-sign",
         profile: Profile::Book,
         model: ShadingModel::Phong,
         stage: Stage::Fragment,
-        edits: &[("float lambertTerm = dot(N, -L);", "float lambertTerm = dot(N, L);")],
+        edits: &[("vec3 L = normalize(uLightDirection);", "vec3 L = normalize(-uLightDirection);")],
     },
 ];
 

@@ -19,9 +19,9 @@ varying vec3 vNormal;
 varying vec3 vEyeVec;
 
 void main(void) {
-    vec3 L = normalize(uLightDirection);
+    vec3 L = normalize(-uLightDirection);
     vec3 N = normalize(vNormal);
-    float lambertTerm = dot(N, L);
+    float lambertTerm = dot(N, -L);
 
     vec4 Ia = uLightAmbient * uMaterialAmbient;
     vec4 Id = vec4(0.0, 0.0, 0.0, 1.0);

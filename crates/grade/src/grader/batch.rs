@@ -1,6 +1,7 @@
-//! A whole class: every submission in a folder — one file per student, or one folder per student with
-//! `phong.wgsl` and/or `gouraud.wgsl` — graded in parallel worker processes. One broken, huge, hostile
-//! or hanging submission costs its own row, never the batch.
+//! A whole class: every submission in a folder — one file (or GLSL pair) per student, or one folder per
+//! student with `phong.wgsl` and/or `gouraud.wgsl` (or GLSL ES: `phong.vert` + `phong.frag`,
+//! `phong.html`, …) — graded in parallel worker processes. One broken, huge, hostile or hanging
+//! submission costs its own row, never the batch.
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -50,7 +51,32 @@ impl std::str::FromStr for Shard {
     }
 }
 
-const MODEL_FILES: [(&str, &str); 2] = [("gouraud.wgsl", "gouraud"), ("phong.wgsl", "phong")];
+/// The files in a student's folder that name their model: WGSL, a GLSL pair (by its vertex file; the
+/// fragment file beside it) or an HTML page.
+const MODEL_FILES: [(&str, &str); 10] = [
+    ("gouraud.wgsl", "gouraud"),
+    ("phong.wgsl", "phong"),
+    ("gouraud.vert", "gouraud"),
+    ("phong.vert", "phong"),
+    ("gouraud.vs", "gouraud"),
+    ("phong.vs", "phong"),
+    ("gouraud.vert.glsl", "gouraud"),
+    ("phong.vert.glsl", "phong"),
+    ("gouraud.html", "gouraud"),
+    ("phong.html", "phong"),
+];
+
+/// Whether a file in the class folder or a student's folder is a submission of its own: a `.wgsl`
+/// file, an HTML page or a GLSL pair's vertex file — or a fragment file whose vertex file is missing
+/// (graded, so the student learns which file is missing).
+fn is_submission(path: &Path) -> bool {
+    use glsl::pair::Kind;
+    match glsl::pair::kind(path) {
+        Some(Kind::Html) | Some(Kind::Stage(glsl::Stage::Vertex)) => true,
+        Some(Kind::Stage(glsl::Stage::Fragment)) => glsl::pair::partner(path).is_none_or(|p| !p.exists()),
+        None => path.extension().is_some_and(|e| e == "wgsl"),
+    }
+}
 
 /// Whether `path` (a link, possibly) stays inside `root`.
 fn inside(root: &Path, path: &Path) -> bool {
@@ -105,11 +131,9 @@ pub fn discover(dir: &Path) -> Result<Vec<Entry>, String> {
                 }
             }
             if !found {
-                // A single .wgsl of another name is taken as the student's one file.
+                // A single submission of another name (a .wgsl, a page, a pair) is the student's one.
                 let wgsl: Vec<PathBuf> = std::fs::read_dir(&path)
-                    .map(|r| {
-                        r.flatten().map(|e| e.path()).filter(|p| p.extension().is_some_and(|e| e == "wgsl")).collect()
-                    })
+                    .map(|r| r.flatten().map(|e| e.path()).filter(|p| p.is_file() && is_submission(p)).collect())
                     .unwrap_or_default();
                 match &wgsl[..] {
                     [one] if inside(dir, one) => {
@@ -118,6 +142,14 @@ pub fn discover(dir: &Path) -> Result<Vec<Entry>, String> {
                     _ => entries.push(refused(name.clone(), path.clone(), "batch-no-shader")),
                 }
             }
+        } else if glsl::pair::kind(&path).is_some() || path.extension().is_some_and(|e| e == "wgsl") {
+            if !is_submission(&path) {
+                continue; // the fragment file of a pair, graded with its vertex file
+            }
+            let student = glsl::pair::stem(&path)
+                .or_else(|| Path::new(&name).file_stem().map(|s| s.to_string_lossy().into_owned()))
+                .unwrap_or(name);
+            entries.push(Entry { student, path, expect: None, refused: None });
         } else {
             let student = Path::new(&name).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or(name);
             entries.push(Entry { student, path, expect: None, refused: None });
@@ -237,6 +269,52 @@ mod tests {
                 ("davi".into(), None, Some("batch-outside".into())),
             ]
         );
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn glsl_pairs_and_pages_are_one_submission_each() {
+        let dir = std::env::temp_dir().join(format!("shadecheck-batch-glsl-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        for d in ["eva", "fabio", "gil"] {
+            std::fs::create_dir_all(dir.join(d)).unwrap();
+        }
+        for file in [
+            "ana.vert",
+            "ana.frag",
+            "bia.html",
+            "caio.frag",
+            "eva/phong.vert",
+            "eva/phong.frag",
+            "fabio/trabalho.vs",
+            "fabio/trabalho.fs",
+            "gil/index.html",
+            "gil/notes.txt",
+        ] {
+            std::fs::write(dir.join(file), "x").unwrap();
+        }
+        let found = discover(&dir).unwrap();
+        let summary: Vec<(String, String, Option<String>)> = found
+            .iter()
+            .map(|e| {
+                let file = e.path.strip_prefix(&dir).unwrap().display().to_string();
+                (e.student.clone(), file, e.expect.clone())
+            })
+            .collect();
+        let own = |s: &str, f: &str, e: Option<&str>| (s.to_string(), f.to_string(), e.map(String::from));
+        assert_eq!(
+            summary,
+            [
+                own("ana", "ana.vert", None),
+                own("bia", "bia.html", None),
+                // A lone fragment file is graded, so its student learns the vertex file is missing.
+                own("caio", "caio.frag", None),
+                own("eva", "eva/phong.vert", Some("phong")),
+                own("fabio", "fabio/trabalho.vs", None),
+                own("gil", "gil/index.html", None),
+            ]
+        );
+        assert!(found.iter().all(|e| e.refused.is_none()));
         let _ = std::fs::remove_dir_all(&dir);
     }
 }
