@@ -37,6 +37,8 @@ pub(crate) fn conform(args: ConformArgs) -> Result<ExitCode> {
     }
     let model: Option<ShadingModel> = model.map(Into::into);
     let perceptual = if flip { grade::Perceptual::Always } else { grade::Perceptual::OnFailure };
+    // The project's GLSL ES model answers run beside the WGSL ones (not when shaders were given).
+    let glsl = if gouraud.is_none() && phong.is_none() { glsl_answers()? } else { Vec::new() };
     let mut shaders = grade::ShaderPair::project();
     if let Some(p) = gouraud {
         shaders.gouraud = read_shader(&p)?;
@@ -67,10 +69,15 @@ pub(crate) fn conform(args: ConformArgs) -> Result<ExitCode> {
     // One case at a time, on every adapter: peak memory is one scene's renders, whatever the catalog.
     for case in cases {
         let expected = grade::Expected::prepare(vec![case], golden_dir)?;
-        for (adapter, device) in &devices {
-            match device {
-                Ok(g) => report.results.extend(grade::conform(&expected, g, &shaders, artifacts, perceptual)),
-                Err(e) => report.results.extend(grade::unopened(&expected, &adapter.to_string(), e)),
+        let through: Vec<&grade::ShaderPair> = std::iter::once(&shaders)
+            .chain(glsl.iter().filter(|(p, _)| p.expresses(&expected[0].case.frame).is_ok()).map(|(_, s)| s))
+            .collect();
+        for pair in through {
+            for (adapter, device) in &devices {
+                match device {
+                    Ok(g) => report.results.extend(grade::conform(&expected, g, pair, artifacts, perceptual)),
+                    Err(e) => report.results.extend(grade::unopened(&expected, &adapter.to_string(), e)),
+                }
             }
         }
     }
@@ -82,4 +89,25 @@ pub(crate) fn conform(args: ConformArgs) -> Result<ExitCode> {
         println!("wrote {}", path.display());
     }
     Ok(if report.passed() { ExitCode::SUCCESS } else { ExitCode::FAILURE })
+}
+
+/// The GLSL ES model answers of each profile, translated into the contract's WGSL, as shader pairs
+/// named by their vertex files.
+fn glsl_answers() -> Result<Vec<(glsl::Profile, grade::ShaderPair)>> {
+    let translate = |profile, model| -> Result<(String, String)> {
+        let answer = glsl::answers::answer(profile, model);
+        let translated = glsl::front_end(&answer.sources())
+            .map_err(|problems| anyhow::anyhow!("shaders/glsl/{} does not translate: {problems:?}", answer.name))?;
+        Ok((format!("shaders/glsl/{}.vert", answer.name), translated.wgsl))
+    };
+    [glsl::Profile::Book, glsl::Profile::Lights]
+        .into_iter()
+        .map(|p| {
+            let pair = grade::ShaderPair {
+                gouraud: translate(p, ShadingModel::Gouraud)?,
+                phong: translate(p, ShadingModel::Phong)?,
+            };
+            Ok((p, pair))
+        })
+        .collect()
 }

@@ -69,6 +69,17 @@ pub struct Report {
     pub results: Vec<CaseResult>,
 }
 
+/// A shader's short name in the table: its file name, with the profile folder for the GLSL answers
+/// (`phong.wgsl`, `book/phong.vert`).
+fn shader_label(path: &str) -> String {
+    let p = std::path::Path::new(path);
+    let file = p.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default();
+    match p.parent().and_then(|d| d.file_name()).map(|d| d.to_string_lossy().into_owned()) {
+        Some(dir) if dir == "book" || dir == "lights" => format!("{dir}/{file}"),
+        _ => file,
+    }
+}
+
 impl Report {
     /// True when every case passed (and there was at least one).
     pub fn passed(&self) -> bool {
@@ -84,9 +95,10 @@ impl Report {
             self.results.iter().map(f).chain([header.len()]).max().unwrap_or(0)
         };
         let (ws, wa) = (width(&|r| r.scene.len(), "scene"), width(&|r| r.adapter.chars().count(), "adapter"));
+        let wh = width(&|r| shader_label(&r.shader).chars().count(), "shader");
         let mut out = format!(
-            "{:<ws$} {:<8} {:<wa$} {:>10} {:>10} {:>7} {:>9}  {}\n",
-            "scene", "model", "adapter", "max err", "rmse", "exempt", "tolerance", "verdict"
+            "{:<ws$} {:<8} {:<wh$} {:<wa$} {:>10} {:>10} {:>7} {:>9}  {}\n",
+            "scene", "model", "shader", "adapter", "max err", "rmse", "exempt", "tolerance", "verdict"
         );
         for r in &self.results {
             let (max, rmse, exempt, tol) = match &r.reference {
@@ -105,9 +117,10 @@ impl Report {
                 None => ("-".into(), "-".into(), "-".into(), "-".into()),
             };
             out += &format!(
-                "{:<ws$} {:<8} {:<wa$} {:>10} {:>10} {:>7} {:>9}  {}\n",
+                "{:<ws$} {:<8} {:<wh$} {:<wa$} {:>10} {:>10} {:>7} {:>9}  {}\n",
                 r.scene,
                 r.model,
+                shader_label(&r.shader),
                 r.adapter,
                 max,
                 rmse,
