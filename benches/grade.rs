@@ -56,6 +56,15 @@ fn main() {
     let fail = repo("examples/submissions/normal-by-modelview/phong.wgsl");
     let (t, code) = median(7, &["grade", fail.to_str().unwrap(), "--expect", "phong", "--artifacts", artifacts]);
     println!("| one failing submission with its hint | {:.3} s | exit {code} |", t.as_secs_f64());
+    // GLSL ES: a WebGL 2 pair of the lights interface (the whole catalog, as the WGSL one above) and a
+    // WebGL 1 pair with a known mistake; the bound is 1.5x the WGSL submission's time.
+    let glsl_pass = repo("examples/submissions/glsl-lights-webgl2/phong.vert");
+    let (g, code) = median(7, &["grade", glsl_pass.to_str().unwrap(), "--expect", "phong", "--artifacts", artifacts]);
+    println!("| one passing GLSL ES pair, whole catalog | {:.3} s | exit {code} |", g.as_secs_f64());
+    let glsl_fail = repo("examples/submissions/glsl-lights-normal-by-modelview/phong.vert");
+    let (g, code) = median(7, &["grade", glsl_fail.to_str().unwrap(), "--expect", "phong", "--artifacts", artifacts]);
+    println!("| one failing GLSL ES pair with its hint | {:.3} s | exit {code} |", g.as_secs_f64());
+    println!("| GLSL ES / WGSL, failing with hint | {:.2}x | |", g.as_secs_f64() / t.as_secs_f64());
     let worst = repo("examples/submissions/constant-colour/phong.wgsl");
     let (t, code) = median(3, &["grade", worst.to_str().unwrap(), "--expect", "phong", "--artifacts", artifacts]);
     println!("| failing every scene, no known mistake (hint's worst case) | {:.3} s | exit {code} |", t.as_secs_f64());

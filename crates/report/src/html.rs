@@ -69,6 +69,13 @@ pub fn html_report(graded: &Graded) -> String {
     if let Some(hint) = &graded.hint {
         hint_panel(&mut out, hint, lang, l);
     }
+    if !graded.notes.is_empty() {
+        let _ = writeln!(out, "<section id=\"notes\">\n<h2>{}</h2>", l.notes);
+        for note in &graded.notes {
+            problem_panel(&mut out, note, l);
+        }
+        out.push_str("</section>\n");
+    }
     if !graded.scenes.is_empty() {
         let _ = writeln!(out, "<section id=\"scenes\">\n<h2>{}</h2>", l.scenes);
         scene_table(&mut out, graded, l);
@@ -76,6 +83,13 @@ pub fn html_report(graded: &Graded) -> String {
             scene_card(&mut out, i, scene, graded, l);
         }
         out.push_str("</section>\n");
+    }
+    if !graded.skipped.is_empty() {
+        let _ = writeln!(out, "<section id=\"skipped\">\n<h2>{} ({})</h2>\n<ul>", l.skipped, graded.skipped.len());
+        for s in &graded.skipped {
+            let _ = writeln!(out, "<li><b>{}</b>: {}</li>", escape(&s.scene), escape(&s.reason.text));
+        }
+        out.push_str("</ul>\n</section>\n");
     }
     close(&mut out, lang, &graded.tool_version);
     out
@@ -95,6 +109,9 @@ fn facts(out: &mut String, graded: &Graded, l: &Labels) {
     }
     if let Some(adapter) = &graded.adapter {
         rows.push((l.adapter, adapter.clone()));
+    }
+    if let Some(language) = &graded.language {
+        rows.push((l.language, language.text.clone()));
     }
     rows.push((l.time, format!("{:.2} s", crate::text::seconds(graded.seconds))));
     out.push_str("<dl class=\"facts\">\n");

@@ -134,10 +134,14 @@ pub fn run(job: &Job, emit: &mut dyn FnMut(Event)) {
     }
     // A GLSL ES submission is validated and translated here, in the worker: glslang and naga's GLSL
     // front end see the student's text only inside the sandbox.
+    let started = Instant::now();
     let translated = match &job.glsl {
         None => None,
         Some(sources) => match glsl::front_end(sources) {
-            Ok(t) => Some(t),
+            Ok(t) => {
+                trace("glsl validated and translated", started);
+                Some(t)
+            }
             Err(problems) => {
                 let problems = problems.iter().map(|p| super::read_glsl::problem(p, job.lang)).collect();
                 emit(Event::Rejected { problems });

@@ -112,6 +112,9 @@ fn base(student: &str, status: Status) -> Graded {
         adapter: Some("vulkan/llvmpipe (LLVM 19.1.7, 256 bits)/Mesa 25.0.7".to_string()),
         lang: Lang::En,
         seconds: 0.412,
+        language: None,
+        notes: Vec::new(),
+        skipped: Vec::new(),
     }
 }
 
