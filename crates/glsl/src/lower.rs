@@ -162,6 +162,19 @@ pub fn lower(
     if stage == Stage::Fragment && version == Version::Es100 {
         prologue += &format!("layout(location = 0) out vec4 {FRAG_COLOR};\n");
     }
+    if stage == Stage::Vertex {
+        // The contract's vertex buffers are bound whatever the shader reads: an attribute the student
+        // does not declare (an ambient-only shader needs no normal) is declared here, unused.
+        for (a, location) in ATTRIBUTES {
+            let declared = globals
+                .declarations
+                .iter()
+                .any(|d| d.name == a.name && matches!(d.storage, Storage::Attribute | Storage::In));
+            if !declared {
+                prologue += &format!("layout(location = {location}) in vec3 shadecheck_unused_{location};\n");
+            }
+        }
+    }
     match &globals.version {
         Some(((start, end), _)) => edits.push(Edit { start: *start, end: *end, text: prologue.trim_end().into() }),
         None => edits.push(Edit { start: 0, end: 0, text: prologue }),
