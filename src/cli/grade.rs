@@ -66,6 +66,10 @@ pub(crate) struct GradeArgs {
     /// Only these scenes (repeatable).
     #[arg(long = "scene")]
     pub(crate) only: Vec<String>,
+    /// Only the quick subset of the built-in catalog (docs/quick-scenes.txt: every known mistake is still
+    /// caught with margin on one of them), for self-checks and CI; grading uses the whole catalog.
+    #[arg(long, conflicts_with_all = ["only", "scenes"])]
+    pub(crate) quick: bool,
     /// Points per scene and model (TOML; see docs/GRADING.md).
     #[arg(long)]
     pub(crate) rubric: Option<PathBuf>,
@@ -130,7 +134,7 @@ fn options(args: &GradeArgs) -> Result<GradeOptions> {
     Ok(GradeOptions {
         expect: args.expect.map(|m| scene::ShadingModel::from(m).name().to_string()),
         scenes: args.scenes.clone().map_or(SceneSource::Builtin, SceneSource::Dir),
-        only_scenes: args.only.clone(),
+        only_scenes: if args.quick { grade::quick::scenes() } else { args.only.clone() },
         adapter: args.adapter.clone(),
         images: Some(args.artifacts.clone()),
         all_images: false,

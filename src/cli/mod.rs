@@ -3,6 +3,7 @@
 mod bless;
 mod conform;
 mod grade;
+mod measure;
 mod render;
 
 use std::path::{Path, PathBuf};
@@ -121,6 +122,9 @@ enum Command {
         #[arg(long, default_value = "en")]
         lang: String,
     },
+    /// Measure time against error (image size × tessellation × model × f32/f64 reference × adapter), the
+    /// mutation matrix and the quick subset; write docs/benchmarks.md and its plot.
+    Measure(measure::MeasureArgs),
     /// Join the gradebooks of `grade DIR --shard I/N` runs into one folder.
     Merge {
         /// The folder to write the joined gradebook, class page and reports into.
@@ -153,6 +157,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         Command::Bless { scenes, golden, check } => bless::bless(&scenes, &golden, check),
         Command::Conform(args) => conform::conform(args),
         Command::Grade(args) => grade::grade(args),
+        Command::Measure(args) => measure::measure(args),
         Command::Merge { out, shards } => grade::merge(&out, &shards),
         Command::Template { which, lang } => {
             if which == "contract" {

@@ -10,6 +10,7 @@ pub mod grader;
 pub mod message;
 pub mod mistakes;
 pub mod outcome;
+pub mod quick;
 mod tolerance;
 mod verdict;
 

@@ -58,7 +58,10 @@ const BOTH: &[ShadingModel] = &[ShadingModel::Gouraud, ShadingModel::Phong];
 /// Every known mistake. Edits inside `fn shade` (the same text in both model answers) apply to BOTH
 /// models; `exposed_by` lists scenes on which the mistaken shader's max error against the CPU reference
 /// is at least 10× the widest tolerance (the GL one, 1e-3) on every adapter, as
-/// `tests/conformance.rs::a_wrong_shader_is_rejected` measures and asserts.
+/// `tests/conformance.rs::a_wrong_shader_is_rejected` measures and asserts — among them every scene of
+/// the quick subset (`docs/quick-scenes.txt`) that catches it, so that under `grade --quick` the hint
+/// can still rule a candidate out when one of them passes. The mutation matrix in docs/benchmarks.md
+/// (`shadecheck measure`) shows every scene's margin.
 pub const KNOWN: &[Mistake] = &[
     // ---- Normals ----
     Mistake {
@@ -83,14 +86,14 @@ pub const KNOWN: &[Mistake] = &[
         id: "phong-not-renormalized",
         models: PHONG,
         edits: &[("shade(in.eye_position, normalize(in.normal))", "shade(in.eye_position, in.normal)")],
-        exposed_by: &["tessellation-coarse", "obj-pyramid"],
+        exposed_by: &["tessellation-coarse", "obj-pyramid", "squashed-torus"],
     },
     // ---- Vectors of the Phong model: R, E ----
     Mistake {
         id: "reflection-sign",
         models: BOTH,
         edits: &[("let r = 2.0 * n_dot_l * n - l;", "let r = reflect(l, n);")],
-        exposed_by: &["low-shininess", "squashed-torus"],
+        exposed_by: &["low-shininess", "squashed-torus", "back-light-rim", "oblique-floor"],
     },
     // (−R)·E = R·(−E): this one and the next give the same image, pixel for pixel; both are listed because
     // students make both, and a hint should name either cause.
@@ -98,13 +101,13 @@ pub const KNOWN: &[Mistake] = &[
         id: "eye-vector-sign",
         models: BOTH,
         edits: &[("let e = normalize(-p);", "let e = normalize(p);")],
-        exposed_by: &["low-shininess", "tessellation-fine"],
+        exposed_by: &["low-shininess", "tessellation-fine", "back-light-rim", "oblique-floor", "squashed-torus"],
     },
     Mistake {
         id: "blinn-half-vector",
         models: BOTH,
         edits: &[("max(dot(r, e), 0.0)", "max(dot(n, normalize(l + e)), 0.0)")],
-        exposed_by: &["high-shininess", "low-shininess"],
+        exposed_by: &["high-shininess", "low-shininess", "back-light-rim", "oblique-floor", "squashed-torus"],
     },
     // ---- Clamping and guards ----
     // pow of a negative base is undefined in WGSL; the adapters here return NaN, so the image holds NaN
@@ -113,13 +116,13 @@ pub const KNOWN: &[Mistake] = &[
         id: "specular-unclamped",
         models: BOTH,
         edits: &[("pow(max(dot(r, e), 0.0), material.shininess)", "pow(dot(r, e), material.shininess)")],
-        exposed_by: &["tessellation-fine", "torus"],
+        exposed_by: &["tessellation-fine", "torus", "back-light-rim", "oblique-floor", "squashed-torus"],
     },
     Mistake {
         id: "diffuse-unclamped",
         models: BOTH,
         edits: &[("* max(n_dot_l, 0.0);", "* n_dot_l;")],
-        exposed_by: &["directional-one", "obj-pyramid"],
+        exposed_by: &["directional-one", "obj-pyramid", "back-light-rim", "squashed-torus"],
     },
     Mistake {
         id: "specular-unguarded",
@@ -132,45 +135,45 @@ pub const KNOWN: &[Mistake] = &[
         id: "shininess-off-by-one",
         models: BOTH,
         edits: &[("material.shininess)", "material.shininess + 1.0)")],
-        exposed_by: &["low-shininess", "squashed-torus"],
+        exposed_by: &["low-shininess", "squashed-torus", "back-light-rim"],
     },
     Mistake {
         id: "shininess-halved",
         models: BOTH,
         edits: &[("material.shininess)", "material.shininess / 2.0)")],
-        exposed_by: &["low-shininess", "high-shininess"],
+        exposed_by: &["low-shininess", "high-shininess", "back-light-rim", "oblique-floor", "squashed-torus"],
     },
     // ---- Colours of the terms ----
     Mistake {
         id: "ambient-missing",
         models: BOTH,
         edits: &[("var colour = material.ambient * lighting.ambient;", "var colour = vec3<f32>(0.0);")],
-        exposed_by: &["ambient-only", "behind-light-grazing-view"],
+        exposed_by: &["ambient-only", "behind-light-grazing-view", "back-light-rim", "oblique-floor", "squashed-torus"],
     },
     Mistake {
         id: "ambient-uses-diffuse",
         models: BOTH,
         edits: &[("material.ambient * lighting.ambient", "material.diffuse * lighting.ambient")],
-        exposed_by: &["ambient-only", "behind-light-grazing-view"],
+        exposed_by: &["ambient-only", "behind-light-grazing-view", "back-light-rim", "oblique-floor", "squashed-torus"],
     },
     Mistake {
         id: "specular-uses-diffuse",
         models: BOTH,
         edits: &[("material.specular * light.specular", "material.diffuse * light.specular")],
-        exposed_by: &["high-shininess", "low-shininess"],
+        exposed_by: &["high-shininess", "low-shininess", "back-light-rim", "oblique-floor", "squashed-torus"],
     },
     // ---- Attenuation ----
     Mistake {
         id: "attenuation-ignored",
         models: BOTH,
         edits: &[("att = 1.0 / (k.x + k.y * d + k.z * d * d);", "att = 1.0;")],
-        exposed_by: &["positional-inverse-distance", "positional-attenuation"],
+        exposed_by: &["positional-inverse-distance", "positional-attenuation", "oblique-floor"],
     },
     Mistake {
         id: "attenuation-inverse-square",
         models: BOTH,
         edits: &[("att = 1.0 / (k.x + k.y * d + k.z * d * d);", "att = 1.0 / (d * d);")],
-        exposed_by: &["positional-attenuation", "mixed-lights"],
+        exposed_by: &["positional-attenuation", "mixed-lights", "oblique-floor"],
     },
     Mistake {
         id: "directional-attenuated",
@@ -179,13 +182,13 @@ pub const KNOWN: &[Mistake] = &[
             "l = normalize(-light.position.xyz);",
             "l = normalize(-light.position.xyz); att = 1.0 / dot(light.attenuation, vec3<f32>(1.0));",
         )],
-        exposed_by: &["directional-one", "non-uniform-scale"],
+        exposed_by: &["directional-one", "non-uniform-scale", "back-light-rim", "squashed-torus"],
     },
     Mistake {
         id: "attenuation-kl-kq-swapped",
         models: BOTH,
         edits: &[("k.x + k.y * d + k.z * d * d", "k.x + k.z * d + k.y * d * d")],
-        exposed_by: &["positional-attenuation", "mixed-lights"],
+        exposed_by: &["positional-attenuation", "mixed-lights", "oblique-floor"],
     },
     // ---- Lights ----
     Mistake {
@@ -195,25 +198,31 @@ pub const KNOWN: &[Mistake] = &[
             "let light = lighting.lights[j];",
             "var light = lighting.lights[j];\n        light.position = transforms.model_view * light.position;",
         )],
-        exposed_by: &["positional-attenuation", "positional-inverse-distance"],
+        exposed_by: &[
+            "positional-attenuation",
+            "positional-inverse-distance",
+            "back-light-rim",
+            "oblique-floor",
+            "squashed-torus",
+        ],
     },
     Mistake {
         id: "directional-sign",
         models: BOTH,
         edits: &[("l = normalize(-light.position.xyz);", "l = normalize(light.position.xyz);")],
-        exposed_by: &["directional-one", "non-uniform-scale"],
+        exposed_by: &["directional-one", "non-uniform-scale", "back-light-rim", "squashed-torus"],
     },
     Mistake {
         id: "only-light-zero",
         models: BOTH,
         edits: &[("j < min(lighting.count, MAX_LIGHTS)", "j < min(lighting.count, 1u)")],
-        exposed_by: &["mixed-lights", "four-lights"],
+        exposed_by: &["mixed-lights", "four-lights", "back-light-rim"],
     },
     Mistake {
         id: "ignores-light-count",
         models: BOTH,
         edits: &[("j < min(lighting.count, MAX_LIGHTS)", "j < 4u")],
-        exposed_by: &["ambient-only", "mixed-lights"],
+        exposed_by: &["ambient-only", "mixed-lights", "back-light-rim", "oblique-floor", "squashed-torus"],
     },
     // ---- Interpolation ----
     // The edit must hold in both answers, so it makes the FIRST varying linear: Gouraud's colour, Phong's

@@ -1,0 +1,273 @@
+//! What the sweep says: the curve (time against error per image size × tessellation × arithmetic), its
+//! Pareto front, the defaults it chooses, the scenes that expose each mistake, and the quick subset.
+
+use serde::{Deserialize, Serialize};
+
+use crate::matrix::{Margins, Score, MIN_MARGIN};
+use crate::sweep::{Arithmetic, Coordinates, Sweep};
+use crate::variant::CATALOG_TESSELLATION;
+
+/// One point of the curve: an image size, tessellation and reference arithmetic, over both models and
+/// every adapter.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CurvePoint {
+    pub side: u32,
+    pub tessellation: f64,
+    pub precision: Arithmetic,
+    /// Seconds to grade one submission over the catalog, the mean over models and adapters.
+    pub seconds: f64,
+    /// The largest noise floor over models and adapters, as a fraction of that adapter's tolerance.
+    pub noise_ratio: f32,
+    /// The mutation score with the margins every adapter keeps (element-wise minimum).
+    pub score: Score,
+    /// Not dominated: no other point of the same arithmetic is at most as slow with at least as large
+    /// a weakest margin, and better in one.
+    pub pareto: bool,
+}
+
+impl CurvePoint {
+    /// Every mistake caught with margin ≥ 10× on at least two scenes.
+    pub fn catches_all(&self) -> bool {
+        self.score.caught == self.score.mistakes
+    }
+}
+
+fn same_point(at: &Coordinates, side: u32, milli: u32, precision: Arithmetic) -> bool {
+    at.side == side && at.tessellation_milli == milli && at.precision == precision
+}
+
+/// The margins at (side, tessellation, precision) on each adapter, both models together.
+pub fn margins_per_adapter(sweep: &Sweep, side: u32, milli: u32, precision: Arithmetic) -> Vec<(String, Margins)> {
+    sweep
+        .adapters
+        .iter()
+        .map(|adapter| {
+            let ms: Vec<_> = sweep
+                .matrices
+                .iter()
+                .filter(|m| same_point(&m.at, side, milli, precision) && &m.at.adapter == adapter)
+                .collect();
+            (adapter.clone(), Margins::of(&ms, sweep.widest_tolerance))
+        })
+        .collect()
+}
+
+/// The margins every adapter keeps at (side, tessellation, precision).
+pub fn margins(sweep: &Sweep, side: u32, milli: u32, precision: Arithmetic) -> Margins {
+    let per: Vec<Margins> = margins_per_adapter(sweep, side, milli, precision).into_iter().map(|(_, m)| m).collect();
+    Margins::min_of(&per)
+}
+
+/// The curve: one point per size × tessellation × arithmetic swept, with its Pareto flag.
+pub fn curve(sweep: &Sweep) -> Vec<CurvePoint> {
+    let mut out = Vec::new();
+    for &side in &sweep.config.sizes {
+        for &factor in &sweep.config.tessellations {
+            let milli = (factor * 1000.0).round() as u32;
+            for &precision in &sweep.config.precisions {
+                let here: Vec<_> = sweep.points.iter().filter(|p| same_point(&p.at, side, milli, precision)).collect();
+                if here.is_empty() {
+                    continue;
+                }
+                let seconds = here.iter().map(|p| p.cost.total()).sum::<f64>() / here.len() as f64;
+                let noise_ratio = here
+                    .iter()
+                    .map(|p| p.noise.max_error.map_or(f32::INFINITY, |e| e / p.tolerance))
+                    .fold(0.0, f32::max);
+                let score = margins(sweep, side, milli, precision).score();
+                out.push(CurvePoint {
+                    side,
+                    tessellation: factor,
+                    precision,
+                    seconds,
+                    noise_ratio,
+                    score,
+                    pareto: false,
+                });
+            }
+        }
+    }
+    let flags: Vec<bool> = (0..out.len())
+        .map(|i| {
+            let p = &out[i];
+            !out.iter().any(|q| {
+                q.precision == p.precision
+                    && q.seconds <= p.seconds
+                    && q.score.weakest >= p.score.weakest
+                    && (q.seconds < p.seconds || q.score.weakest > p.score.weakest)
+            })
+        })
+        .collect();
+    for (p, f) in out.iter_mut().zip(flags) {
+        p.pareto = f;
+    }
+    out
+}
+
+/// The defaults the curve chooses: the cheapest (side, tessellation) at which, against the f64 reference
+/// the grader uses, every known mistake is caught with margin ≥ 10× on at least two scenes on every
+/// adapter. `None` if no swept point does.
+pub fn chosen_defaults(curve: &[CurvePoint]) -> Option<&CurvePoint> {
+    curve
+        .iter()
+        .filter(|p| p.precision == Arithmetic::F64 && p.catches_all())
+        .min_by(|a, b| a.seconds.total_cmp(&b.seconds))
+}
+
+/// The catalog as written: its image side at tessellation 1, against the f64 reference.
+pub fn catalog_point(sweep: &Sweep) -> (u32, u32) {
+    (sweep.catalog_side, (CATALOG_TESSELLATION * 1000.0).round() as u32)
+}
+
+/// The scenes on which a mistake (row) is caught, with their margins, best first.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Exposure {
+    /// `mistake (model)`.
+    pub row: String,
+    pub mistake: String,
+    /// `(scene, margin every adapter keeps)` for the scenes at or over [`MIN_MARGIN`], best first.
+    pub scenes: Vec<(String, f32)>,
+    /// The scenes `grade::mistakes::KNOWN` lists for it, with their margins.
+    pub listed: Vec<(String, f32)>,
+}
+
+/// The exposures of every row of `margins`.
+pub fn exposures(margins: &Margins) -> Vec<Exposure> {
+    margins
+        .rows
+        .iter()
+        .map(|(row, values)| {
+            let mistake = row.split(' ').next().unwrap_or_default().to_string();
+            let mut scenes: Vec<(String, f32)> = margins
+                .scenes
+                .iter()
+                .zip(values)
+                .filter(|(_, &m)| m >= MIN_MARGIN)
+                .map(|(s, &m)| (s.clone(), m))
+                .collect();
+            scenes.sort_by(|a, b| b.1.total_cmp(&a.1));
+            let listed = grade::mistakes::KNOWN
+                .iter()
+                .find(|m| m.id == mistake)
+                .map(|m| m.exposed_by)
+                .unwrap_or_default()
+                .iter()
+                .map(|s| {
+                    let at = margins.scenes.iter().position(|n| n == s);
+                    (s.to_string(), at.map_or(f32::NAN, |i| values[i]))
+                })
+                .collect();
+            Exposure { row: row.clone(), mistake, scenes, listed }
+        })
+        .collect()
+}
+
+/// The smallest set of scenes on which every row is caught (margin ≥ [`MIN_MARGIN`] on at least one of
+/// them; [`crate::Report::new`] passes one row per mistake, the minimum over its models), found exactly: every subset of 1, 2, … scenes is tried in turn, and among the smallest that
+/// cover, the one whose weakest row has the largest best margin wins (ties: the first in catalog
+/// order). `None` if some row is caught on no scene at all, or there are no rows.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Quick {
+    pub scenes: Vec<String>,
+    /// Over rows, the smallest of the row's best margin within the subset.
+    pub weakest: f32,
+    pub weakest_row: String,
+    /// Subsets tried.
+    pub tried: u64,
+}
+
+/// See [`Quick`].
+pub fn quick_subset(margins: &Margins) -> Option<Quick> {
+    let n = margins.scenes.len();
+    let rows = &margins.rows;
+    if rows.is_empty() || rows.iter().any(|(_, v)| v.iter().all(|&m| m < MIN_MARGIN)) {
+        return None;
+    }
+    // Which rows each scene catches, as bit sets over rows (any number of rows).
+    let words = rows.len().div_ceil(64);
+    let catches: Vec<Vec<u64>> = (0..n)
+        .map(|s| {
+            let mut bits = vec![0u64; words];
+            for (r, (_, v)) in rows.iter().enumerate() {
+                if v[s] >= MIN_MARGIN {
+                    bits[r / 64] |= 1 << (r % 64);
+                }
+            }
+            bits
+        })
+        .collect();
+    let full: Vec<u64> = (0..words)
+        .map(|w| {
+            let count = (rows.len() - w * 64).min(64);
+            if count == 64 {
+                u64::MAX
+            } else {
+                (1u64 << count) - 1
+            }
+        })
+        .collect();
+    let weakest_of = |subset: &[usize]| -> (f32, String) {
+        rows.iter()
+            .map(|(label, v)| (subset.iter().map(|&s| v[s]).fold(0.0, f32::max), label.clone()))
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+            .unwrap_or((f32::INFINITY, String::new()))
+    };
+    let mut tried = 0u64;
+    for k in 1..=n {
+        let mut best: Option<(Vec<usize>, f32, String)> = None;
+        let mut subset: Vec<usize> = (0..k).collect();
+        loop {
+            tried += 1;
+            let mut union = vec![0u64; words];
+            for &s in &subset {
+                for (u, c) in union.iter_mut().zip(&catches[s]) {
+                    *u |= c;
+                }
+            }
+            if union == full {
+                let (weakest, row) = weakest_of(&subset);
+                if best.as_ref().is_none_or(|b| weakest > b.1) {
+                    best = Some((subset.clone(), weakest, row));
+                }
+            }
+            // The next k-combination of 0..n in lexicographic order.
+            let Some(i) = (0..k).rev().find(|&i| subset[i] < n - k + i) else { break };
+            subset[i] += 1;
+            for j in i + 1..k {
+                subset[j] = subset[j - 1] + 1;
+            }
+        }
+        if let Some((subset, weakest, weakest_row)) = best {
+            let scenes = subset.iter().map(|&s| margins.scenes[s].clone()).collect();
+            return Some(Quick { scenes, weakest, weakest_row, tried });
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_quick_subset_is_the_smallest_cover_with_the_largest_slack() {
+        let m = Margins {
+            scenes: ["a", "b", "c", "d"].map(String::from).to_vec(),
+            rows: vec![
+                ("x (phong)".into(), vec![20.0, 0.0, 0.0, 11.0]),
+                ("y (phong)".into(), vec![0.0, 30.0, 12.0, 0.0]),
+                ("z (phong)".into(), vec![0.0, 15.0, 40.0, 0.0]),
+            ],
+        };
+        // No one scene covers; {a, b}, {a, c}, {b, d} and {c, d} do, with weakest best margins 15, 12, 11
+        // and 11: {a, b} wins.
+        let q = quick_subset(&m).unwrap();
+        assert_eq!(q.scenes, vec!["a", "b"]);
+        assert_eq!((q.weakest, q.weakest_row.as_str()), (15.0, "z (phong)"));
+        assert_eq!(q.tried, 4 + 6);
+        let uncatchable = Margins { rows: vec![("w (gouraud)".into(), vec![9.0, 9.0, 9.0, 9.0])], ..m.clone() };
+        assert_eq!(quick_subset(&uncatchable), None);
+        let e = exposures(&m);
+        assert_eq!(e[2].scenes, vec![("c".to_string(), 40.0), ("b".to_string(), 15.0)]);
+    }
+}

@@ -1,0 +1,109 @@
+//! Time against error: the sweep of image size × tessellation × shading model × reference arithmetic ×
+//! adapter, each point measured for the time to grade one submission and for the error a conformance
+//! suite cares about — the noise floor of a correct shader and the mutation score of the known
+//! mistakes; the defaults the curve chooses; the smallest scene subset that still catches every
+//! mistake (`grade --quick`); and the report: `docs/benchmarks.md`, its plot, the mutation matrix as
+//! JSON and the quick list.
+//!
+//! The crate sits at the top of the data flow: it drives `scene`, `reference`, `gpu`, `compare` and
+//! `grade`, and nothing depends on it but the binary (`shadecheck measure`).
+
+pub mod analysis;
+mod error;
+pub mod machine;
+mod markdown;
+pub mod matrix;
+pub mod plot;
+pub mod sweep;
+pub mod timing;
+pub mod variant;
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+pub use analysis::{chosen_defaults, curve, quick_subset, CurvePoint, Quick};
+pub use error::MeasureError;
+pub use machine::Machine;
+pub use markdown::markdown;
+pub use matrix::{Matrix, MIN_MARGIN, MIN_SCENES};
+pub use sweep::{run, Arithmetic, Config, Sweep};
+pub use timing::{time_grade, GradeTiming, Submission};
+
+/// The file names [`write`] writes into its folder.
+pub const MARKDOWN: &str = "benchmarks.md";
+pub const PLOT: &str = "time-vs-error.png";
+pub const MATRIX_JSON: &str = "mutation-matrix.json";
+pub const QUICK_LIST: &str = "quick-scenes.txt";
+
+/// A measurement and what follows from it: plain data.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Report {
+    /// The command that made it, as the docs quote it.
+    pub command: String,
+    pub sweep: Sweep,
+    pub curve: Vec<CurvePoint>,
+    /// The quick subset, from the catalog as written (f64 reference, every adapter).
+    pub quick: Option<Quick>,
+    pub timings: Vec<GradeTiming>,
+}
+
+impl Report {
+    /// The curve, the chosen defaults and the quick subset of `sweep`; `timings` are added later
+    /// ([`Report::timings`]), since they need the quick list in the binary.
+    pub fn new(command: String, sweep: Sweep) -> Report {
+        let curve = analysis::curve(&sweep);
+        let (side, milli) = analysis::catalog_point(&sweep);
+        let quick = quick_subset(&analysis::margins(&sweep, side, milli, Arithmetic::F64).by_mistake());
+        Report { command, sweep, curve, quick, timings: Vec::new() }
+    }
+
+    /// The defaults the curve chooses ([`chosen_defaults`]).
+    pub fn chosen(&self) -> Option<&CurvePoint> {
+        chosen_defaults(&self.curve)
+    }
+
+    /// The mutation matrices of the catalog as written, every adapter and arithmetic.
+    pub fn catalog_matrices(&self) -> Vec<&Matrix> {
+        let (side, milli) = analysis::catalog_point(&self.sweep);
+        self.sweep.matrices.iter().filter(|m| m.at.side == side && m.at.tessellation_milli == milli).collect()
+    }
+
+    /// The quick list's file: one scene per line, after a comment naming the command.
+    pub fn quick_list(&self) -> Option<String> {
+        self.quick.as_ref().map(|q| {
+            format!(
+                "# The scenes `shadecheck grade --quick` grades on: the smallest set on which every known mistake is\n\
+                 # caught with margin >= {MIN_MARGIN}x (docs/benchmarks.md). Written by `{}`; do not edit.\n{}\n",
+                self.command,
+                q.scenes.join("\n")
+            )
+        })
+    }
+}
+
+/// Writes [`MARKDOWN`], [`PLOT`], [`MATRIX_JSON`] and (when there is a subset) [`QUICK_LIST`] into
+/// `dir`, each atomically; `font`: a TrueType font for the plot's text (none: a plot without text).
+/// Returns the paths written.
+pub fn write(report: &Report, dir: &Path, font: Option<Vec<u8>>) -> Result<Vec<PathBuf>, MeasureError> {
+    let text = match font {
+        Some(ttf) => plot::register_font(ttf).is_ok(),
+        None => false,
+    };
+    let mut written = Vec::new();
+    let png = plot::png(&report.curve, report.chosen(), text)?;
+    let mut put = |name: &str, bytes: &[u8]| -> Result<(), MeasureError> {
+        let path = dir.join(name);
+        framebuffer::write_atomic(&path, bytes)?;
+        written.push(path);
+        Ok(())
+    };
+    put(PLOT, &png)?;
+    let matrices = serde_json::to_string_pretty(&report.catalog_matrices())?;
+    put(MATRIX_JSON, matrices.as_bytes())?;
+    if let Some(list) = report.quick_list() {
+        put(QUICK_LIST, list.as_bytes())?;
+    }
+    put(MARKDOWN, markdown(report, PLOT).as_bytes())?;
+    Ok(written)
+}

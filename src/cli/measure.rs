@@ -1,0 +1,143 @@
+//! `measure`: the time-against-error sweep, the mutation matrix, the quick subset and the grading
+//! timings, written as docs/benchmarks.md and its plot. Parsing and printing only: the work is in
+//! the `measure` crate.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{bail, Context, Result};
+use measure::{Arithmetic, Config, Report, Submission};
+
+#[derive(clap::Args)]
+pub(crate) struct MeasureArgs {
+    /// The folder to write benchmarks.md, time-vs-error.png, mutation-matrix.json and quick-scenes.txt into.
+    #[arg(long, default_value = "docs")]
+    pub(crate) out: PathBuf,
+    /// A smaller sweep: 64², 128², 256² at the catalog's tessellation.
+    #[arg(long)]
+    pub(crate) quick: bool,
+    /// Image sides to sweep, comma-separated (default 32,64,128,256,512).
+    #[arg(long, value_delimiter = ',')]
+    pub(crate) sizes: Vec<u32>,
+    /// Tessellation factors to sweep, comma-separated (default 0.5,1,2).
+    #[arg(long, value_delimiter = ',')]
+    pub(crate) tessellations: Vec<f64>,
+    /// Timed runs of each of the project's renders (the median counts).
+    #[arg(long, default_value_t = 3)]
+    pub(crate) repeats: usize,
+    /// Timed runs of each `grade` process (0: do not time grading).
+    #[arg(long, default_value_t = 7)]
+    pub(crate) grade_runs: usize,
+    /// Also write the whole sweep (every point's matrices, per adapter) as JSON here.
+    #[arg(long)]
+    pub(crate) json: Option<PathBuf>,
+    /// Do not sweep: analyse and write the sweep saved by an earlier `--json` (grading is timed anew).
+    #[arg(long, conflicts_with_all = ["quick", "sizes", "tessellations", "json"])]
+    pub(crate) from: Option<PathBuf>,
+    /// A TrueType font for the plot's text (default: DejaVu Sans or Liberation Sans, where installed).
+    #[arg(long)]
+    pub(crate) font: Option<PathBuf>,
+}
+
+/// The submissions whose grading is timed: one passing, one failing with its hint.
+const TIMED: [(&str, &str); 2] = [
+    ("passing", "examples/submissions/correct-phong/phong.wgsl"),
+    ("failing, with its hint (normal by the modelview)", "examples/submissions/normal-by-modelview/phong.wgsl"),
+];
+
+pub(crate) fn measure(args: MeasureArgs) -> Result<ExitCode> {
+    let mut config = if args.quick { Config::quick() } else { Config::full() };
+    if !args.sizes.is_empty() {
+        config.sizes = args.sizes.clone();
+    }
+    if !args.tessellations.is_empty() {
+        config.tessellations = args.tessellations.clone();
+    }
+    config.repeats = args.repeats;
+    if config.tessellations.iter().any(|t| !(t.is_finite() && *t > 0.0)) {
+        bail!("--tessellations must be positive factors, not {:?}", config.tessellations);
+    }
+    config.precisions = Arithmetic::ALL.to_vec();
+    if !args.out.is_dir() {
+        bail!("--out {}: not a folder", args.out.display());
+    }
+    if let Some(path) = &args.json {
+        framebuffer::check_writable(path)?;
+    }
+    let font = match &args.font {
+        Some(path) => Some(std::fs::read(path).with_context(|| format!("--font {}", path.display()))?),
+        None => measure::plot::FONT_PATHS.iter().find_map(|p| std::fs::read(p).ok()),
+    };
+    if font.is_none() {
+        eprintln!("no font found (apt-get install fonts-dejavu-core, or --font): the plot will have no text");
+    }
+    let command = format!("cargo run --release -- {}", std::env::args().skip(1).collect::<Vec<_>>().join(" "));
+    let sweep = match &args.from {
+        Some(path) => {
+            let text = std::fs::read_to_string(path).with_context(|| format!("--from {}", path.display()))?;
+            serde_json::from_str(&text)
+                .with_context(|| format!("--from {}: not a sweep `--json` wrote", path.display()))?
+        }
+        None => {
+            let adapters = gpu::adapters();
+            if adapters.is_empty() {
+                bail!("no GPU adapter found{}", super::filter_note());
+            }
+            let gpus = adapters.iter().map(gpu::Gpu::open).collect::<Result<Vec<_>, _>>()?;
+            let sweep = measure::run(&config, &gpus, &|line| eprintln!("measure: {line}"))?;
+            eprintln!("measure: the sweep took {:.0} s ({} GPU renders)", sweep.seconds, sweep.renders);
+            sweep
+        }
+    };
+    let mut report = Report::new(command, sweep);
+    if args.grade_runs > 0 {
+        let exe = std::env::current_exe()?;
+        let artifacts = PathBuf::from("target/shadecheck/measure");
+        // `--quick` grades on the list compiled into this binary; a list this run changed is graded
+        // through `--scene` until the binary is rebuilt.
+        let quick_args: Vec<String> = match &report.quick {
+            Some(q) if q.scenes == grade::quick::scenes() => vec!["--quick".into()],
+            Some(q) => q.scenes.iter().flat_map(|s| ["--scene".to_string(), s.clone()]).collect(),
+            None => Vec::new(),
+        };
+        for (case, path) in TIMED {
+            let submission = Submission { case: case.into(), path: path.into(), expect: "phong".into() };
+            for quick in [false, true] {
+                let extra = if quick { quick_args.clone() } else { Vec::new() };
+                eprintln!("measure: timing grade {path}{}", if quick { " --quick" } else { "" });
+                report.timings.push(measure::time_grade(
+                    &exe,
+                    &submission,
+                    quick,
+                    &extra,
+                    args.grade_runs,
+                    &artifacts,
+                )?);
+            }
+        }
+    }
+    for path in measure::write(&report, &args.out, font)? {
+        println!("wrote {}", path.display());
+    }
+    if let Some(path) = &args.json {
+        framebuffer::write_atomic(path, serde_json::to_string(&report.sweep)?.as_bytes())?;
+        println!("wrote {}", path.display());
+    }
+    match (report.chosen(), &report.quick) {
+        (Some(c), Some(q)) => println!(
+            "defaults: {}² at tessellation {}× ({:.1} ms a submission); quick subset: {}",
+            c.side,
+            c.tessellation,
+            c.seconds * 1000.0,
+            q.scenes.join(", ")
+        ),
+        _ => println!(
+            "some mistake is not caught on two scenes at any point: see {}",
+            args.out.join(measure::MARKDOWN).display()
+        ),
+    }
+    if report.quick.as_ref().is_some_and(|q| q.scenes != grade::quick::scenes()) {
+        println!("the quick subset changed: rebuild (cargo build --release) so that `grade --quick` uses it");
+    }
+    Ok(ExitCode::SUCCESS)
+}
