@@ -66,3 +66,34 @@ fn every_mistake_is_caught_on_the_quick_scenes() {
         failures.join("\n")
     );
 }
+
+/// `grade --quick` grades the quick scenes and no other; `--quick` with `--scene` is refused.
+#[test]
+fn grade_quick_grades_the_quick_scenes_only() {
+    if gpu::adapters().is_empty() {
+        println!("GPU test skipped: no wgpu adapter found");
+        return;
+    }
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let artifacts = root.join("target/shadecheck/quick-cli");
+    let json = std::env::temp_dir().join(format!("shadecheck-quick-{}.json", std::process::id()));
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_shadecheck"))
+        .args(["grade", "examples/submissions/correct-phong/phong.wgsl", "--expect", "phong", "--quick", "--json"])
+        .arg(&json)
+        .arg("--artifacts")
+        .arg(&artifacts)
+        .current_dir(&root)
+        .output()
+        .expect("the binary runs");
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let graded: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).expect("JSON");
+    let _ = std::fs::remove_file(&json);
+    let scenes: Vec<&str> = graded["scenes"].as_array().unwrap().iter().map(|s| s["scene"].as_str().unwrap()).collect();
+    assert_eq!(scenes, grade::quick::scenes());
+    let refused = std::process::Command::new(env!("CARGO_BIN_EXE_shadecheck"))
+        .args(["grade", "examples/submissions/correct-phong/phong.wgsl", "--quick", "--scene", "torus"])
+        .current_dir(&root)
+        .output()
+        .expect("the binary runs");
+    assert_eq!(refused.status.code(), Some(2), "clap refuses --quick with --scene");
+}

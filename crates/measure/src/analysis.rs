@@ -20,8 +20,8 @@ pub struct CurvePoint {
     pub noise_ratio: f32,
     /// The mutation score with the margins every adapter keeps (element-wise minimum).
     pub score: Score,
-    /// Not dominated: no other point of the same arithmetic is at most as slow with at least as large
-    /// a weakest margin, and better in one.
+    /// On the Pareto front of time against the weakest margin, among the points of its arithmetic
+    /// ([`pareto`]).
     pub pareto: bool,
 }
 
@@ -87,21 +87,48 @@ pub fn curve(sweep: &Sweep) -> Vec<CurvePoint> {
             }
         }
     }
-    let flags: Vec<bool> = (0..out.len())
-        .map(|i| {
-            let p = &out[i];
-            !out.iter().any(|q| {
-                q.precision == p.precision
-                    && q.seconds <= p.seconds
-                    && q.score.weakest >= p.score.weakest
-                    && (q.seconds < p.seconds || q.score.weakest > p.score.weakest)
-            })
-        })
-        .collect();
+    let mut flags = vec![false; out.len()];
+    for precision in Arithmetic::ALL {
+        let idx: Vec<usize> = (0..out.len()).filter(|&i| out[i].precision == precision).collect();
+        let xy: Vec<(f64, f64)> = idx.iter().map(|&i| (out[i].seconds, f64::from(out[i].score.weakest))).collect();
+        for (k, front) in pareto(&xy, true).into_iter().enumerate() {
+            flags[idx[k]] = front;
+        }
+    }
     for (p, f) in out.iter_mut().zip(flags) {
         p.pareto = f;
     }
     out
+}
+
+/// Two measured values this close (relatively) are taken as equal by [`pareto`]: margins and noise
+/// floors move by a fraction of a percent from run to run, and a front of such ties says nothing.
+pub const SAME: f64 = 0.01;
+
+/// Which of `points` (time, value) are on the Pareto front: no other point is at most as slow with a
+/// value at least as good (within [`SAME`]) and better in one of the two. `larger_is_better`: the value
+/// is maximised (a margin), else minimised (an error).
+pub fn pareto(points: &[(f64, f64)], larger_is_better: bool) -> Vec<bool> {
+    let at_least_as_good = |q: f64, p: f64| {
+        if larger_is_better {
+            q >= p * (1.0 - SAME)
+        } else {
+            q <= p * (1.0 + SAME)
+        }
+    };
+    let clearly_better = |q: f64, p: f64| {
+        if larger_is_better {
+            q > p * (1.0 + SAME)
+        } else {
+            q < p * (1.0 - SAME)
+        }
+    };
+    points
+        .iter()
+        .map(|&(t, v)| {
+            !points.iter().any(|&(qt, qv)| qt <= t && at_least_as_good(qv, v) && (qt < t || clearly_better(qv, v)))
+        })
+        .collect()
 }
 
 /// The defaults the curve chooses: the cheapest (side, tessellation) at which, against the f64 reference
@@ -268,6 +295,10 @@ mod tests {
         let uncatchable = Margins { rows: vec![("w (gouraud)".into(), vec![9.0, 9.0, 9.0, 9.0])], ..m.clone() };
         assert_eq!(quick_subset(&uncatchable), None);
         let e = exposures(&m);
+        // Time against a margin: the slow point with a margin as large (within 1%) is dominated.
+        let front = pareto(&[(1.0, 44.0), (2.0, 44.2), (3.0, 60.0), (4.0, 50.0)], true);
+        assert_eq!(front, vec![true, false, true, false]);
+        assert_eq!(pareto(&[(1.0, 0.5), (2.0, 0.2)], false), vec![true, true]);
         assert_eq!(e[2].scenes, vec![("c".to_string(), 40.0), ("b".to_string(), 15.0)]);
     }
 }

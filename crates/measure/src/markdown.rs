@@ -101,7 +101,8 @@ pub fn markdown(report: &Report, plot: &str) -> String {
          at least {MIN_MARGIN}× on at least {MIN_SCENES} scenes on every adapter; *weakest* is the smallest, over \
          the mistakes, of the {MIN_SCENES}nd-best scene's margin (the left panel's y axis). Circles: the f64 \
          reference; triangles: f32. The Pareto front (no other point of the same arithmetic is faster with at \
-         least as large a weakest margin, or as fast with a larger one) is marked ★.\n",
+         least as large a weakest margin, or as fast with a larger one; values within 1% count as equal) is \
+         marked ★.\n",
         s.widest_tolerance
     );
     let _ = writeln!(
@@ -149,11 +150,28 @@ pub fn markdown(report: &Report, plot: &str) -> String {
                         .to_string()
                 } else {
                     format!(
-                        "The catalog as written is {catalog_side}² at tessellation 1×: change `scenes/` to the \
-                         chosen point and re-bless."
+                        "The catalog as written is {catalog_side}² at tessellation 1× (the README's *Time against \
+                         error* says why it stays there)."
                     )
                 }
             );
+            let f64_points: Vec<_> = report.curve.iter().filter(|p| p.precision == Arithmetic::F64).collect();
+            let (lo, hi) = f64_points
+                .iter()
+                .fold((f32::INFINITY, 0.0f32), |(lo, hi), p| (lo.min(p.score.weakest), hi.max(p.score.weakest)));
+            if f64_points.iter().all(|p| p.catches_all()) {
+                let _ = writeln!(
+                    w,
+                    "Every swept point meets the rule, and the weakest margin hardly moves ({}× to {}×): a \
+                     mistake's margin is its *largest* per-pixel error, which a {}² image already samples as well \
+                     as a {}² one, so image size and tessellation buy no margin here — the rule alone picks the \
+                     cheapest point swept. This command reports the choice; it does not edit `scenes/`.\n",
+                    m(lo),
+                    m(hi),
+                    s.config.sizes.iter().min().unwrap_or(&0),
+                    s.config.sizes.iter().max().unwrap_or(&0)
+                );
+            }
             let smaller: Vec<String> = report
                 .curve
                 .iter()
@@ -181,6 +199,24 @@ pub fn markdown(report: &Report, plot: &str) -> String {
                  every adapter: the catalog needs another scene (see the mutation matrix).\n"
             );
         }
+    }
+    if let Some(worst) = s.points.iter().max_by(|a, b| {
+        let r = |p: &crate::sweep::Measured| p.noise.max_error.map_or(f32::INFINITY, |e| e / p.tolerance);
+        r(a).total_cmp(&r(b))
+    }) {
+        let _ = writeln!(
+            w,
+            "The noise floor's worst point: {} on `{}` ({} {}, {}² × {}, {} reference), {} of its tolerance {:.0e}.\n",
+            worst.noise.max_error.map_or("∞".into(), |e| format!("{e:.2e}")),
+            worst.noise.scene,
+            worst.at.adapter,
+            worst.at.model,
+            worst.at.side,
+            factor(worst.at.tessellation()),
+            worst.at.precision.name(),
+            worst.noise.max_error.map_or("∞".into(), |e| format!("{:.0}%", 100.0 * e / worst.tolerance)),
+            worst.tolerance
+        );
     }
     let _ = writeln!(w, "### Every point, per model and adapter\n");
     let _ = writeln!(

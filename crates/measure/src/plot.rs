@@ -61,6 +61,8 @@ struct Panel<'a> {
     larger_is_better: bool,
     /// A horizontal reference line and its label.
     line: Option<(f64, &'a str)>,
+    /// A logarithmic value axis (else linear from 0).
+    log: bool,
 }
 
 /// Draws `curve` into an RGB PNG, `chosen` ringed; `text`: whether a font was registered.
@@ -84,6 +86,7 @@ pub fn png(curve: &[CurvePoint], chosen: Option<&CurvePoint>, text: bool) -> Res
                 y: &slack,
                 larger_is_better: true,
                 line: Some((f64::from(MIN_MARGIN), "10x: caught")),
+                log: true,
             },
         )?;
         panel(
@@ -97,6 +100,7 @@ pub fn png(curve: &[CurvePoint], chosen: Option<&CurvePoint>, text: bool) -> Res
                 y: &noise,
                 larger_is_better: false,
                 line: Some((1.0, "tolerance")),
+                log: false,
             },
         )?;
         root.present().map_err(plot_error)?;
@@ -127,7 +131,7 @@ fn panel(
     if !(y0.is_finite() && y1 > 0.0) {
         (y0, y1) = (0.1, 10.0);
     }
-    let (y0, y1) = (y0 / 2.0, y1 * 2.0);
+    let (y0, y1) = (y0 / 2.0, y1 * if p.log { 2.0 } else { 1.8 });
     let clamp = |v: f64| {
         if v.is_finite() && v > 0.0 {
             v
@@ -144,93 +148,97 @@ fn panel(
     if text {
         builder.caption(p.title, (FAMILY, 20)).x_label_area_size(44).y_label_area_size(64);
     }
-    let mut chart = builder.build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale()).map_err(plot_error)?;
-    let mut mesh = chart.configure_mesh();
-    if text {
-        mesh.x_desc("time to grade one submission over the catalog (ms, in-process)")
-            .y_desc(p.y_desc)
-            .label_style((FAMILY, 14))
-            .y_label_formatter(&|v| format!("{v:.3}"));
-    } else {
-        mesh.x_labels(0).y_labels(0);
-    }
-    mesh.draw().map_err(plot_error)?;
-    if let Some((v, label)) = p.line {
-        let series = chart
-            .draw_series(LineSeries::new([(x0, v), (x1, v)], BLACK.mix(0.5).stroke_width(1)))
-            .map_err(plot_error)?;
-        if text {
-            series.label(label).legend(|(x, y)| PathElement::new([(x, y), (x + 16, y)], BLACK.mix(0.5)));
-        }
-    }
-    let mut sizes: Vec<u32> = curve.iter().map(|c| c.side).collect();
-    sizes.sort_unstable();
-    sizes.dedup();
-    for precision in Arithmetic::ALL {
-        // The Pareto front of this arithmetic, by time.
-        let mut front: Vec<&CurvePoint> = curve
-            .iter()
-            .filter(|c| c.precision == precision)
-            .filter(|c| {
-                let y = (p.y)(c);
-                !curve.iter().filter(|q| q.precision == precision).any(|q| {
-                    let qy = (p.y)(q);
-                    let better = if p.larger_is_better { qy >= y } else { qy <= y };
-                    let strictly = if p.larger_is_better { qy > y } else { qy < y };
-                    q.seconds <= c.seconds && better && (q.seconds < c.seconds || strictly)
-                })
-            })
-            .collect();
-        front.sort_by(|a, b| a.seconds.total_cmp(&b.seconds));
-        let style = match precision {
-            Arithmetic::F64 => RGBColor(0xcc, 0x22, 0x22).stroke_width(2),
-            Arithmetic::F32 => RGBColor(0x88, 0x88, 0x88).stroke_width(1),
-        };
-        let series = chart
-            .draw_series(LineSeries::new(front.iter().map(|c| (ms(c), clamp((p.y)(c)))), style))
-            .map_err(plot_error)?;
-        if text {
-            let name = format!("Pareto front, {} reference", precision.name());
-            series.label(name).legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], style));
-        }
-    }
-    for (i, side) in sizes.iter().enumerate() {
-        let c = colour(i);
-        for precision in Arithmetic::ALL {
-            let points: Vec<(f64, f64)> = curve
-                .iter()
-                .filter(|q| q.side == *side && q.precision == precision)
-                .map(|q| (ms(q), clamp((p.y)(q))))
-                .collect();
-            let series = match precision {
-                Arithmetic::F64 => {
-                    chart.draw_series(points.iter().map(|&xy| Circle::new(xy, 5, c.filled()))).map_err(plot_error)?
-                }
-                Arithmetic::F32 => chart
-                    .draw_series(points.iter().map(|&xy| TriangleMarker::new(xy, 5, c.stroke_width(2))))
-                    .map_err(plot_error)?,
-            };
-            if text && precision == Arithmetic::F64 {
-                series.label(format!("{side}²")).legend(move |(x, y)| Circle::new((x + 8, y), 5, c.filled()));
+    // The same drawing on a logarithmic or a linear value axis (two coordinate types).
+    macro_rules! draw {
+        ($y:expr) => {{
+            let mut chart = builder.build_cartesian_2d((x0..x1).log_scale(), $y).map_err(plot_error)?;
+            let mut mesh = chart.configure_mesh();
+            if text {
+                mesh.x_desc("time to grade one submission over the catalog (ms, in-process)")
+                    .y_desc(p.y_desc)
+                    .label_style((FAMILY, 14))
+                    .x_labels(6)
+                    .x_label_formatter(&|v| format!("{v:.0}"))
+                    .y_label_formatter(&|v| if *v >= 10.0 { format!("{v:.0}") } else { format!("{v:.1}") });
+            } else {
+                mesh.x_labels(0).y_labels(0);
             }
-        }
+            mesh.draw().map_err(plot_error)?;
+            if let Some((v, label)) = p.line {
+                let series = chart
+                    .draw_series(LineSeries::new([(x0, v), (x1, v)], BLACK.mix(0.5).stroke_width(1)))
+                    .map_err(plot_error)?;
+                if text {
+                    series.label(label).legend(|(x, y)| PathElement::new([(x, y), (x + 16, y)], BLACK.mix(0.5)));
+                }
+            }
+            let mut sizes: Vec<u32> = curve.iter().map(|c| c.side).collect();
+            sizes.sort_unstable();
+            sizes.dedup();
+            for precision in Arithmetic::ALL {
+                // The Pareto front of this arithmetic, by time.
+                let mine: Vec<&CurvePoint> = curve.iter().filter(|c| c.precision == precision).collect();
+                let xy: Vec<(f64, f64)> = mine.iter().map(|c| (c.seconds, (p.y)(c))).collect();
+                let flags = crate::analysis::pareto(&xy, p.larger_is_better);
+                let mut front: Vec<&CurvePoint> =
+                    mine.into_iter().zip(flags).filter(|(_, f)| *f).map(|(c, _)| c).collect();
+                front.sort_by(|a, b| a.seconds.total_cmp(&b.seconds));
+                let style = match precision {
+                    Arithmetic::F64 => RGBColor(0xcc, 0x22, 0x22).stroke_width(2),
+                    Arithmetic::F32 => RGBColor(0x88, 0x88, 0x88).stroke_width(1),
+                };
+                let series = chart
+                    .draw_series(LineSeries::new(front.iter().map(|c| (ms(c), clamp((p.y)(c)))), style))
+                    .map_err(plot_error)?;
+                if text {
+                    let name = format!("Pareto front, {} reference", precision.name());
+                    series.label(name).legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], style));
+                }
+            }
+            for (i, side) in sizes.iter().enumerate() {
+                let c = colour(i);
+                for precision in Arithmetic::ALL {
+                    let points: Vec<(f64, f64)> = curve
+                        .iter()
+                        .filter(|q| q.side == *side && q.precision == precision)
+                        .map(|q| (ms(q), clamp((p.y)(q))))
+                        .collect();
+                    let series = match precision {
+                        Arithmetic::F64 => chart
+                            .draw_series(points.iter().map(|&xy| Circle::new(xy, 5, c.filled())))
+                            .map_err(plot_error)?,
+                        Arithmetic::F32 => chart
+                            .draw_series(points.iter().map(|&xy| TriangleMarker::new(xy, 5, c.stroke_width(2))))
+                            .map_err(plot_error)?,
+                    };
+                    if text && precision == Arithmetic::F64 {
+                        series.label(format!("{side}²")).legend(move |(x, y)| Circle::new((x + 8, y), 5, c.filled()));
+                    }
+                }
+            }
+            if let Some(d) = chosen {
+                let at = (ms(d), clamp((p.y)(d)));
+                let series = chart.draw_series([Circle::new(at, 11, BLACK.stroke_width(2))]).map_err(plot_error)?;
+                if text {
+                    series.label("chosen defaults").legend(|(x, y)| Circle::new((x + 8, y), 6, BLACK.stroke_width(2)));
+                }
+            }
+            if text {
+                chart
+                    .configure_series_labels()
+                    .position(SeriesLabelPosition::LowerRight)
+                    .label_font((FAMILY, 13))
+                    .border_style(BLACK.mix(0.4))
+                    .background_style(WHITE.mix(0.85))
+                    .draw()
+                    .map_err(plot_error)?;
+            }
+        }};
     }
-    if let Some(d) = chosen {
-        let at = (ms(d), clamp((p.y)(d)));
-        let series = chart.draw_series([Circle::new(at, 11, BLACK.stroke_width(2))]).map_err(plot_error)?;
-        if text {
-            series.label("chosen defaults").legend(|(x, y)| Circle::new((x + 8, y), 6, BLACK.stroke_width(2)));
-        }
-    }
-    if text {
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .label_font((FAMILY, 13))
-            .border_style(BLACK.mix(0.4))
-            .background_style(WHITE.mix(0.85))
-            .draw()
-            .map_err(plot_error)?;
+    if p.log {
+        draw!((y0..y1).log_scale());
+    } else {
+        draw!(0.0..y1 / 1.5);
     }
     Ok(())
 }
