@@ -142,7 +142,8 @@ fn panel(
         }
     };
     let (x0, x1) = curve.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), c| (lo.min(ms(c)), hi.max(ms(c))));
-    let (x0, x1) = if x0.is_finite() && x1 > 0.0 { (x0 / 1.5, x1 * 1.5) } else { (1.0, 10.0) };
+    // A linear time axis from 0: the points' times span one decade or so.
+    let (x0, x1) = if x0.is_finite() && x1 > 0.0 { (0.0, x1 * 1.1) } else { (0.0, 10.0) };
     let mut builder = ChartBuilder::on(area);
     builder.margin(16);
     if text {
@@ -151,13 +152,13 @@ fn panel(
     // The same drawing on a logarithmic or a linear value axis (two coordinate types).
     macro_rules! draw {
         ($y:expr) => {{
-            let mut chart = builder.build_cartesian_2d((x0..x1).log_scale(), $y).map_err(plot_error)?;
+            let mut chart = builder.build_cartesian_2d(x0..x1, $y).map_err(plot_error)?;
             let mut mesh = chart.configure_mesh();
             if text {
                 mesh.x_desc("time to grade one submission over the catalog (ms, in-process)")
                     .y_desc(p.y_desc)
                     .label_style((FAMILY, 14))
-                    .x_labels(6)
+                    .x_labels(10)
                     .x_label_formatter(&|v| format!("{v:.0}"))
                     .y_label_formatter(&|v| if *v >= 10.0 { format!("{v:.0}") } else { format!("{v:.1}") });
             } else {
@@ -194,6 +195,10 @@ fn panel(
                     let name = format!("Pareto front, {} reference", precision.name());
                     series.label(name).legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], style));
                 }
+                // A front of one point is no line: ring each point of it too.
+                chart
+                    .draw_series(front.iter().map(|c| Circle::new((ms(c), clamp((p.y)(c))), 8, style)))
+                    .map_err(plot_error)?;
             }
             for (i, side) in sizes.iter().enumerate() {
                 let c = colour(i);
