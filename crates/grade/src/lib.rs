@@ -11,6 +11,7 @@ pub mod message;
 pub mod mistakes;
 pub mod mistakes_glsl;
 pub mod outcome;
+pub mod quick;
 mod tolerance;
 mod verdict;
 
