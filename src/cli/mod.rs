@@ -116,7 +116,8 @@ enum Command {
     Grade(grade::GradeArgs),
     /// Print a student template (or the contract) on stdout: `template phong > my_phong.wgsl`.
     Template {
-        /// `phong`, `gouraud`, or `contract`.
+        /// `phong`, `gouraud`, `contract`, or `glsl-contract` (the GLSL ES interfaces, in the WebGL
+        /// Beginner's Guide's names).
         which: String,
         /// `en` or `pt-BR` (the templates' comments and TODOs).
         #[arg(long, default_value = "en")]
@@ -164,10 +165,14 @@ pub fn run(args: Args) -> Result<ExitCode> {
                 print!("{}", shaders::CONTRACT_WGSL);
                 return Ok(ExitCode::SUCCESS);
             }
+            if which == "glsl-contract" {
+                print!("{}", glsl::CONTRACT_GLSL);
+                return Ok(ExitCode::SUCCESS);
+            }
             let lang = ::grade::Lang::parse(&lang).map(|l| l.tag()).unwrap_or("en");
             match shaders::TEMPLATES.iter().find(|(l, m, _)| *l == lang && m.name() == which) {
                 Some((_, _, source)) => print!("{source}"),
-                None => bail!("no template `{which}`: choose phong, gouraud or contract"),
+                None => bail!("no template `{which}`: choose phong, gouraud, contract or glsl-contract"),
             }
             Ok(ExitCode::SUCCESS)
         }

@@ -21,6 +21,9 @@ pub mod tokens;
 pub mod translate;
 
 pub use problem::{GlslProblem, Place};
+
+/// The GLSL ES counterpart of the student contract (`shaders/glsl/contract.glsl`), compiled in.
+pub const CONTRACT_GLSL: &str = include_str!("../../../shaders/glsl/contract.glsl");
 pub use profile::Profile;
 pub use source::{Sources, Stage, StageSource};
 

@@ -29,9 +29,25 @@ fn every_model_answer_translates_into_the_contract() {
     }
 }
 
+/// `shaders/glsl/contract.glsl` (what students read) names exactly the profiles' uniforms, with a type
+/// each accepts: the document and the checker cannot drift apart.
 #[test]
-#[ignore]
-fn print_translation() {
-    let t = front_end(&pair("book", "phong")).unwrap();
-    println!("{}", t.wgsl);
+fn the_glsl_contract_names_exactly_the_profiles_uniforms() {
+    let mut named = std::collections::BTreeSet::new();
+    for line in glsl::CONTRACT_GLSL.lines() {
+        let code = line.trim_start_matches("//").trim();
+        let Some(rest) = code.strip_prefix("uniform ") else { continue };
+        let mut words = rest.split_whitespace();
+        let (ty, name) = (words.next().unwrap(), words.next().unwrap());
+        let name = name.trim_end_matches(';').split('[').next().unwrap();
+        let in_some =
+            [Profile::Book, Profile::Lights].iter().any(|p| p.uniform(name).is_some_and(|n| n.types.contains(&ty)));
+        assert!(in_some, "contract.glsl declares `{ty} {name}`, which no profile accepts");
+        named.insert(name.to_string());
+    }
+    for p in [Profile::Book, Profile::Lights] {
+        for n in p.uniforms() {
+            assert!(named.contains(n.name), "contract.glsl does not document {} of the {} profile", n.name, p.name());
+        }
+    }
 }
