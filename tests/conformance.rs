@@ -234,3 +234,44 @@ fn the_other_phong_readings_are_accepted() {
         }
     }
 }
+
+/// The project's GLSL ES answers (both interfaces), translated into the contract, conform within the
+/// same tolerances on every scene their interface can draw — and cover exactly the pixels the WGSL
+/// answers cover, at the depths they have: the GL clip-space remap after the student's vertex stage
+/// (z' = (z + w) / 2 of the GL matrix D⁻¹·P) gives back the contract's coverage and occlusion.
+#[test]
+fn glsl_model_answers_conform_and_cover_what_the_wgsl_ones_cover() {
+    let Some(adapters) = adapters() else { return };
+    let mut report = Report::default();
+    for adapter in &adapters {
+        let gpu = gpu::Gpu::open(adapter).unwrap_or_else(|e| panic!("{adapter}: cannot open: {e}"));
+        for profile in [glsl::Profile::Book, glsl::Profile::Lights] {
+            let translate = |model| {
+                let answer = glsl::answers::answer(profile, model);
+                let t = glsl::front_end(&answer.sources()).unwrap_or_else(|p| panic!("{}: {p:?}", answer.name));
+                (format!("shaders/glsl/{}.vert", answer.name), t.wgsl)
+            };
+            let pair = ShaderPair { gouraud: translate(ShadingModel::Gouraud), phong: translate(ShadingModel::Phong) };
+            let cases: Vec<Expected> =
+                expected().iter().filter(|e| profile.expresses(&e.case.frame).is_ok()).cloned().collect();
+            assert_eq!(cases.len(), if profile == glsl::Profile::Book { 20 } else { 42 }, "{profile:?}");
+            report.results.extend(conform(&cases, &gpu, &pair, &artifacts(), Perceptual::OnFailure));
+            for e in &cases {
+                let (path, glsl_wgsl) = pair.for_model(e.case.model);
+                let (wgsl_path, wgsl) = shaders::reference(e.case.model);
+                let spec = Some(e.case.frame.specialisation());
+                let ours = gpu.render(&e.case.frame, glsl_wgsl, path, None).expect("the GLSL answer renders");
+                let theirs = gpu.render(&e.case.frame, wgsl, wgsl_path, spec).expect("the WGSL answer renders");
+                let covered = |i: &framebuffer::Image| i.pixels.iter().map(|p| p[3] != 0.0).collect::<Vec<_>>();
+                assert_eq!(
+                    covered(&ours.image),
+                    covered(&theirs.image),
+                    "{path} covers other pixels than {wgsl_path} on {} ({adapter})",
+                    e.case.scene
+                );
+            }
+        }
+    }
+    print!("{}", report.table());
+    assert!(report.passed(), "the GLSL answers do not conform:\n{}", report.table());
+}
