@@ -25,5 +25,5 @@ pub use normal::{face_normal, normalize, normalize_or_zero, vertex_normals, Dege
 pub use normal_matrix::{normal_matrix, SingularMatrix, SINGULARITY_THRESHOLD};
 pub use real::Real;
 pub use reflect::{ambient, lambert, phong_specular, reflect_about};
-pub use shade::{shade, Terms};
+pub use shade::{robust_length, shade, Terms};
 pub use vector::{Matrix3, Vector3};

@@ -43,9 +43,25 @@ pub fn normalize_or_zero<V: Vector3>(v: V) -> V {
 /// The unit normal of triangle ABC: N = normalize((B − A) × (C − A)). It points towards the side from
 /// which A, B, C appear counter-clockwise (right-hand rule).
 ///
-/// Errors with [`Degenerate`] for a triangle of zero area (collinear or repeated vertices).
+/// Each edge is first scaled by a power of two that brings its largest component into [1, 2): exact,
+/// and [`normalize`] divides by the largest component anyway, so the result is bit-identical to the
+/// plain formula wherever that neither overflows nor underflows — and still right where it would
+/// (f32 edges beyond ~1e19 or below ~1e-19, whose products leave f32's range).
+///
+/// Errors with [`Degenerate::Zero`] when the computed cross product vanishes: for repeated vertices,
+/// for collinear ones whose edges are exact, and for triangles so flat (sin of the angle at A below a
+/// few ε) that rounding leaves no direction — where rounding leaves one instead, it is noise. Errors
+/// with [`Degenerate::NonFinite`] for an edge that is not finite (e.g. B − A overflowing).
 pub fn face_normal<V: Vector3>(a: V, b: V, c: V) -> Result<V, Degenerate> {
-    normalize((b - a).cross(c - a))
+    normalize(unit_binade(b - a).cross(unit_binade(c - a)))
+}
+
+/// v · 2^−e, e the exponent of v's largest |component|, so that component lies in [1, 2). Exact (v's
+/// direction is kept to the bit); v unchanged when zero or not finite.
+pub(crate) fn unit_binade<V: Vector3>(v: V) -> V {
+    let [x, y, z] = v.to_array();
+    let e = x.abs().max(y.abs()).max(z.abs()).exponent();
+    V::new(x.scale_pow2(-e), y.scale_pow2(-e), z.scale_pow2(-e))
 }
 
 /// How the face normals around a shared vertex are weighted before normalizing.
@@ -152,5 +168,20 @@ mod tests {
         assert!((angle - un).length() < 1e-15, "{angle}");
         // Areas 8 and 2: normalize(8 z − 2 x).
         assert!((area - DVec3::new(-2.0, 0.0, 8.0).normalize()).length() < 1e-15, "{area}");
+    }
+
+    #[test]
+    fn face_normal_of_huge_and_tiny_f32_triangles() {
+        // The plain cross product of 1e30 edges is 1e60, beyond f32 (Err(NonFinite) before the edges
+        // were rescaled); of 1e-30 edges, 1e-60, which flushes to zero (Err(Zero)).
+        for s in [1e-30f32, 1e-20, 1.0, 1e20, 1e30] {
+            let n = face_normal(Vec3::ZERO, Vec3::X * s, Vec3::new(0.0, s, 0.0)).unwrap();
+            assert_eq!(n, Vec3::Z, "scale {s}");
+        }
+        // Bit-identical to the plain formula in range.
+        let (a, b, c) = (DVec3::new(0.1, 0.2, 0.3), DVec3::new(1.7, -0.4, 0.2), DVec3::new(-0.3, 0.9, 1.1));
+        assert_eq!(face_normal(a, b, c), normalize((b - a).cross(c - a)));
+        assert_eq!(face_normal(DVec3::ZERO, DVec3::X, DVec3::X * 2.0), Err(Degenerate::Zero));
+        assert_eq!(face_normal(DVec3::X * -f64::MAX, DVec3::X * f64::MAX, DVec3::Y), Err(Degenerate::NonFinite));
     }
 }

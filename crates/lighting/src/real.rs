@@ -34,10 +34,16 @@ pub trait Real:
     fn min(self, other: Self) -> Self;
     /// arccos, for the angle-weighted vertex normal.
     fn acos(self) -> Self;
+    /// The exponent e of |self| = m · 2^e with 1 ≤ m < 2, for finite non-zero `self` (subnormals
+    /// included); 0 for zero, NaN and ±∞.
+    fn exponent(self) -> i32;
+    /// self · 2ⁿ, applied in steps whose factors are each representable, so the result is exact
+    /// wherever it is a normal number (the scalings here only ever move values towards 1).
+    fn scale_pow2(self, n: i32) -> Self;
 }
 
 macro_rules! impl_real {
-    ($t:ty) => {
+    ($t:ty, $bits:ty, $mantissa:expr, $bias:expr, $step:expr) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -70,9 +76,52 @@ macro_rules! impl_real {
             fn acos(self) -> Self {
                 <$t>::acos(self)
             }
+            fn exponent(self) -> i32 {
+                if self == 0.0 || !self.is_finite() {
+                    return 0;
+                }
+                let biased = (self.abs().to_bits() >> $mantissa) as i32;
+                if biased == 0 {
+                    // Subnormal: scale into the normal range first (exact).
+                    (self * <$t>::from_bits((($bias + $mantissa) as $bits) << $mantissa)).exponent() - $mantissa
+                } else {
+                    biased - $bias
+                }
+            }
+            fn scale_pow2(self, n: i32) -> Self {
+                let (mut x, mut n) = (self, n);
+                while n != 0 {
+                    let k = n.clamp(-$step, $step);
+                    x *= <$t>::from_bits((($bias + k) as $bits) << $mantissa);
+                    n -= k;
+                }
+                x
+            }
         }
     };
 }
 
-impl_real!(f32);
-impl_real!(f64);
+// (type, its bits, mantissa bits, exponent bias, largest step 2^step that is a normal number both ways)
+impl_real!(f32, u32, 23, 127, 126);
+impl_real!(f64, u64, 52, 1023, 1022);
+
+#[cfg(test)]
+mod tests {
+    use super::Real;
+
+    #[test]
+    fn exponent_and_exact_scaling() {
+        assert_eq!(1.0f64.exponent(), 0);
+        assert_eq!(3.0f32.exponent(), 1);
+        assert_eq!(0.75f64.exponent(), -1);
+        assert_eq!((-1e30f32).exponent(), 99);
+        assert_eq!(f32::from_bits(1).exponent(), -149);
+        assert_eq!(f64::from_bits(1).exponent(), -1074);
+        assert_eq!(f64::MAX.exponent(), 1023);
+        assert_eq!(0.0f64.exponent(), 0);
+        assert_eq!(f32::NAN.exponent(), 0);
+        assert_eq!(f32::from_bits(1).scale_pow2(149), 1.0);
+        assert_eq!(f32::MAX.scale_pow2(-127), f32::MAX / 2f32.powi(127));
+        assert_eq!(1e-300f64.scale_pow2(2000).scale_pow2(-2000), 1e-300);
+    }
+}
