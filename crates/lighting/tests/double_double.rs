@@ -151,7 +151,8 @@ fn eps<V: Vector3>() -> f64 {
 }
 
 /// The type's smallest normal number: the absolute error allowed on top of the bound where a result
-/// underflows (x̂ⁿ below it, e.g. 0.5^217 in f32, is subnormal or zero).
+/// underflows (x̂ⁿ below it, e.g. 0.5^217 in f32, is subnormal or zero); in `shade`, times the factor
+/// (the attenuation) that multiplies such a product afterwards.
 fn tiny<V: Vector3>() -> f64 {
     if eps::<V>() == f64::EPSILON {
         f64::MIN_POSITIVE
@@ -220,7 +221,7 @@ fn check<T: Clone + Debug>(
     let config = Config {
         cases,
         source_file: Some(file!()),
-        failure_persistence: Some(Box::new(FileFailurePersistence::default())),
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
         ..Config::default()
     };
     if let Err(e) = TestRunner::new(config).run(&strategy, |t| one(&t)) {
@@ -621,12 +622,17 @@ fn attenuation_case<V: Vector3>(&(k, d): &([f64; 3], f64)) -> Outcome {
     Ok(Some(((Dd::from(got) - exact).abs().hi() / (eps::<V>() * exact.hi()), ATTENUATION_BOUND)))
 }
 
-#[test]
-fn attenuation_is_within_its_bound() {
+/// Coefficients 0, 0 … 2 or 10^[−6, 6] (not all zero); distances 1e-30 … 1e30 and 0 … 100.
+fn attenuation_strategy() -> impl Strategy<Value = ([f64; 3], f64)> {
     let coefficient = prop_oneof![Just(0.0), 0.0..2.0f64, (-6i32..=6).prop_map(|e| 10f64.powi(e))];
     let distance = prop_oneof![(-30i32..=30, 1.0..10.0f64).prop_map(|(e, m)| m * 10f64.powi(e)), 0.0..100.0f64];
-    let strategy = ([coefficient.clone(), coefficient.clone(), coefficient], distance)
-        .prop_filter("not [0, 0, 0]", |(k, _)| k.iter().any(|&x| x > 0.0));
+    ([coefficient.clone(), coefficient.clone(), coefficient], distance)
+        .prop_filter("not [0, 0, 0]", |(k, _)| k.iter().any(|&x| x > 0.0))
+}
+
+#[test]
+fn attenuation_is_within_its_bound() {
+    let strategy = attenuation_strategy();
     let mut adversarial = vec![];
     for k in [[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.5, 0.25], [1e-6, 1e-3, 1e3]] {
         for d in [0.0, 1e-30, 1e-20, 1e-10, 1e-5, 1.0, 1e5, 1e10, 1e15, 1e20, 1e30] {
@@ -690,6 +696,9 @@ fn shade_case<V: Vector3>(case: &ShadeCase) -> Outcome {
     let e = X3([Dd::from(0.0); 3]).sub(xp).unit();
     let ch = |v: V, i: usize| Dd::from(v.to_array()[i].to_f64());
     let mut scale = [0.0f64; 3];
+    // The absolute underflow allowance: a product below the smallest normal number (x̂ⁿ, C_l C_m n·l)
+    // may lose its digits before the attenuation multiplies it up.
+    let mut allowance = [tiny::<V>(); 3];
     let mut options: Vec<[Dd; 3]> = vec![[0, 1, 2].map(|i| ch(material.ambient, i) * ch(i_a, i))];
     for i in 0..3 {
         scale[i] = options[0][i].hi();
@@ -739,6 +748,7 @@ fn shade_case<V: Vector3>(case: &ShadeCase) -> Outcome {
             let cd = (ch(light.diffuse, i) * ch(material.diffuse, i)).hi();
             let cs = (ch(light.specular, i) * ch(material.specular, i)).hi();
             *s += att.hi() * (cd + cs * slope);
+            allowance[i] += tiny::<V>() * att.hi() * (cd + cs);
         }
     }
     let got = got.to_array().map(|c| Dd::from(c.to_f64()));
@@ -750,7 +760,7 @@ fn shade_case<V: Vector3>(case: &ShadeCase) -> Outcome {
         .map(|exact| {
             (0..3)
                 .map(|i| {
-                    let err = ((got[i] - exact[i]).abs().hi() - tiny::<V>()).max(0.0);
+                    let err = ((got[i] - exact[i]).abs().hi() - allowance[i]).max(0.0);
                     if scale[i] == 0.0 {
                         if err == 0.0 {
                             0.0
@@ -867,6 +877,14 @@ fn heavy_every_function_is_within_its_bound() {
     check("reflect_about", n, pair(), &[], |c, p| match p {
         Precision::F64 => reflect_case::<DVec3>(c),
         Precision::F32 => reflect_case::<Vec3>(c),
+    });
+    check("lambert", n, (colour(), colour(), pair()), &[], |c, p| match p {
+        Precision::F64 => lambert_case::<DVec3>(c),
+        Precision::F32 => lambert_case::<Vec3>(c),
+    });
+    check("attenuation", n, attenuation_strategy(), &[], |c, p| match p {
+        Precision::F64 => attenuation_case::<DVec3>(c),
+        Precision::F32 => attenuation_case::<Vec3>(c),
     });
     let strategy =
         (colour(), colour(), phong_geometry(), shininess()).prop_map(|(cl, cm, (n, l, e), sh)| (cl, cm, n, l, e, sh));
