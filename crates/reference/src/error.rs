@@ -22,6 +22,11 @@ pub enum RenderError {
          ±{limit} pixels; move the geometry closer to the view"
     )]
     OutsideGuardBand { triangle: usize, vertex: u32, x: f64, y: f64, limit: f64 },
+    #[error(
+        "the uniform `{field}` holds {value}, which is not finite; every uniform a conforming shader reads \
+         must be (scene files are validated so; a frame built by hand must be too)"
+    )]
+    NonFiniteUniform { field: String, value: f32 },
     #[error("lighting.count = {count}, but there are only 4 light slots")]
     LightCount { count: u32 },
     #[error("the image size {width}x{height} exceeds the limit of {limit} pixels on a side")]

@@ -17,6 +17,8 @@
 //! | mask | `mask.rs` | the visibility record | exemption flags |
 //!
 //! `pipeline.rs` runs them in order; `uniforms.rs` converts the f32 uniform blocks to `lighting`'s types.
+//! Beside the pipeline, `conditioning.rs` estimates from a frame alone whether f32 evaluation on a GPU
+//! legitimately loses more accuracy than a tolerance allows ([`conditioning`]).
 //!
 //! Bands run in parallel on rayon; each band draws its triangles in index order, so the image and mask
 //! do not depend on the thread count.
@@ -46,6 +48,7 @@
 //! No clipping (a vertex outside 0 ≤ z ≤ w, or w ≤ 0, is an error; x and y need no clipping within
 //! the guard band), no MSAA, no blending, no texture sampling, no derivatives, one draw per frame.
 
+mod conditioning;
 mod error;
 mod mask;
 mod options;
@@ -61,6 +64,7 @@ mod visibility;
 use glam::{DVec3, Vec3};
 use scene::Frame;
 
+pub use conditioning::{conditioning, Cause, Conditioning, CONDITIONING_SAFETY, COVERAGE_MARGIN_PIXELS};
 pub use error::RenderError;
 pub use mask::DEPTH_MARGIN_ULPS;
 pub use options::{Options, PhongNormal, Precision};
@@ -89,8 +93,10 @@ pub const GUARD_BAND_PIXELS: f64 = (setup::GUARD_BAND_SUBPIXELS / setup::SUBPIXE
 /// - Phong: p and the normal ([`PhongNormal`]) interpolated, n = normalize(interpolated), evaluated per pixel.
 ///
 /// Errors (never panics): a malformed mesh (normal count, index count, index out of range), a used
-/// vertex outside the depth range, non-finite or beyond the guard band, more than 4 lights, an image
-/// larger than [`MAX_DIMENSION`], or a thread pool that cannot be built.
+/// vertex outside the depth range, non-finite or beyond the guard band, more than 4 lights, a uniform
+/// that is not finite ([`RenderError::NonFiniteUniform`]), an image larger than [`MAX_DIMENSION`], or a
+/// thread pool that cannot be built. A NaN or infinite *normal* is not an error: it normalizes to zero,
+/// so the vertex gets the ambient term only (`lighting::normalize_or_zero`).
 pub fn render(frame: &Frame, options: &Options) -> Result<Render, RenderError> {
     let (width, height) = (frame.width, frame.height);
     if width > MAX_DIMENSION || height > MAX_DIMENSION {

@@ -23,6 +23,35 @@ fn vec3<V: Vector3>(v: [f32; 3]) -> V {
     V::from_f64s(v.map(f64::from))
 }
 
+/// Every uniform a conforming shader reads is finite: the transforms, I_a, the material, and the used
+/// light slots (the decoys past `count` may hold anything). A NaN there would make the colour NaN
+/// (NaN · 0 is NaN), so it is refused with the field's contract name instead.
+fn check_finite(u: &Uniforms) -> Result<(), RenderError> {
+    let t = &u.transforms;
+    let m = &u.material;
+    let mut fields: Vec<(String, Vec<f32>)> = vec![
+        ("transforms.model_view".into(), t.model_view.as_flattened().to_vec()),
+        ("transforms.projection".into(), t.projection.as_flattened().to_vec()),
+        ("transforms.normal_matrix".into(), t.normal_matrix.as_flattened().to_vec()),
+        ("lighting.ambient".into(), u.lighting.ambient.to_vec()),
+        ("material.ambient".into(), m.ambient.to_vec()),
+        ("material.diffuse".into(), m.diffuse.to_vec()),
+        ("material.specular".into(), m.specular.to_vec()),
+        ("material.shininess".into(), vec![m.shininess]),
+    ];
+    for (i, l) in u.lighting.lights[..u.lighting.count as usize].iter().enumerate() {
+        fields.push((format!("lighting.lights[{i}].position"), l.position.to_vec()));
+        fields.push((format!("lighting.lights[{i}].diffuse"), l.diffuse.to_vec()));
+        fields.push((format!("lighting.lights[{i}].specular"), l.specular.to_vec()));
+        fields.push((format!("lighting.lights[{i}].attenuation"), l.attenuation.to_vec()));
+    }
+    match fields.into_iter().find_map(|(field, xs)| xs.into_iter().find(|x| !x.is_finite()).map(|value| (field, value)))
+    {
+        Some((field, value)) => Err(RenderError::NonFiniteUniform { field, value }),
+        None => Ok(()),
+    }
+}
+
 impl<V: Vector3> ShadeInputs<V> {
     /// Converts `frame`'s uniforms. A directional light (w = 0) becomes
     /// `LightSource::Directional { direction: xyz }` (its attenuation field ignored), any other w a
@@ -32,6 +61,7 @@ impl<V: Vector3> ShadeInputs<V> {
         if lighting.count > 4 {
             return Err(RenderError::LightCount { count: lighting.count });
         }
+        check_finite(&frame.uniforms)?;
         let lights = lighting.lights[..lighting.count as usize]
             .iter()
             .map(|l| {
