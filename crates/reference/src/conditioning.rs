@@ -6,7 +6,8 @@
 //! # The estimate
 //! First-order propagation of one f32 rounding (ε = 2⁻²³, coefficient 1: a typical, not a worst-case,
 //! error) of the two quantities whose rounding the shading amplifies, at sample points of the surface
-//! (every vertex, and the point of every triangle nearest each positional light):
+//! (every vertex, a barycentric grid about 2 pixels apart inside each triangle, and the point of every
+//! triangle nearest each positional light):
 //! - the eye-space position p = M·(q, 1): δp = ε ‖|M| |(q, 1)|‖ (row-wise absolute values: the size of
 //!   the terms the f32 dot products add, so a large translation t gives δp ≈ ε|t| whatever the object's
 //!   size — the cancellation that f64 resolves and f32 cannot);
@@ -17,8 +18,10 @@
 //! central differences of `lighting::shade` (f64) at the sample: that captures how a light close to a
 //! far surface turns l and changes the attenuation, and how a high exponent sharpens the highlight,
 //! where they actually are. Added: the highlight's magnitude rounding — x = r·e ≈ 1 carries an absolute
-//! ε that xⁿ multiplies by n, so C_s att n ε per lit light — and 2ε of the colour for the rest of the
-//! arithmetic. The colour error is the worst sample's sum; the position error is the largest δp of a
+//! ε that xⁿ multiplies by n, so C_s att n ε per lit light; the specular guard [n·l > 0], whose side
+//! rounding decides where |n·l| is within [`GUARD_MARGIN`]× its f32 error (ε + δn + δp/d): the whole
+//! specular term there (a light in the plane of a flat surface); and 2ε of the colour for the rest of
+//! the arithmetic. The colour error is the worst sample's sum; the position error is the largest δp of a
 //! vertex in pixels (the projection's scale at the vertex).
 //!
 //! Measured on lavapipe and llvmpipe (`tests/adversarial_gpu.rs`) the actual error stays below ~1.2×
@@ -49,6 +52,15 @@ pub const COVERAGE_MARGIN_PIXELS: f64 = COVERAGE_MARGIN_SUBPIXELS as f64 / SUBPI
 /// shininess 2000 it is ~0.2×. The catalog's largest estimate, 9.4e-6 (high-shininess, n = 200), stays
 /// 2.6× below the flag at the f32 tolerance.
 pub const CONDITIONING_SAFETY: f64 = 4.0;
+
+/// Interior samples of a triangle are spaced about this many pixels apart on screen ...
+const INTERIOR_SPACING_PX: f64 = 2.0;
+/// ... with at most this many steps along an edge (so at most 42 samples per triangle).
+const INTERIOR_STEPS: f64 = 8.0;
+
+/// How many times its estimated f32 error |n·l| may be for the specular guard [n·l > 0] to count as
+/// decided by rounding: the estimate is a typical error, the worst runs a few times above it.
+const GUARD_MARGIN: f64 = 4.0;
 
 /// The position estimate flags a frame once it reaches 1/`COVERAGE_SAFETY` of the coverage margin.
 const COVERAGE_SAFETY: f64 = 2.0;
@@ -106,6 +118,12 @@ pub enum Cause {
         /// The colour error this causes.
         colour_error: f64,
     },
+    /// A light lies (nearly) in the plane of the surface: the specular term's guard n·l > 0 is decided
+    /// by rounding, and a GPU may switch the highlight off where the reference has it, or on.
+    GrazingLight {
+        /// The specular term that may switch.
+        colour_error: f64,
+    },
     /// The frame cannot be shaded at all (see [`crate::RenderError`]); nothing can be estimated.
     Unrenderable {
         /// The render error.
@@ -120,7 +138,8 @@ impl Cause {
             Cause::Coverage { error_px, .. } => error_px * COVERAGE_SAFETY / COVERAGE_MARGIN_PIXELS,
             Cause::PositionRounding { colour_error, .. }
             | Cause::NormalMatrix { colour_error, .. }
-            | Cause::Shininess { colour_error, .. } => colour_error * CONDITIONING_SAFETY / max_abs,
+            | Cause::Shininess { colour_error, .. }
+            | Cause::GrazingLight { colour_error } => colour_error * CONDITIONING_SAFETY / max_abs,
             Cause::Unrenderable { .. } => f64::INFINITY,
         }
     }
@@ -148,6 +167,10 @@ impl std::fmt::Display for Cause {
             Cause::Shininess { shininess, colour_error } => write!(
                 f,
                 "shininess {shininess} amplifies the rounding of r·e at the highlight (colour error ~{colour_error:.2e})"
+            ),
+            Cause::GrazingLight { colour_error } => write!(
+                f,
+                "a light lies in the plane of the surface, so rounding decides whether the highlight is on (colour error ~{colour_error:.2e})"
             ),
             Cause::Unrenderable { reason } => write!(f, "the frame cannot be shaded: {reason}"),
         }
@@ -215,8 +238,8 @@ struct Sample {
     dn: f64,
 }
 
-/// The samples at the vertices, with each vertex's pixels per eye-space unit.
-fn vertex_samples(frame: &Frame) -> Vec<(Sample, f64)> {
+/// The samples at the vertices, with each vertex's pixels per eye-space unit and window position.
+fn vertex_samples(frame: &Frame) -> Vec<(Sample, f64, [f64; 2])> {
     let t = &frame.uniforms.transforms;
     let m = DMat4::from_cols_array_2d(&t.model_view.map(widen));
     let abs_m = DMat4::from_cols_array_2d(&t.model_view.map(|c| widen(c).map(f64::abs)));
@@ -240,8 +263,12 @@ fn vertex_samples(frame: &Frame) -> Vec<(Sample, f64)> {
             let clip = proj * DVec4::from((p, 1.0));
             let ndc = (clip.x / clip.w).abs().max((clip.y / clip.w).abs());
             let px_per_unit = px / clip.w.abs() * (1.0 + ndc);
+            let window = [
+                (clip.x / clip.w * 0.5 + 0.5) * f64::from(frame.width),
+                (0.5 - clip.y / clip.w * 0.5) * f64::from(frame.height),
+            ];
             let sample = Sample { p, n: normalize_or_zero(k * n), dp, dn: GPU_EPSILON * (1.0 + amplification) };
-            (sample, px_per_unit)
+            (sample, px_per_unit, window)
         })
         .collect()
 }
@@ -252,12 +279,13 @@ struct Estimate {
     position: f64,
     normal: f64,
     highlight: f64,
+    grazing: f64,
     rest: f64,
 }
 
 impl Estimate {
     fn total(&self) -> f64 {
-        let t = self.position + self.normal + self.highlight + self.rest;
+        let t = self.position + self.normal + self.highlight + self.grazing + self.rest;
         if t.is_nan() {
             f64::INFINITY
         } else {
@@ -303,27 +331,29 @@ fn estimate(inputs: &ShadeInputs<DVec3>, s: &Sample, lights: &[(DVec3, [f64; 3])
         g * s.dn
     };
     let shininess = inputs.material.shininess;
-    let specular = if inputs.terms.specular { max_channel(inputs.material.specular) } else { 0.0 };
-    let highlight = inputs
-        .lights
-        .iter()
-        .map(|light| {
-            let (l, att) = match light.source {
-                LightSource::Directional { direction } => (normalize_or_zero(-direction), 1.0),
-                LightSource::Positional { position, attenuation: k } => {
-                    let d = position.distance(s.p);
-                    let att = if inputs.terms.attenuation { lighting::attenuation(k, d) } else { 1.0 };
-                    (normalize_or_zero(position - s.p), att)
-                }
-            };
-            if s.n.dot(l) > 0.0 {
-                att * max_channel(light.specular) * specular * shininess * GPU_EPSILON
-            } else {
-                0.0
+    let e = normalize_or_zero(-s.p);
+    let (mut highlight, mut grazing) = (0.0, 0.0);
+    for light in &inputs.lights {
+        let (l, att, dl) = match light.source {
+            LightSource::Directional { direction } => (normalize_or_zero(-direction), 1.0, GPU_EPSILON),
+            LightSource::Positional { position, attenuation: k } => {
+                let d = position.distance(s.p);
+                let att = if inputs.terms.attenuation { lighting::attenuation(k, d) } else { 1.0 };
+                (normalize_or_zero(position - s.p), att, GPU_EPSILON + s.dp / d)
             }
-        })
-        .sum();
-    Estimate { position, normal, highlight, rest: 2.0 * GPU_EPSILON * max_channel(colour) }
+        };
+        let c_s = if inputs.terms.specular { max_channel(light.specular * inputs.material.specular) } else { 0.0 };
+        let nl = s.n.dot(l);
+        if nl > 0.0 {
+            highlight += att * c_s * shininess * GPU_EPSILON;
+        }
+        // The guard [n·l > 0]: within f32's error of n·l a GPU may decide it the other way, and the
+        // specular term jumps by its whole value (a light in the plane of a flat surface).
+        if s.n != DVec3::ZERO && nl.abs() <= GUARD_MARGIN * (GPU_EPSILON + s.dn + dl) {
+            grazing += att * c_s * lighting::reflect_about(l, s.n).dot(e).max(0.0).powf(shininess);
+        }
+    }
+    Estimate { position, normal, highlight, grazing, rest: 2.0 * GPU_EPSILON * max_channel(colour) }
 }
 
 /// Estimates whether f32 evaluation of `frame` on a GPU legitimately differs from the reference by
@@ -361,15 +391,36 @@ pub fn conditioning(frame: &Frame, max_abs: f32) -> Conditioning {
         .collect();
     // The vertices, and each triangle's point nearest each positional light where that is inside it
     // (nearer than its vertices), with the nearest vertex's normal and the triangle's largest δp, δn.
-    let mut samples: Vec<Sample> = verts.iter().map(|(s, _)| *s).collect();
-    for (at, _) in &lights {
-        for t in &triangles {
-            let [a, b, c] = t.map(|i| verts[i].0);
-            let closest = closest_point(*at, a.p, b.p, c.p);
-            let nearest = [a, b, c].into_iter().min_by(|u, v| u.p.distance(*at).total_cmp(&v.p.distance(*at)));
+    let mut samples: Vec<Sample> = verts.iter().map(|(s, ..)| *s).collect();
+    for t in &triangles {
+        let [a, b, c] = t.map(|i| verts[i]);
+        let dp = a.0.dp.max(b.0.dp).max(c.0.dp);
+        let dn = a.0.dn.max(b.0.dn).max(c.0.dn);
+        // Inside the triangle, a barycentric grid about every INTERIOR_SPACING_PX pixels on screen (at
+        // most INTERIOR_STEPS per edge), with the normal interpolated as Phong does: a light's effect
+        // between the vertices of a coarse mesh (a terminator, a highlight) is sampled too.
+        let side = [(a.2, b.2), (b.2, c.2), (c.2, a.2)]
+            .iter()
+            .map(|(u, v)| (u[0] - v[0]).hypot(u[1] - v[1]))
+            .fold(0.0, f64::max);
+        let steps = (side / INTERIOR_SPACING_PX).ceil().clamp(1.0, INTERIOR_STEPS) as u32;
+        for i in 0..=steps {
+            for j in 0..=(steps - i) {
+                let k = steps - i - j;
+                if i == steps || j == steps || k == steps {
+                    continue;
+                }
+                let w = [i, j, k].map(|x| f64::from(x) / f64::from(steps));
+                let p = a.0.p * w[0] + b.0.p * w[1] + c.0.p * w[2];
+                let n = normalize_or_zero(a.0.n * w[0] + b.0.n * w[1] + c.0.n * w[2]);
+                samples.push(Sample { p, n, dp, dn });
+            }
+        }
+        // The point nearest each positional light, where that is inside the triangle.
+        for (at, _) in &lights {
+            let closest = closest_point(*at, a.0.p, b.0.p, c.0.p);
+            let nearest = [a.0, b.0, c.0].into_iter().min_by(|u, v| u.p.distance(*at).total_cmp(&v.p.distance(*at)));
             if let Some(nearest) = nearest.filter(|v| closest.distance(*at) < v.p.distance(*at)) {
-                let dp = a.dp.max(b.dp).max(c.dp);
-                let dn = a.dn.max(b.dn).max(c.dn);
                 samples.push(Sample { p: closest, n: nearest.n, dp, dn });
             }
         }
@@ -407,6 +458,8 @@ pub fn conditioning(frame: &Frame, max_abs: f32) -> Conditioning {
     }
     let (highlight, _) = worst(|e| e.highlight);
     causes.push(Cause::Shininess { shininess: inputs.material.shininess, colour_error: highlight });
+    let (grazing, _) = worst(|e| e.grazing);
+    causes.push(Cause::GrazingLight { colour_error: grazing });
 
     let used = |i: &u32| verts.get(*i as usize);
     let (position_error_px, eye_distance) = frame
@@ -414,7 +467,7 @@ pub fn conditioning(frame: &Frame, max_abs: f32) -> Conditioning {
         .indices
         .iter()
         .filter_map(used)
-        .fold((0.0f64, 0.0f64), |(e, d), (s, px)| (e.max(s.dp * px), d.max(s.p.length())));
+        .fold((0.0f64, 0.0f64), |(e, d), (s, px, _)| (e.max(s.dp * px), d.max(s.p.length())));
     causes.push(Cause::Coverage { error_px: position_error_px, eye_distance });
 
     // NaN counts as reaching the flag.
@@ -429,6 +482,7 @@ pub fn conditioning(frame: &Frame, max_abs: f32) -> Conditioning {
             Cause::PositionRounding { eye_distance, nearest_light: None, colour_error: position },
             Cause::NormalMatrix { amplification: 0.0, colour_error: normal },
             Cause::Shininess { shininess: inputs.material.shininess, colour_error: highlight },
+            Cause::GrazingLight { colour_error: grazing },
         ]
         .into_iter()
         .max_by(|a, b| a.severity(max_abs).total_cmp(&b.severity(max_abs)));

@@ -29,7 +29,7 @@ use shadecheck_reference::{conditioning, render, Cause, Options, Precision, Rend
 const F32_TARGET_MAX_ABS: f32 = 1e-4;
 
 const CASES: u32 = 48;
-const HEAVY_CASES: u32 = 2000;
+const HEAVY_CASES: u32 = 10_000;
 
 /// The generated mesh: a built-in shape, or an OBJ (in memory) of one hostile triangle pair.
 #[derive(Clone, Debug)]
@@ -325,9 +325,6 @@ fn check_case(spec: &Spec, tally: &Tally) -> Result<(), TestCaseError> {
     let conditioned = conditioning(&frame, F32_TARGET_MAX_ABS);
     if conditioned.ill_conditioned {
         tally.flagged.fetch_add(1, Ordering::Relaxed);
-        if std::env::var("DEBUG_COND").is_ok() {
-            println!("FLAG {:?} {:?}", conditioned.causes.first(), spec.mesh);
-        }
     }
     for model in ShadingModel::ALL {
         let r64 = render(&frame, &Options::new(model));
@@ -372,7 +369,7 @@ fn adversarial_scenes_render_finite_and_f32_error_is_predicted() {
 }
 
 #[test]
-#[ignore = "the heavy configuration: 2000 scenes"]
+#[ignore = "the heavy configuration: 10 000 scenes (about 30 s)"]
 fn heavy_adversarial_scenes() {
     run(HEAVY_CASES);
 }
