@@ -14,10 +14,10 @@
 //! - the normal K·n: δn = ε (1 + ‖|K| |n|‖ / ‖K n‖) (large only where K's columns nearly cancel: a
 //!   sheared, near-singular model-view; rotation × scale, however non-uniform, keeps it ≈ 2ε).
 //!
-//! Each is multiplied by the colour's sensitivity to it, |∂colour/∂p| and |∂colour/∂n|, measured by
-//! central differences of `lighting::shade` (f64) at the sample: that captures how a light close to a
-//! far surface turns l and changes the attenuation, and how a high exponent sharpens the highlight,
-//! where they actually are. Added: the highlight's magnitude rounding — x = r·e ≈ 1 carries an absolute
+//! Each error is applied to the sample — p moved by ±δp along each axis, n turned by ±δn — and the
+//! largest change of `lighting::shade` (f64) is its colour error: that captures how a light close to a
+//! far surface turns l and changes the attenuation, how a high exponent sharpens the highlight, and a
+//! kink within δp (max(n·l, 0) with the light in the surface's plane), where they actually are. Added: the highlight's magnitude rounding — x = r·e ≈ 1 carries an absolute
 //! ε that xⁿ multiplies by n, so C_s att n ε per lit light; the specular guard [n·l > 0], whose side
 //! rounding decides where |n·l| is within [`GUARD_MARGIN`]× its f32 error (ε + δn + δp/d): the whole
 //! specular term there (a light in the plane of a flat surface); and 2ε of the colour for the rest of
@@ -57,6 +57,10 @@ pub const CONDITIONING_SAFETY: f64 = 4.0;
 const INTERIOR_SPACING_PX: f64 = 2.0;
 /// ... with at most this many steps along an edge (so at most 42 samples per triangle).
 const INTERIOR_STEPS: f64 = 8.0;
+
+/// How many times its estimated error away a kink of the colour (max(n·l, 0), max(r·e, 0)) is still
+/// taken to be crossable by rounding.
+const KINK_REACH: f64 = 8.0;
 
 /// How many times its estimated f32 error |n·l| may be for the specular guard [n·l > 0] to count as
 /// decided by rounding: the estimate is a typical error, the worst runs a few times above it.
@@ -298,37 +302,32 @@ fn max_channel(v: DVec3) -> f64 {
     v.abs().max_element()
 }
 
-/// The estimate at one sample: |∂c/∂p| δp + |∂c/∂n| δn by central differences, the highlight's
-/// magnitude rounding, and 2ε of the colour.
+/// The estimate at one sample: the colour's change when p moves by δp and n turns by δn, the
+/// highlight's magnitude rounding, the specular guard, and 2ε of the colour.
 fn estimate(inputs: &ShadeInputs<DVec3>, s: &Sample, lights: &[(DVec3, [f64; 3])]) -> Estimate {
     let colour = inputs.shade(s.p, s.n);
-    // The step: 1e-5 of the smallest length the colour varies over (the eye distance, the distance to a
-    // positional light), so the difference quotient is the derivative to ~1e-5.
+    // The colour moved by the rounding itself: p displaced by ±δp along each axis, n turned by ±δn
+    // about two tangents. Displacing by the error (not by an infinitesimal step) also catches a kink
+    // within it, such as max(n·l, 0) of a light in the surface's plane; a kink up to KINK_REACH× farther
+    // counts with the change past it, scaled back (the rounding is typical, the worst few times more).
     let reach = lights.iter().map(|(at, _)| at.distance(s.p)).fold(s.p.length(), f64::min);
+    let moved = |p: DVec3, n: DVec3| max_channel(inputs.shade(p, n) - colour);
     let position = if reach > 0.0 {
-        let h = 1e-5 * reach;
-        let g = [DVec3::X, DVec3::Y, DVec3::Z]
-            .iter()
-            .map(|&axis| max_channel(inputs.shade(s.p + axis * h, s.n) - inputs.shade(s.p - axis * h, s.n)) / (2.0 * h))
-            .fold(0.0, f64::max);
-        g * s.dp
+        let axes = [DVec3::X, DVec3::Y, DVec3::Z, -DVec3::X, -DVec3::Y, -DVec3::Z];
+        let at = |scale: f64| axes.iter().map(|&axis| moved(s.p + axis * (s.dp * scale), s.n)).fold(0.0, f64::max);
+        at(1.0).max(at(KINK_REACH) / KINK_REACH)
     } else {
         f64::INFINITY
     };
     let normal = if s.n == DVec3::ZERO {
         0.0
     } else {
-        let h = 1e-5;
         let t1 = s.n.any_orthonormal_vector();
         let t2 = s.n.cross(t1);
-        let g = [t1, t2]
-            .iter()
-            .map(|&t| {
-                let (plus, minus) = ((s.n + t * h).normalize(), (s.n - t * h).normalize());
-                max_channel(inputs.shade(s.p, plus) - inputs.shade(s.p, minus)) / (2.0 * h)
-            })
-            .fold(0.0, f64::max);
-        g * s.dn
+        let at = |scale: f64| {
+            [t1, t2, -t1, -t2].iter().map(|&t| moved(s.p, (s.n + t * (s.dn * scale)).normalize())).fold(0.0, f64::max)
+        };
+        at(1.0).max(at(KINK_REACH) / KINK_REACH)
     };
     let shininess = inputs.material.shininess;
     let e = normalize_or_zero(-s.p);
