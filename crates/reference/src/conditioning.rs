@@ -6,8 +6,8 @@
 //! # The estimate
 //! First-order propagation of one f32 rounding (ε = 2⁻²³, coefficient 1: a typical, not a worst-case,
 //! error) of the two quantities whose rounding the shading amplifies, at sample points of the surface
-//! (every vertex, a barycentric grid about 2 pixels apart inside each triangle, and the point of every
-//! triangle nearest each positional light):
+//! (every vertex, a barycentric grid about 3 pixels apart inside each front-facing triangle, and its
+//! point nearest each positional light):
 //! - the eye-space position p = M·(q, 1): δp = ε ‖|M| |(q, 1)|‖ (row-wise absolute values: the size of
 //!   the terms the f32 dot products add, so a large translation t gives δp ≈ ε|t| whatever the object's
 //!   size — the cancellation that f64 resolves and f32 cannot);
@@ -54,7 +54,7 @@ pub const COVERAGE_MARGIN_PIXELS: f64 = COVERAGE_MARGIN_SUBPIXELS as f64 / SUBPI
 pub const CONDITIONING_SAFETY: f64 = 4.0;
 
 /// Interior samples of a triangle are spaced about this many pixels apart on screen ...
-const INTERIOR_SPACING_PX: f64 = 2.0;
+const INTERIOR_SPACING_PX: f64 = 3.0;
 /// ... with at most this many steps along an edge (so at most 42 samples per triangle).
 const INTERIOR_STEPS: f64 = 8.0;
 
@@ -393,9 +393,13 @@ pub fn conditioning(frame: &Frame, max_abs: f32) -> Conditioning {
     let mut samples: Vec<Sample> = verts.iter().map(|(s, ..)| *s).collect();
     for t in &triangles {
         let [a, b, c] = t.map(|i| verts[i]);
+        // A triangle facing away from the eye is culled: nothing inside it is ever shaded.
+        if (b.0.p - a.0.p).cross(c.0.p - a.0.p).dot(-a.0.p) <= 0.0 {
+            continue;
+        }
         let dp = a.0.dp.max(b.0.dp).max(c.0.dp);
         let dn = a.0.dn.max(b.0.dn).max(c.0.dn);
-        // Inside the triangle, a barycentric grid about every INTERIOR_SPACING_PX pixels on screen (at
+        // Inside the triangle, a barycentric grid every INTERIOR_SPACING_PX pixels or so on screen (at
         // most INTERIOR_STEPS per edge), with the normal interpolated as Phong does: a light's effect
         // between the vertices of a coarse mesh (a terminator, a highlight) is sampled too.
         let side = [(a.2, b.2), (b.2, c.2), (c.2, a.2)]
