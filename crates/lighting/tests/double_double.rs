@@ -51,6 +51,18 @@
 //!   rescaling) errs by 3.5u, the attenuation by 12u = 6ε; the products by att and the sum over ≤ 2
 //!   lights add ≤ 3ε. The largest coefficient is the specular's 32 (the others sum to ≤ 17.3): 35.
 //!   The guard n·l > 0 is again either side within |n·l| ≤ 8ε.
+//!
+//! # Measured (the heavy run, ~400 000 cases per function and precision)
+//! | function | f64 worst | f32 worst | bound |
+//! |---|---|---|---|
+//! | normalize | 1.38 | 1.13 | 3 |
+//! | face_normal (ulps of 1/sin θ) | 1.33 | 1.13 | 10 |
+//! | normal_matrix (ulps of S_j; bound at r ≈ 1) | 3.13 | 2.73 | 4 + 8/r |
+//! | reflect_about | 2.01 | 2.10 | 5 |
+//! | lambert | 1.49 | 1.57 | 3 |
+//! | attenuation | 1.70 | 1.48 | 3 |
+//! | phong_specular | 2.03 | 1.94 | 10 |
+//! | shade | 3.69 | 2.54 | 35 |
 
 use std::cell::RefCell;
 use std::fmt::Debug;
