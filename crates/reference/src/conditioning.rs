@@ -55,8 +55,8 @@ pub const CONDITIONING_SAFETY: f64 = 4.0;
 
 /// Interior samples of a triangle are spaced about this many pixels apart on screen ...
 const INTERIOR_SPACING_PX: f64 = 3.0;
-/// ... with at most this many steps along an edge (so at most 42 samples per triangle).
-const INTERIOR_STEPS: f64 = 8.0;
+/// ... with at most this many steps along an edge (so at most 150 samples per triangle).
+const INTERIOR_STEPS: f64 = 16.0;
 
 /// How many times its estimated error away a kink of the colour (max(n·l, 0), max(r·e, 0)) is still
 /// taken to be crossable by rounding.
@@ -406,7 +406,15 @@ pub fn conditioning(frame: &Frame, max_abs: f32) -> Conditioning {
             .iter()
             .map(|(u, v)| (u[0] - v[0]).hypot(u[1] - v[1]))
             .fold(0.0, f64::max);
-        let steps = (side / INTERIOR_SPACING_PX).ceil().clamp(1.0, INTERIOR_STEPS) as u32;
+        // Near a positional light the colour varies over the light's distance d, in space rather than on
+        // screen (a light at a silhouette, over triangles seen edge-on): also about d apart there.
+        let side_3d =
+            [(a.0.p, b.0.p), (b.0.p, c.0.p), (c.0.p, a.0.p)].iter().map(|(u, v)| u.distance(*v)).fold(0.0, f64::max);
+        let near_light = lights
+            .iter()
+            .map(|(at, _)| at.distance(closest_point(*at, a.0.p, b.0.p, c.0.p)))
+            .fold(f64::INFINITY, f64::min);
+        let steps = (side / INTERIOR_SPACING_PX).max(side_3d / near_light).ceil().clamp(1.0, INTERIOR_STEPS) as u32;
         for i in 0..=steps {
             for j in 0..=(steps - i) {
                 let k = steps - i - j;

@@ -1,6 +1,6 @@
 //! Whole scenes built to be numerically hostile, through the real path: scene text → validation →
 //! `Frame` → reference render, in f64 and in the f32 shading of the precision study. Generated: vectors
-//! and world translations up to 1e7, eye-space distances up to 10⁴ times the object (narrow fields of
+//! and world translations up to 1e30, eye-space distances up to 10⁴ times the object (narrow fields of
 //! view), non-uniform scales 10⁻⁴ … 10⁴ per axis, needle and near-zero-area OBJ triangles, positional
 //! lights 10⁻⁶ … 10¹² object sizes from the surface, all kinds of attenuation, shininess 1 … 10⁴.
 //!
@@ -248,7 +248,7 @@ fn spec() -> impl Strategy<Value = Spec> {
         [pow10(-4.0..=4.0), pow10(-4.0..=4.0), pow10(-4.0..=4.0)],
         [pow10(-1.0..=1.0), pow10(-1.0..=1.0), pow10(-1.0..=1.0)],
     ];
-    let translate = prop_oneof![Just(0.0), pow10(0.0..=7.0)];
+    let translate = prop_oneof![Just(0.0), pow10(0.0..=7.0), pow10(7.0..=30.0)];
     (
         (mesh, scale, unit(), -180.0..180.0f64, translate, unit()),
         (pow10(0.4..=4.4), unit(), prop::collection::vec(light(), 1..=3)),
@@ -277,7 +277,8 @@ fn spec() -> impl Strategy<Value = Spec> {
 
 /// The kinds of error validation may answer a generated scene with: placement and range problems that
 /// the generator provokes on purpose (a view too narrow for f32, a scale flatter than
-/// `scene::MIN_SCALE_RATIO`, a light too far for f32 squares, a needle whose normals cancel).
+/// `scene::MIN_SCALE_RATIO`, a light too far for f32 squares, a needle whose normals cancel, a camera
+/// whose eye and target coincide once a translation of 1e30 swallows their distance).
 fn expected_rejection(kind: &ErrorKind) -> bool {
     matches!(
         kind,
@@ -288,6 +289,7 @@ fn expected_rejection(kind: &ErrorKind) -> bool {
             | ErrorKind::SingularModel { .. }
             | ErrorKind::DegenerateNormal { .. }
             | ErrorKind::OutOfRange { .. }
+            | ErrorKind::Camera { .. }
     )
 }
 
