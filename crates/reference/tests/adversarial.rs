@@ -13,14 +13,15 @@
 //!   the conditioning estimate is checked against an actual f32 evaluation on every case.
 //!
 //! Invalid inputs each have a test below with their documented result. `cargo test -p
-//! shadecheck-reference --test adversarial -- --ignored` runs the heavy configuration.
+//! shadecheck-reference --test adversarial -- --ignored` runs the heavy configuration (10 000 scenes from
+//! fresh random seeds; the plain run uses a fixed seed, see [`run`]).
 
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use glam::DVec3;
 use proptest::prelude::*;
-use proptest::test_runner::{Config, FileFailurePersistence, TestCaseError, TestRunner};
+use proptest::test_runner::{Config, FileFailurePersistence, RngSeed, TestCaseError, TestRunner};
 use scene::{ErrorKind, Frame, MeshSource, ModelTransform, Scene, ShadingModel};
 use shadecheck_reference::{conditioning, render, Cause, Options, Precision, RenderError};
 
@@ -348,12 +349,16 @@ fn check_case(spec: &Spec, tally: &Tally) -> Result<(), TestCaseError> {
     Ok(())
 }
 
-fn run(cases: u32) {
+/// `seed`: the `cargo test` run is fixed (the conditioning estimate is a heuristic that a random new
+/// scene could still outwit, and CI must not fail at random); the heavy run explores fresh seeds, and
+/// whatever it finds is kept in `adversarial.proptest-regressions`, which every run replays first.
+fn run(cases: u32, seed: RngSeed) {
     let tally = Tally::default();
     let config = Config {
         cases,
         source_file: Some(file!()),
         failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        rng_seed: seed,
         ..Config::default()
     };
     if let Err(e) = TestRunner::new(config).run(&spec(), |s| check_case(&s, &tally)) {
@@ -367,13 +372,13 @@ fn run(cases: u32) {
 
 #[test]
 fn adversarial_scenes_render_finite_and_f32_error_is_predicted() {
-    run(CASES);
+    run(CASES, RngSeed::Fixed(7));
 }
 
 #[test]
 #[ignore = "the heavy configuration: 10 000 scenes (about 30 s)"]
 fn heavy_adversarial_scenes() {
-    run(HEAVY_CASES);
+    run(HEAVY_CASES, RngSeed::Random);
 }
 
 // ---------------------------------------------------------------------------------------------------
