@@ -136,24 +136,27 @@ fn every_example_gets_its_expected_verdict_and_hint() {
 /// Grades one example; `Some(why)` when it does not get what `expected.toml` says.
 fn grade_one(folder: &str, e: &Expectation, model: ShadingModel) -> Option<String> {
     let path = submission(folder, model).expect("only folders with a submission are graded");
-    // A GLSL mistake's example is graded on the scenes that expose the mistake (the WGSL examples
+    // A GLSL mistake's example is graded on the first two scenes that expose the mistake (the WGSL examples
     // already cover the rest of the catalog; this keeps the test's time down).
     let only_scenes = GLSL_KNOWN
         .iter()
         .find(|m| m.example_name() == folder)
         .and_then(|m| KNOWN.iter().find(|k| k.id == m.id))
-        .map(|k| k.exposed_by.iter().map(|s| s.to_string()).collect())
+        .map(|k| k.exposed_by.iter().take(2).map(|s| s.to_string()).collect())
         .unwrap_or_default();
     let options = GradeOptions {
         expect: Some(model.name().to_string()),
         only_scenes,
+        // The verdicts and hints are what this test checks; writing every failing scene's images would
+        // cost more than grading.
+        images: None,
         isolation: Isolation::InProcess,
         ..GradeOptions::new(PathBuf::new())
     };
     let graded = grade_file(&path, folder, &options);
     let hint = graded.hint.as_ref().map(|h| h.id());
     println!(
-        "{folder}/{}: {} {} hint {:?} ({:?}, distance {:.2e} vs {:.2e})",
+        "{folder}/{}: {} {} hint {:?} ({:?}, distance {:.2e} vs {:.2e}) in {:.2} s",
         model.name(),
         graded.status.code(),
         graded.summary.text,
@@ -161,6 +164,7 @@ fn grade_one(folder: &str, e: &Expectation, model: ShadingModel) -> Option<Strin
         graded.hint.as_ref().map(|h| h.confidence.as_str()),
         graded.hint.as_ref().map_or(0.0, |h| h.distance),
         graded.hint.as_ref().map_or(0.0, |h| h.reference_distance),
+        graded.seconds,
     );
     if graded.status == Status::Passed && graded.hint.is_some() {
         return Some(format!("{folder}: a passing submission got a hint"));

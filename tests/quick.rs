@@ -1,70 +1,29 @@
-//! `grade --quick` grades on the scenes of `docs/quick-scenes.txt` only: every known mistake, made in
-//! each model answer it applies to, must still be caught on one of them with a margin of at least 10×
-//! the widest tolerance, on every adapter (the criterion `shadecheck measure` chose them by). Without an
-//! adapter the test prints one line and passes, unless `SHADECHECK_REQUIRE_GPU=1`.
+//! `grade --quick` grades on the scenes of `docs/quick-scenes.txt` only: every known mistake must still
+//! be caught on one of them with a margin of at least 10× the widest tolerance, on every adapter (the
+//! criterion `shadecheck measure` chose them by).
 
 use std::path::PathBuf;
 
-use grade::{conform, Expected, Perceptual, ShaderPair};
-use scene::ShadingModel;
-
+/// Every known mistake lists a quick scene among the scenes that expose it (`exposed_by`), and
+/// `tests/conformance.rs::a_wrong_shader_is_rejected` renders every mistake, in every model it applies
+/// to, on every `exposed_by` scene and adapter and holds each to a margin of 10× the widest tolerance —
+/// so each is caught on the quick scenes without rendering anything twice here.
 #[test]
-fn every_mistake_is_caught_on_the_quick_scenes() {
-    let adapters = gpu::adapters();
-    if adapters.is_empty() {
-        assert!(
-            !std::env::var("SHADECHECK_REQUIRE_GPU").is_ok_and(|v| v == "1"),
-            "SHADECHECK_REQUIRE_GPU=1 but no adapter"
-        );
-        println!("GPU test skipped: no wgpu adapter found");
-        return;
-    }
+fn every_mistake_is_exposed_by_a_quick_scene() {
     let quick = grade::quick::scenes();
-    let cases: Vec<golden::Case> =
-        golden::builtin_cases().expect("the catalog loads").into_iter().filter(|c| quick.contains(&c.scene)).collect();
-    assert_eq!(cases.len(), 2 * quick.len(), "every quick scene is in the catalog, with both models");
-    let expected = Expected::prepare(cases, None).expect("the reference renders the quick scenes");
-    let widest = grade::F16_TARGET_MAX_ABS.max(grade::F32_TARGET_MAX_ABS);
-    let artifacts = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/shadecheck/quick");
-    let mut failures = Vec::new();
-    for adapter in &adapters {
-        let gpu = gpu::Gpu::open(adapter).unwrap_or_else(|e| panic!("{adapter}: cannot open: {e}"));
-        for mistake in grade::mistakes::KNOWN {
-            for &model in mistake.models {
-                let (path, source) = shaders::reference(model);
-                let mut pair = ShaderPair::project();
-                let wrong = (format!("{path} with {}", mistake.id), mistake.apply(source).expect("it applies"));
-                match model {
-                    ShadingModel::Gouraud => pair.gouraud = wrong,
-                    ShadingModel::Phong => pair.phong = wrong,
-                }
-                let ours: Vec<Expected> = expected.iter().filter(|e| e.case.model == model).cloned().collect();
-                let results = conform(&ours, &gpu, &pair, &artifacts, Perceptual::Never);
-                // The best margin over the quick scenes (a NaN image is infinitely wrong).
-                let (best, scene) = results
-                    .iter()
-                    .map(|r| {
-                        let c = r.reference.as_ref().expect("compared with the reference");
-                        let margin = if c.non_finite > 0 { f32::INFINITY } else { c.max_error() / widest };
-                        (if r.verdict.passed() { 0.0 } else { margin }, r.scene.clone())
-                    })
-                    .max_by(|a, b| a.0.total_cmp(&b.0))
-                    .expect("at least one quick scene");
-                println!("{} ({model}) on {adapter}: best quick scene {scene}, margin {best:.1}x", mistake.id);
-                if best < 10.0 {
-                    failures.push(format!(
-                        "{adapter}: {} ({model}) is caught on no quick scene ({best:.1}x on {scene})",
-                        mistake.id
-                    ));
-                }
-            }
-        }
+    let catalog: Vec<String> =
+        golden::builtin_cases().expect("the catalog loads").into_iter().map(|c| c.scene).collect();
+    for scene in &quick {
+        assert!(catalog.contains(scene), "the quick scene {scene} is not in the catalog");
     }
-    assert!(
-        failures.is_empty(),
-        "{}\nre-run `cargo run --release -- measure --out docs/` to choose the quick scenes again",
-        failures.join("\n")
-    );
+    for mistake in grade::mistakes::KNOWN {
+        assert!(
+            mistake.exposed_by.iter().any(|s| quick.iter().any(|q| q == s)),
+            "{} is exposed by no quick scene ({:?}); re-run `cargo run --release -- measure --out docs/`",
+            mistake.id,
+            mistake.exposed_by
+        );
+    }
 }
 
 /// `grade --quick` grades the quick scenes and no other; `--quick` with `--scene` is refused.
