@@ -10,7 +10,7 @@
 //! |---|---|---|---|
 //! | vertex | `vertex.rs` | f32 positions/normals, uniforms | per vertex: window position (f64), 1/w, snapped position; varyings |
 //! | setup | `setup.rs` | three vertices | a `Triangle`: integer edge functions with the top-left rule, culling, depth plane, float edges |
-//! | edge sharing | `mask.rs` | drawn triangles' vertex indices | which edges are discontinuous |
+//! | edge sharing | `mask.rs` | drawn triangles' vertices (identified by position and normal bits) | which edges are discontinuous |
 //! | binning | `visibility.rs` | triangle bounding boxes | per band of [`BAND_ROWS`] rows: triangles in draw order |
 //! | visibility | `visibility.rs` | a band's triangles | per pixel: winning triangle and depth; lists of competing and near-edge fragments |
 //! | shading | `shade_pass.rs` | the winner, varyings | RGBA for the pixel (one `shade()` per pixel at most) |
@@ -36,8 +36,9 @@
 //!
 //! # Mask
 //! - [`framebuffer::Exemption::Coverage`]: the centre lies within [`COVERAGE_MARGIN_SUBPIXELS`] of an edge
-//!   across which the image is discontinuous (one not shared, by the same two vertex indices, by two
-//!   drawn triangles: boundaries, silhouettes, creases), of a fragment not behind the winner; or in a
+//!   across which the image is discontinuous (one not shared, by the same two vertices — bit-identical
+//!   position and normal, whatever the index — by two drawn triangles: boundaries, silhouettes, creases),
+//!   of a fragment not behind the winner; or in a
 //!   triangle whose facing a one-subpixel change could flip.
 //! - [`framebuffer::Exemption::Depth`]: the winner's f32 depth and a competitor's (a losing covering
 //!   fragment, or the clear value) are within [`DEPTH_MARGIN_ULPS`].

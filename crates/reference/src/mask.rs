@@ -7,14 +7,18 @@
 //! - [`Exemption::Coverage`]: a fragment whose sample lies within [`crate::COVERAGE_MARGIN_SUBPIXELS`] of
 //!   an edge across which the image is discontinuous could be covered or not on a GPU, and it would
 //!   be visible (its depth is not behind the winner's). An edge is continuous only where it is shared,
-//!   by the same two vertex *indices* traversed in opposite directions, by exactly two drawn triangles:
-//!   then both sides interpolate the same vertex values, and which side covers a sample does not matter.
-//!   Boundary and silhouette edges (one drawn triangle) and creases (vertices duplicated to split
-//!   normals) are discontinuous.
+//!   by the same two vertices traversed in opposite directions, by exactly two drawn triangles: then both
+//!   sides interpolate the same vertex values, and which side covers a sample does not matter. Vertices
+//!   are the same when their position and normal are bit-identical ([`vertex_ids`]), whatever their
+//!   indices, so a seam of duplicated vertices is continuous. Boundary and silhouette edges (one drawn
+//!   triangle) and creases (positions duplicated to split normals) are discontinuous.
 //! - [`Exemption::Depth`]: the winner's depth and the nearest competitor's (another covering fragment, or
 //!   the clear value 1.0) are within [`DEPTH_MARGIN_ULPS`].
 
+use std::collections::HashMap;
+
 use framebuffer::Exemption;
+use scene::MeshData;
 
 use crate::setup::Triangle;
 
@@ -27,19 +31,36 @@ pub const DEPTH_MARGIN_ULPS: u32 = 8;
 /// Counts from the edge-sharing analysis.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub(crate) struct EdgeCounts {
-    /// Edges of drawn triangles shared by index with exactly one other drawn triangle.
+    /// Edges of drawn triangles shared (by vertex identity) with exactly one other drawn triangle.
     pub shared: usize,
     /// Edges of drawn triangles that are not (boundary, silhouette, crease or non-manifold).
     pub discontinuous: usize,
 }
 
-/// The [`Triangle::discontinuous`] flags of every triangle's edges. An edge {i, j} is continuous iff
-/// exactly two drawn triangles have it, once as i→j and once as j→i (raster order flips every drawn
-/// triangle the same way, so opposite directions put them on opposite sides of the edge). Triangles
-/// that are not drawn keep all edges discontinuous. Linear time: edges are bucketed by their smaller
-/// vertex index.
-pub(crate) fn discontinuous_edges(tris: &[Triangle], vertex_count: usize) -> (Vec<[bool; 3]>, EdgeCounts) {
-    let edge = |t: &Triangle, k: usize| (t.vertices[(k + 1) % 3], t.vertices[(k + 2) % 3]);
+/// Each vertex's identity for the edge-sharing analysis: the first index whose position and normal are
+/// bit-identical to its own. Two such vertices are the same vertex to every stage (the same f32 inputs
+/// give the same snapped position and the same varyings), so a seam that duplicates them (an OBJ split
+/// at a texture seam) is as continuous as one that shares indices. Copies that differ in any bit (a
+/// crease: split normals) stay distinct. Linear time.
+pub(crate) fn vertex_ids(mesh: &MeshData) -> Vec<u32> {
+    let mut first: HashMap<([u32; 3], [u32; 3]), u32> = HashMap::with_capacity(mesh.positions.len());
+    let bits = |v: &[f32; 3]| v.map(f32::to_bits);
+    mesh.positions
+        .iter()
+        .zip(&mesh.normals)
+        .enumerate()
+        .map(|(i, (p, n))| *first.entry((bits(p), bits(n))).or_insert(i as u32))
+        .collect()
+}
+
+/// The [`Triangle::discontinuous`] flags of every triangle's edges. An edge {i, j} (vertex identities,
+/// `ids` of [`vertex_ids`]) is continuous iff exactly two drawn triangles have it, once as i→j and once as
+/// j→i (raster order flips every drawn triangle the same way, so opposite directions put them on opposite
+/// sides of the edge). Triangles that are not drawn keep all edges discontinuous. Linear time: edges are
+/// bucketed by their smaller vertex identity.
+pub(crate) fn discontinuous_edges(tris: &[Triangle], ids: &[u32]) -> (Vec<[bool; 3]>, EdgeCounts) {
+    let vertex_count = ids.len();
+    let edge = |t: &Triangle, k: usize| (ids[t.vertices[(k + 1) % 3] as usize], ids[t.vertices[(k + 2) % 3] as usize]);
     let mut start = vec![0u32; vertex_count + 1];
     for t in tris.iter().filter(|t| t.drawn) {
         for k in 0..3 {

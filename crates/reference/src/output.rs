@@ -28,7 +28,8 @@ pub struct Stats {
     /// Triangles (drawn or not) whose facing a one-subpixel change could flip; all their pixels are
     /// coverage candidates.
     pub unstable_facing: usize,
-    /// Edges shared by index by exactly two drawn triangles (continuous, not exempt).
+    /// Edges shared by exactly two drawn triangles, by vertex identity (bit-identical position and normal;
+    /// continuous, not exempt).
     pub shared_edges: usize,
     /// Edges of drawn triangles across which the image may be discontinuous (boundary, silhouette,
     /// crease, non-manifold), counted once per triangle.

@@ -95,7 +95,7 @@ pub(crate) fn run<V: Vector3>(frame: &Frame, options: &Options) -> Result<Render
     // Binning needs only the bounding boxes, so it runs beside the edge-sharing analysis.
     let bands = height.div_ceil(BAND_ROWS) as usize;
     let ((discontinuous, edges), bins) =
-        rayon::join(|| mask::discontinuous_edges(&tris, verts.len()), || Bins::new(&tris, bands));
+        rayon::join(|| mask::discontinuous_edges(&tris, &mask::vertex_ids(mesh)), || Bins::new(&tris, bands));
     for (t, d) in tris.iter_mut().zip(discontinuous) {
         t.discontinuous = d;
     }

@@ -48,13 +48,27 @@ fn a_quad_is_not_exempt_along_its_shared_diagonal_but_a_crease_is() {
         assert!(!quad.mask.is_exempt(k, k));
     }
 
-    // The same square with the lower triangle on its own copies of the vertices (a crease: the
-    // normals could differ across it): the diagonal is exempt too.
-    let crease = draw(&window_frame(8, 8, &[SQUARE, SQUARE].concat(), &[4, 5, 6, 0, 2, 3]));
+    // The same square with the lower triangle on its own bit-identical copies of the vertices (a seam):
+    // they are the same vertices, so the diagonal is not exempt either.
+    let square2 = [SQUARE, SQUARE].concat();
+    let seam = draw(&window_frame(8, 8, &square2, &[4, 5, 6, 0, 2, 3]));
+    assert_eq!((seam.stats.shared_edges, seam.stats.discontinuous_edges), (1, 4));
+    assert_eq!((&seam.image, &seam.mask), (&quad.image, &quad.mask));
+
+    // The copies' normals one f32 step off (a crease: the normals differ across it): the diagonal is
+    // exempt too.
+    let mut creased = window_frame(8, 8, &square2, &[4, 5, 6, 0, 2, 3]);
+    for n in &mut creased.mesh.normals[4..] {
+        n[2] = f32::from_bits(n[2].to_bits() - 1);
+    }
+    let crease = draw(&creased);
     println!("crease: {}", crease.stats);
     assert_eq!(crease.stats.coverage_exempt, 24 + 5);
     assert!((1..6).all(|k| crease.mask.is_exempt(k, k)));
-    assert_eq!(crease.image, quad.image);
+    assert_eq!(
+        crease.image.pixels.iter().map(|p| p[3]).collect::<Vec<_>>(),
+        quad.image.pixels.iter().map(|p| p[3]).collect::<Vec<_>>()
+    );
 }
 
 #[test]
@@ -98,4 +112,63 @@ fn a_sphere_is_exempt_along_its_silhouette_only() {
     assert!(r.stats.coverage_exempt > 0);
     assert_eq!(r.stats.depth_exempt, 0);
     assert_eq!(r.stats.fragments as usize, r.stats.pixels, "front faces of a sphere do not overlap");
+}
+
+/// The sphere of [`sphere_frame`] (127² pixels, so the view axis runs through a pixel centre) turned half
+/// a turn about y — exactly: x and z negated — so its seam meridian faces the camera and projects onto
+/// the pixel column x = 63, through the centres. The seam's copies (column `segments` of each ring) are
+/// made bit-identical to the originals (column 0), as an OBJ that splits vertices at a texture seam has
+/// them. Returns the frame and the same sphere with the seam welded (the copies' indices replaced by the
+/// originals').
+fn seamed_sphere() -> (scene::Frame, scene::Frame) {
+    let (segments, rings) = (64, 48);
+    let ring = |i: u32, j: u32| (1 + (i - 1) * (segments + 1) + j) as usize;
+    let mut seamed = sphere_frame(127, 127, segments, rings);
+    let mesh = &mut seamed.mesh;
+    for p in mesh.positions.iter_mut().chain(mesh.normals.iter_mut()) {
+        *p = [-p[0], p[1], -p[2]];
+    }
+    for i in 1..rings {
+        mesh.positions[ring(i, segments)] = mesh.positions[ring(i, 0)];
+        mesh.normals[ring(i, segments)] = mesh.normals[ring(i, 0)];
+    }
+    let mut welded = seamed.clone();
+    for k in &mut welded.mesh.indices {
+        if let Some(i) = (1..rings).find(|&i| *k as usize == ring(i, segments)) {
+            *k = ring(i, 0) as u32;
+        }
+    }
+    (seamed, welded)
+}
+
+#[test]
+fn a_seam_of_bit_identical_vertices_is_not_exempt_but_a_crease_is() {
+    let (seamed, welded) = seamed_sphere();
+    let (s, w) = (draw(&seamed), draw(&welded));
+    println!("seamed sphere 127²: {}\nwelded sphere 127²: {}", s.stats, w.stats);
+    // Identical vertex inputs give identical snapped edges and varyings on both sides of the seam: the
+    // image, the mask and the edge counts are those of the welded sphere, exempt along the silhouette only.
+    assert!(s.image == w.image, "the seam changed the image");
+    assert_eq!(s.stats.coverage_exempt, 0, "{}", s.stats);
+    assert!(s.mask == w.mask, "the seam changed the mask");
+    assert_eq!(
+        (s.stats.shared_edges, s.stats.discontinuous_edges),
+        (w.stats.shared_edges, w.stats.discontinuous_edges)
+    );
+    assert_eq!(w.stats.discontinuous_edges, 128, "the silhouette's edges only");
+    let on_seam = exempt(&s.mask, Exemption::Coverage).into_iter().filter(|&(x, y)| x == 63 && (40..87).contains(&y));
+    assert_eq!(on_seam.count(), 0);
+
+    // The copies' normals one f32 step off: a crease, so the seam's pixels are exempt.
+    let mut creased = seamed.clone();
+    for &k in &seamed.mesh.indices {
+        if !welded.mesh.indices.contains(&k) {
+            let n = &mut creased.mesh.normals[k as usize];
+            n[1] = f32::from_bits(seamed.mesh.normals[k as usize][1].to_bits() + 1);
+        }
+    }
+    let c = draw(&creased);
+    println!("creased sphere 127²: {}", c.stats);
+    let on_seam = exempt(&c.mask, Exemption::Coverage).into_iter().filter(|&(x, y)| x == 63 && (40..87).contains(&y));
+    assert!(on_seam.count() > 40);
 }
