@@ -60,14 +60,18 @@ fn project_shaders_conform_on_every_adapter() {
     for r in &report.results {
         if let (Some(reference), Some(golden)) = (&r.reference, &r.golden) {
             println!(
-                "{} {} on {} ({}): max error {:.3e} vs reference, {:.3e} vs golden; {} exempt pixels",
+                "{} {} on {} ({}): max error {:.3e} vs reference, {:.3e} vs golden; {} exempt pixels, {} of them \
+                 covered by both, {} exempt and differing (worst {:.3e})",
                 r.scene,
                 r.model,
                 r.adapter,
                 r.format,
                 reference.max_error(),
                 golden.max_error(),
-                reference.exempt.total
+                reference.exempt.total,
+                reference.exempt_covered,
+                reference.exempt_differing,
+                reference.exempt_worst.as_ref().map_or(0.0, |p| p.error)
             );
         }
     }

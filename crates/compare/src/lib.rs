@@ -12,7 +12,9 @@
 //! Conventions: images are [`framebuffer::Image`]s — linear RGBA f32, row 0 at the top, alpha 0 where no
 //! fragment was written. "Expected" is the reference, "actual" the image under test. Differences are taken
 //! on the linear float values, per channel, never on encoded bytes. A pixel the [`framebuffer::Mask`] exempts
-//! is counted, never compared.
+//! is counted and left out of the statistics; where both images cover it, its colour is still judged (it
+//! may match the expected colour or one of the given alternatives), and one that matches neither is
+//! reported apart, as exempt and differing ([`Comparison::exempt_differing`]), and fails.
 //!
 //! Non-goals: this crate knows nobody who made an image (no renderer, scene or GPU types appear here), and it
 //! does not choose the tolerances a test applies — the caller names them (see [`Tolerance`]).
@@ -32,6 +34,8 @@ mod tolerance;
 pub use crate::artifacts::{write_failure_artifacts, Artifacts};
 pub use crate::error::CompareError;
 pub use crate::heat_map::{heat_map, HEAT_EXEMPT, HEAT_NON_FINITE};
-pub use crate::metrics::{compare, Comparison, ExemptCounts, PixelError, COVERAGE_ALPHA_THRESHOLD, WORST_PIXELS};
+pub use crate::metrics::{
+    compare, compare_with, Comparison, ExemptCounts, PixelError, COVERAGE_ALPHA_THRESHOLD, WORST_PIXELS,
+};
 pub use crate::perceptual::{perceptual, Perceptual, PerceptualScore};
 pub use crate::tolerance::Tolerance;

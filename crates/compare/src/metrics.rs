@@ -80,12 +80,31 @@ pub struct Comparison {
     /// Up to [`WORST_PIXELS`] compared pixels with a non-zero error, worst first; equal errors in row-major
     /// order (top row first, then left to right), so the list is the same on every run.
     pub worst: Vec<PixelError>,
+    /// Exempt pixels that both images cover (alpha ≥ [`COVERAGE_ALPHA_THRESHOLD`] in each): their colour
+    /// is checked too. An exempt pixel only one image covers is a coverage flip, which the mask allows.
+    #[serde(default)]
+    pub exempt_covered: usize,
+    /// Exempt pixels both images cover whose colour is over tolerance of the expected one (or non-finite)
+    /// and of every alternative given for the pixel: "exempt and differing". Each fails the comparison,
+    /// so an exemption can never hide a wrong colour.
+    #[serde(default)]
+    pub exempt_differing: usize,
+    /// Exempt pixels both images cover whose colour is over tolerance of the expected one but within it
+    /// of an alternative (another surface a conforming GPU may show there, e.g. across a crease): allowed.
+    #[serde(default)]
+    pub exempt_alternative: usize,
+    /// The exempt pixel both images cover with the largest non-zero error against its expected colour
+    /// (the first in row-major order among equals), over tolerance or not, leaving out those an
+    /// alternative accepts; `None` if none differs.
+    #[serde(default)]
+    pub exempt_worst: Option<PixelError>,
 }
 
 impl Comparison {
-    /// Whether every compared pixel is within tolerance (`over_tolerance == 0`).
+    /// Whether every compared pixel, and every exempt pixel both images cover, is within tolerance
+    /// (`over_tolerance == 0` and `exempt_differing == 0`).
     pub fn passed(&self) -> bool {
-        self.over_tolerance == 0
+        self.over_tolerance == 0 && self.exempt_differing == 0
     }
 
     /// The largest per-channel maximum error, `max over c of max_abs[c]` (finite pixels only).
@@ -99,8 +118,10 @@ impl Comparison {
     }
 }
 
-/// Compares `actual` with `expected` pixel by pixel on linear float values, skipping pixels `mask` exempts,
-/// and judges each compared pixel against `tolerance`. See [`Comparison`] for what each figure is.
+/// Compares `actual` with `expected` pixel by pixel on linear float values and judges each compared pixel
+/// against `tolerance`. A pixel `mask` exempts is left out of the statistics and of `over_tolerance`; where
+/// both images cover it, its colour is still judged, into `exempt_differing`. See [`Comparison`] for what
+/// each figure is. The same as [`compare_with`] without alternatives.
 ///
 /// Differences are computed in f64 (exact for f32 inputs), so a difference that equals `max_abs` passes and
 /// one a single f32 step larger fails. Never panics on NaN or infinite values.
@@ -109,6 +130,21 @@ impl Comparison {
 /// disagrees with its dimensions, or the tolerance is negative or not finite.
 pub fn compare(
     expected: &Image,
+    actual: &Image,
+    mask: &Mask,
+    tolerance: &Tolerance,
+) -> Result<Comparison, CompareError> {
+    compare_with(expected, &[], actual, mask, tolerance)
+}
+
+/// [`compare`], where an exempt pixel both images cover may also match one of `alternatives`: (row-major
+/// pixel index, RGBA) pairs sorted by index, the other colours a conforming renderer may show there
+/// (another surface that could win the pixel). A pixel that matches neither its expected colour nor an
+/// alternative is exempt and differing; one that matches an alternative only counts in
+/// `exempt_alternative`. Alternatives of pixels the mask does not exempt are ignored.
+pub fn compare_with(
+    expected: &Image,
+    alternatives: &[(u32, [f32; 4])],
     actual: &Image,
     mask: &Mask,
     tolerance: &Tolerance,
@@ -129,12 +165,32 @@ pub fn compare(
     let mut non_finite = 0;
     // (error, row-major index) of every differing pixel; the worst few are selected at the end.
     let mut differing: Vec<(f64, usize)> = Vec::new();
+    let (mut exempt_covered, mut exempt_differing, mut exempt_alternative) = (0, 0, 0);
+    let mut exempt_worst: Option<(f64, usize)> = None;
 
     for (i, (e, a)) in expected.pixels.iter().zip(&actual.pixels).enumerate() {
         if mask.flags[i] != 0 {
             exempt.total += 1;
             exempt.coverage += usize::from(mask.has(i, Exemption::Coverage));
             exempt.depth += usize::from(mask.has(i, Exemption::Depth));
+            // NaN alpha is not "covered" here; a non-finite colour on a covered pixel is an error.
+            let covered = |p: &[f32; 4]| p[3] >= COVERAGE_ALPHA_THRESHOLD;
+            if covered(e) && covered(a) {
+                exempt_covered += 1;
+                let error = pixel_error(e, a);
+                if error > max_abs_allowed {
+                    let first = alternatives.partition_point(|&(p, _)| (p as usize) < i);
+                    let others = alternatives[first..].iter().take_while(|&&(p, _)| p as usize == i);
+                    if others.into_iter().any(|(_, alt)| pixel_error(alt, a) <= max_abs_allowed) {
+                        exempt_alternative += 1;
+                        continue;
+                    }
+                    exempt_differing += 1;
+                }
+                if error > 0.0 && exempt_worst.is_none_or(|(w, _)| error > w) {
+                    exempt_worst = Some((error, i));
+                }
+            }
             continue;
         }
         if !e.iter().chain(a).all(|v| v.is_finite()) {
@@ -181,7 +237,25 @@ pub fn compare(
         coverage_mismatches,
         non_finite,
         worst,
+        exempt_covered,
+        exempt_differing,
+        exempt_alternative,
+        exempt_worst: exempt_worst.map(|(error, i)| PixelError {
+            x: (i % width) as u32,
+            y: (i / width) as u32,
+            expected: expected.pixels[i],
+            actual: actual.pixels[i],
+            error: error as f32,
+        }),
     })
+}
+
+/// `max over c of |a[c] - e[c]|` in f64, infinity if either pixel has a non-finite channel.
+fn pixel_error(e: &[f32; 4], a: &[f32; 4]) -> f64 {
+    if !e.iter().chain(a).all(|v| v.is_finite()) {
+        return f64::INFINITY;
+    }
+    (0..4).map(|c| (f64::from(a[c]) - f64::from(e[c])).abs()).fold(0.0, f64::max)
 }
 
 /// The [`WORST_PIXELS`] entries with the largest error, largest first, ties by ascending index. The order is
@@ -242,6 +316,47 @@ mod tests {
         // Without the mask the same pair fails in both pixels, and both are coverage mismatches.
         let c = compare(&expected, &actual, &Mask::none(4, 4), &Tolerance::exact()).unwrap();
         assert_eq!((c.over_tolerance, c.coverage_mismatches), (2, 2));
+    }
+
+    #[test]
+    fn an_exempt_pixel_both_cover_must_match_its_colour_or_an_alternative() {
+        let expected = Image::new(4, 4, GREY);
+        let mut mask = Mask::none(4, 4);
+        for x in 0..4 {
+            mask.exempt(x, 0, Exemption::Coverage);
+        }
+        mask.exempt(3, 3, Exemption::Depth);
+        let mut actual = expected.clone();
+        // (0, 0): a coverage flip, allowed. (1, 0): within tolerance. (2, 0): a wrong colour on a pixel both
+        // cover. (3, 0): the colour of the other surface there. (3, 3): a depth tie won by a wrong colour.
+        actual.set(0, 0, [0.0; 4]);
+        actual.set(1, 0, [0.505, 0.5, 0.5, 1.0]);
+        actual.set(2, 0, [0.5, 0.75, 0.5, 1.0]);
+        actual.set(3, 0, [0.25, 0.5, 0.5, 1.0]);
+        actual.set(3, 3, [0.5, 0.5, 0.0, 1.0]);
+        let alternatives = [(2, [0.0, 0.0, 0.0, 1.0]), (3, [0.9, 0.9, 0.9, 1.0]), (3, [0.25, 0.5, 0.5, 1.0])];
+        let c = compare_with(&expected, &alternatives, &actual, &mask, &tol(0.01)).unwrap();
+        assert_eq!((c.exempt.total, c.compared, c.over_tolerance), (5, 11, 0));
+        assert_eq!((c.exempt_covered, c.exempt_differing, c.exempt_alternative), (4, 2, 1));
+        assert_eq!(
+            c.exempt_worst,
+            Some(PixelError { x: 3, y: 3, expected: GREY, actual: actual.get(3, 3), error: 0.5 })
+        );
+        assert!(!c.passed());
+        // The statistics of the compared pixels do not see the exempt ones.
+        assert_eq!((c.max_abs, c.worst.len()), ([0.0; 4], 0));
+        // Without alternatives the other surface's colour is differing too.
+        let c = compare(&expected, &actual, &mask, &tol(0.01)).unwrap();
+        assert_eq!((c.exempt_differing, c.exempt_alternative), (3, 0));
+        // Right colours everywhere but the flip: passes, the worst exempt error is (1, 0)'s.
+        actual.set(2, 0, GREY);
+        actual.set(3, 3, GREY);
+        let c = compare_with(&expected, &alternatives, &actual, &mask, &tol(0.01)).unwrap();
+        assert!(c.passed(), "{c}");
+        assert_eq!(c.exempt_worst.map(|p| (p.x, p.y)), Some((1, 0)));
+        // A NaN on a covered exempt pixel is differing.
+        actual.set(1, 0, [f32::NAN, 0.5, 0.5, 1.0]);
+        assert_eq!(compare(&expected, &actual, &mask, &tol(0.01)).unwrap().exempt_differing, 2);
     }
 
     #[test]

@@ -105,7 +105,8 @@ fn matching_reading(
     OTHER_READINGS.iter().find_map(|&(phong_normal, name)| {
         let options = Options { phong_normal, ..Options::new(ShadingModel::Phong) };
         let render = reference::render(&e.case.frame, &options).ok()?;
-        let comparison = compare::compare(&render.image, actual, &render.mask, tolerance).ok()?;
+        let comparison =
+            compare::compare_with(&render.image, &render.alternatives, actual, &render.mask, tolerance).ok()?;
         comparison.passed().then_some((name, comparison))
     })
 }
@@ -200,7 +201,8 @@ fn judge(
         }
     };
     let tolerance = tolerance_for(render.format);
-    let against_reference = compare::compare(&e.reference.image, &render.image, &e.reference.mask, &tolerance);
+    let r = &e.reference;
+    let against_reference = compare::compare_with(&r.image, &r.alternatives, &render.image, &r.mask, &tolerance);
     // The contract accepts three Phong readings (the vertex stage may pass K·n normalized or not, or
     // the object-space normal); the goldens record the project's own. Another reading is tried only
     // when the default fails, so a conforming render is always judged against the golden too.
@@ -217,7 +219,11 @@ fn judge(
             against_reference,
             e.golden
                 .as_ref()
-                .map(|(image, mask)| compare::compare(image, &render.image, mask, &golden_tolerance(render.format))),
+                // The golden is the live reference in 16 bits: the live render's alternatives stand for its own.
+                .map(|(image, mask)| {
+                    let tolerance = golden_tolerance(render.format);
+                    compare::compare_with(image, &e.reference.alternatives, &render.image, mask, &tolerance)
+                }),
         ),
     };
     let (reference, golden) = match (against_reference, against_golden.transpose()) {

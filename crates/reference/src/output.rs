@@ -12,6 +12,13 @@ pub struct Render {
     /// and [`crate::DEPTH_MARGIN_ULPS`].
     pub mask: Mask,
     pub stats: Stats,
+    /// (pixel, RGBA) of the other colours a conforming GPU may show on an exempt pixel the reference
+    /// covers: another fragment there, shaded at the pixel centre, that could win it instead — one in
+    /// front whose edge passes within the margin (it may gain coverage), one tied in depth, or, where
+    /// the winner's own edge passes within the margin (it may lose coverage), one behind it. A crease
+    /// through a pixel centre gives the face on its other side. Pixel indices are row-major, sorted
+    /// (several entries per pixel where several fragments could win). Not part of the golden files.
+    pub alternatives: Vec<(u32, [f32; 4])>,
 }
 
 /// Counts from one render: what was drawn, how often the depth test ran, and what the mask exempts.

@@ -18,6 +18,9 @@ use crate::{mask, Options, Render, RenderError, Stats, GUARD_BAND_PIXELS};
 /// Fragments interpolated before any is lit (see [`Draw::band`]).
 const SHADE_BATCH: usize = 16;
 
+/// A band's (pixel, RGBA) alternatives; see [`Render::alternatives`].
+type Alternatives = Vec<(u32, [f32; 4])>;
+
 /// Triangles per rayon task in validation, classification and setup.
 const TRIANGLES_PER_TASK: usize = 256;
 
@@ -107,7 +110,7 @@ pub(crate) fn run<V: Vector3>(frame: &Frame, options: &Options) -> Result<Render
     let len = width as usize * height as usize;
     let mut mask = Mask::none(width, height);
     let mut pixels: Vec<[f32; 4]> = Vec::with_capacity(len);
-    let band_stats: Vec<Stats> = if len == 0 {
+    let band_stats: Vec<(Stats, Alternatives)> = if len == 0 {
         Vec::new()
     } else {
         let band_len = BAND_ROWS as usize * width as usize;
@@ -121,13 +124,15 @@ pub(crate) fn run<V: Vector3>(frame: &Frame, options: &Options) -> Result<Render
     // SAFETY: `Draw::band` initializes every element of its chunk, and the chunks cover 0..len, all of
     // which lies within the capacity. (Should a band panic, the panic propagates before this line.)
     unsafe { pixels.set_len(len) };
-    for s in band_stats {
+    let mut alternatives = Vec::new();
+    for (s, alt) in band_stats {
         stats.fragments += s.fragments;
         stats.pixels += s.pixels;
         stats.coverage_exempt += s.coverage_exempt;
         stats.depth_exempt += s.depth_exempt;
+        alternatives.extend(alt);
     }
-    Ok(Render { image: Image { width, height, pixels }, mask, stats })
+    Ok(Render { image: Image { width, height, pixels }, mask, stats, alternatives })
 }
 
 /// What every band reads: the set-up triangles, the bins, the shader, the image width.
@@ -140,9 +145,16 @@ struct Draw<'a, V: Vector3> {
 
 impl<V: Vector3> Draw<'_, V> {
     /// Band `b` from start to finish: visibility, then one shade per pixel with a winner, then the
-    /// mask. `pixels` (not yet initialized) and `flags` are the band's rows of the image and mask;
-    /// every pixel is written, (0, 0, 0, 0) where no fragment won. `vis` is scratch space.
-    fn band(&self, b: usize, pixels: &mut [MaybeUninit<[f32; 4]>], flags: &mut [u8], vis: &mut Visibility) -> Stats {
+    /// mask and the alternatives. `pixels` (not yet initialized) and `flags` are the band's rows of the
+    /// image and mask; every pixel is written, (0, 0, 0, 0) where no fragment won. `vis` is scratch
+    /// space. Returns the band's counts and its alternatives (image-wide pixel indices, sorted).
+    fn band(
+        &self,
+        b: usize,
+        pixels: &mut [MaybeUninit<[f32; 4]>],
+        flags: &mut [u8],
+        vis: &mut Visibility,
+    ) -> (Stats, Alternatives) {
         let (tris, shader, w) = (self.tris, self.shader, self.width as usize);
         let y0 = b as u32 * BAND_ROWS;
         vis.reset(pixels.len());
@@ -181,20 +193,54 @@ impl<V: Vector3> Draw<'_, V> {
         }
         flush(&batch[..len], pixels);
 
-        for &(i, z) in &vis.competitors {
-            if mask::depth_exempt(vis.best[i as usize], z) {
-                flags[i as usize] |= depth;
-            }
-        }
-        for &(i, z) in &vis.near_edge {
+        // (pixel, triangle) of the fragments other than the winner that a GPU may show on a covered
+        // exempt pixel: one in front within an edge's margin (it may gain coverage), one tied in depth,
+        // and, where the winner itself is within an edge's margin (it may lose coverage), those behind it.
+        let mut others: Vec<(u32, u32)> = Vec::new();
+        let mut winner_near_edge: Vec<u32> = Vec::new();
+        for &(i, z, n) in &vis.near_edge {
             if mask::coverage_exempt(z, vis.best[i as usize]) {
                 flags[i as usize] |= coverage;
+                if n == vis.winner[i as usize] {
+                    winner_near_edge.push(i);
+                } else {
+                    others.push((i, n));
+                }
+            }
+        }
+        winner_near_edge.sort_unstable();
+        for &(i, z, n) in &vis.competitors {
+            if mask::depth_exempt(vis.best[i as usize], z) {
+                flags[i as usize] |= depth;
+                others.push((i, n));
+            } else if winner_near_edge.binary_search(&i).is_ok() {
+                others.push((i, n));
             }
         }
         for &f in flags.iter() {
             s.coverage_exempt += usize::from(f & coverage != 0);
             s.depth_exempt += usize::from(f & depth != 0);
         }
-        s
+        (s, self.alternatives(y0, others, vis))
+    }
+
+    /// The colours of `others` ((pixel, triangle) within the band starting at row `y0`) on pixels a
+    /// fragment won, each fragment shaded at the pixel centre as if it covered it (the interpolation
+    /// extends its plane a fraction of a pixel past its edge); sorted by pixel, then triangle. A triangle
+    /// that is not drawn (a back face whose facing could flip) has no interpolation set up and is left
+    /// out. See [`Render::alternatives`].
+    fn alternatives(&self, y0: u32, mut others: Vec<(u32, u32)>, vis: &Visibility) -> Alternatives {
+        let w = self.width as usize;
+        others.sort_unstable();
+        others.dedup();
+        others
+            .into_iter()
+            .filter(|&(i, n)| vis.winner[i as usize] != NONE && self.tris[n as usize].drawn)
+            .map(|(i, n)| {
+                let (x, y) = ((i as usize % w) as u32, y0 + (i as usize / w) as u32);
+                let colour = self.shader.colour(self.shader.interpolate(&self.tris[n as usize], x, y));
+                (y0 * self.width + i, colour)
+            })
+            .collect()
     }
 }

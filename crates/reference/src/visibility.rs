@@ -77,11 +77,11 @@ pub(crate) struct Visibility {
     pub winner: Vec<u32>,
     /// The winner's depth, or the clear value 1.0.
     pub best: Vec<f32>,
-    /// (pixel, depth) of every fragment that lost the depth test or was displaced by a nearer one.
-    pub competitors: Vec<(u32, f32)>,
-    /// (pixel, depth) of every fragment, covered or not, within the margin of a discontinuous edge or
-    /// of a triangle with unstable facing.
-    pub near_edge: Vec<(u32, f32)>,
+    /// (pixel, depth, triangle) of every fragment that lost the depth test or was displaced by a nearer one.
+    pub competitors: Vec<(u32, f32, u32)>,
+    /// (pixel, depth, triangle) of every fragment, covered or not, within the margin of a discontinuous
+    /// edge or of a triangle with unstable facing.
+    pub near_edge: Vec<(u32, f32, u32)>,
     /// Covering fragments (each depth test counts one).
     pub fragments: u64,
 }
@@ -103,12 +103,12 @@ impl Visibility {
         self.fragments += 1;
         if z < self.best[i] {
             if self.winner[i] != NONE {
-                self.competitors.push((i as u32, self.best[i]));
+                self.competitors.push((i as u32, self.best[i], self.winner[i]));
             }
             self.best[i] = z;
             self.winner[i] = n;
         } else {
-            self.competitors.push((i as u32, z));
+            self.competitors.push((i as u32, z, n));
         }
     }
 }
@@ -165,7 +165,7 @@ pub(crate) fn rasterize_band(tris: &[Triangle], bin: &[u32], y0: i64, rows: i64,
                         vis.depth_test(i, n, z);
                     }
                     if near {
-                        vis.near_edge.push((i as u32, z));
+                        vis.near_edge.push((i as u32, z, n));
                     }
                 }
                 for k in 0..3 {

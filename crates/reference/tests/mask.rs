@@ -172,3 +172,38 @@ fn a_seam_of_bit_identical_vertices_is_not_exempt_but_a_crease_is() {
     let on_seam = exempt(&c.mask, Exemption::Coverage).into_iter().filter(|&(x, y)| x == 63 && (40..87).contains(&y));
     assert!(on_seam.count() > 40);
 }
+
+#[test]
+fn a_crease_pixel_records_the_other_face_as_its_alternative() {
+    // The square's two triangles on their own vertices, lit by one directional light, the lower-left one
+    // with its normals tilted: each face is one flat colour, different across the diagonal x = y, which
+    // runs through the centres of pixels (k, k).
+    let square2 = [SQUARE, SQUARE].concat();
+    let mut frame = window_frame(8, 8, &square2, &[4, 5, 6, 0, 2, 3]);
+    frame.uniforms = common::uniforms([0.1; 3], [1.0; 3], &[common::directional([0.0, 0.0, -1.0], [0.8; 3], [0.0; 3])]);
+    for n in &mut frame.mesh.normals[4..] {
+        *n = [0.6, 0.0, 0.8];
+    }
+    for model in [ShadingModel::Gouraud, ShadingModel::Phong] {
+        let r = render(&frame, &Options::new(model)).unwrap();
+        let (upper, lower) = (r.image.get(4, 2), r.image.get(2, 4));
+        println!("{model}: upper face {upper:?}, lower face {lower:?}; {}", r.stats);
+        assert!((upper[0] - lower[0]).abs() > 0.1, "the faces differ");
+        for k in 1..6u32 {
+            let i = k * 8 + k;
+            let here: Vec<[f32; 4]> = r.alternatives.iter().filter(|a| a.0 == i).map(|a| a.1).collect();
+            let winner = r.image.get(k, k);
+            let other = if winner == upper { lower } else { upper };
+            assert!(winner == upper || winner == lower, "({k}, {k}): {winner:?}");
+            assert_eq!(here, vec![other], "({k}, {k}): the other face's colour");
+        }
+        // Every alternative lies on an exempt pixel a fragment won, in order.
+        assert!(r.alternatives.windows(2).all(|w| w[0].0 <= w[1].0));
+        for (i, _) in &r.alternatives {
+            assert!(r.mask.flags[*i as usize] != 0 && r.image.pixels[*i as usize][3] == 1.0);
+        }
+    }
+    // A lone face has no other surface: its border pixels are exempt, with no alternative.
+    let lone = draw(&window_frame(8, 8, &SQUARE, &[0, 2, 3]));
+    assert_eq!((lone.stats.coverage_exempt, lone.alternatives.len()), (18, 0));
+}

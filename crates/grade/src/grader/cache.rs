@@ -54,22 +54,40 @@ pub fn store(path: &Path, image: &Image) {
     let _ = framebuffer::write_atomic(path, &bytes);
 }
 
-/// The reference render (image and mask) stored at `path`, if it reads back whole. The mask's flags
-/// follow the image, one byte per pixel.
+/// The reference render (image, mask and alternatives) stored at `path`, if it reads back whole. The
+/// mask's flags follow the image, one byte per pixel; the alternatives, 20 bytes each (pixel index u32
+/// LE, then RGBA f32 LE).
 pub fn load_render(path: &Path) -> Option<reference::Render> {
     let image = load(path)?;
     let flags = std::fs::read(path.with_extension("mask")).ok()?;
     if flags.len() != image.pixels.len() {
         return None;
     }
+    let bytes = std::fs::read(path.with_extension("alt")).ok()?;
+    if bytes.len() % 20 != 0 {
+        return None;
+    }
+    let word = |b: &[u8]| [b[0], b[1], b[2], b[3]];
+    let alternatives = bytes
+        .chunks_exact(20)
+        .map(|a| (u32::from_le_bytes(word(a)), std::array::from_fn(|c| f32::from_le_bytes(word(&a[4 + 4 * c..])))))
+        .collect();
     let mask = framebuffer::Mask { width: image.width, height: image.height, flags };
-    Some(reference::Render { image, mask, stats: Default::default() })
+    Some(reference::Render { image, mask, stats: Default::default(), alternatives })
 }
 
-/// Stores a reference render at `path` (best effort, like [`store`]). The mask goes first, so a
-/// reader that finds the image finds its mask.
+/// Stores a reference render at `path` (best effort, like [`store`]). The mask and the alternatives go
+/// first, so a reader that finds the image finds them.
 pub fn store_render(path: &Path, render: &reference::Render) {
     let _ = framebuffer::write_atomic(&path.with_extension("mask"), &render.mask.flags);
+    let mut alternatives = Vec::with_capacity(render.alternatives.len() * 20);
+    for (i, rgba) in &render.alternatives {
+        alternatives.extend_from_slice(&i.to_le_bytes());
+        for c in rgba {
+            alternatives.extend_from_slice(&c.to_le_bytes());
+        }
+    }
+    let _ = framebuffer::write_atomic(&path.with_extension("alt"), &alternatives);
     store(path, &render.image);
 }
 
@@ -90,6 +108,23 @@ mod tests {
         let bytes = std::fs::read(&p).unwrap();
         std::fs::write(&p, &bytes[..bytes.len() - 1]).unwrap();
         assert!(load(&p).is_none());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_reference_render_survives_with_its_mask_and_alternatives() {
+        let dir = std::env::temp_dir().join(format!("shadecheck-cache-render-{}", std::process::id()));
+        let image = Image::new(3, 2, [0.25, 0.5, 0.75, 1.0]);
+        let mut mask = framebuffer::Mask::none(3, 2);
+        mask.exempt(2, 1, framebuffer::Exemption::Coverage);
+        let alternatives = vec![(5, [0.125, 0.0, 1.5, 1.0]), (5, [0.0, 0.25, 0.5, 1.0])];
+        let render = reference::Render { image, mask, stats: Default::default(), alternatives };
+        let p = path(&dir, "vulkan/x", "source", "hash", "r");
+        store_render(&p, &render);
+        let back = load_render(&p).unwrap();
+        assert_eq!((&back.image, &back.mask, &back.alternatives), (&render.image, &render.mask, &render.alternatives));
+        std::fs::remove_file(p.with_extension("alt")).unwrap();
+        assert!(load_render(&p).is_none(), "a render without its alternatives is rendered again");
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

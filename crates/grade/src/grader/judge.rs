@@ -41,13 +41,14 @@ pub fn judge(
     lang: Lang,
 ) -> Result<SceneResult, String> {
     let mut comparison =
-        compare::compare(&expected.image, image, &expected.mask, tolerance).map_err(|e| format!("{scene}: {e}"))?;
+        compare::compare_with(&expected.image, &expected.alternatives, image, &expected.mask, tolerance)
+            .map_err(|e| format!("{scene}: {e}"))?;
     let mut reading = None;
     if !comparison.passed() && model == ShadingModel::Phong {
         for (phong_normal, name) in OTHER_READINGS {
             let options = Options { phong_normal, ..Options::new(model) };
             let Ok(other) = reference::render(frame, &options) else { continue };
-            if let Ok(c) = compare::compare(&other.image, image, &other.mask, tolerance) {
+            if let Ok(c) = compare::compare_with(&other.image, &other.alternatives, image, &other.mask, tolerance) {
                 if c.passed() {
                     comparison = c;
                     reading = Some(name.to_string());
