@@ -61,7 +61,7 @@ fn project_shaders_conform_on_every_adapter() {
         if let (Some(reference), Some(golden)) = (&r.reference, &r.golden) {
             println!(
                 "{} {} on {} ({}): max error {:.3e} vs reference, {:.3e} vs golden; {} exempt pixels, {} of them \
-                 covered by both, {} exempt and differing (worst {:.3e})",
+                 covered by both, {} exempt and differing (worst {:.3e}), {} matching another surface",
                 r.scene,
                 r.model,
                 r.adapter,
@@ -71,7 +71,8 @@ fn project_shaders_conform_on_every_adapter() {
                 reference.exempt.total,
                 reference.exempt_covered,
                 reference.exempt_differing,
-                reference.exempt_worst.as_ref().map_or(0.0, |p| p.error)
+                reference.exempt_worst.as_ref().map_or(0.0, |p| p.error),
+                reference.exempt_alternative
             );
         }
     }
@@ -91,6 +92,42 @@ fn project_shaders_conform_on_every_adapter() {
         }
     }
     assert!(report.passed(), "conformance failed:\n{}", report.table());
+}
+
+/// No pixel unchecked: on every adapter, a wrong colour put on one exempt pixel that both images cover (the
+/// cube's creases and silhouette) fails the comparison as exempt and differing, while the render as drawn
+/// passes; and the comparisons of the whole catalog found none.
+#[test]
+fn a_wrong_colour_on_an_exempt_pixel_is_caught() {
+    let Some(adapters) = adapters() else { return };
+    let cube = expected().iter().find(|e| e.case.scene == "cube" && e.case.model == ShadingModel::Phong).unwrap();
+    let r = &cube.reference;
+    for adapter in &adapters {
+        let gpu = gpu::Gpu::open(adapter).unwrap_or_else(|e| panic!("{adapter}: cannot open: {e}"));
+        let (path, source) = shaders::reference(ShadingModel::Phong);
+        let frame = &cube.case.frame;
+        let render = gpu.render(frame, source, path, Some(frame.specialisation())).unwrap();
+        let tolerance = grade::tolerance_for(render.format);
+        let c = compare::compare_with(&r.image, &r.alternatives, &render.image, &r.mask, &tolerance).unwrap();
+        assert!(c.passed() && c.exempt_covered > 0, "{adapter}: {c}");
+        let covered = |p: [f32; 4]| p[3] >= compare::COVERAGE_ALPHA_THRESHOLD;
+        let mut injected = 0;
+        for i in (0..r.mask.flags.len()).filter(|&i| r.mask.flags[i] != 0) {
+            if !(covered(r.image.pixels[i]) && covered(render.image.pixels[i])) {
+                continue;
+            }
+            let mut wrong = render.image.clone();
+            wrong.pixels[i][1] += 0.05;
+            let c = compare::compare_with(&r.image, &r.alternatives, &wrong, &r.mask, &tolerance).unwrap();
+            assert_eq!((c.over_tolerance, c.exempt_differing), (0, 1), "{adapter}: pixel {i}");
+            assert!(!c.passed());
+            let worst = c.exempt_worst.unwrap();
+            assert_eq!(worst.y as usize * r.image.width as usize + worst.x as usize, i);
+            injected += 1;
+        }
+        println!("{adapter}: cube phong, a wrong green on each of its {injected} covered exempt pixels is caught");
+        assert_eq!(injected, c.exempt_covered);
+    }
 }
 
 #[test]
