@@ -21,7 +21,8 @@ impl Comparison {
     /// One line for a results table: verdict, tolerance, the largest channel error and RMSE, and the counts.
     pub fn summary(&self) -> String {
         format!(
-            "{} tol {}={:.6} max|diff| {:.6} rmse {:.6} over {}/{} exempt {} coverage-mismatch {} non-finite {}",
+            "{} tol {}={:.6} max|diff| {:.6} rmse {:.6} over {}/{} exempt {} exempt-differing {} coverage-mismatch {} \
+             non-finite {}",
             verdict(self),
             self.tolerance.name,
             self.tolerance.max_abs,
@@ -30,6 +31,7 @@ impl Comparison {
             self.over_tolerance,
             self.compared,
             self.exempt.total,
+            self.exempt_differing,
             self.coverage_mismatches,
             self.non_finite,
         )
@@ -41,13 +43,33 @@ impl Comparison {
 impl fmt::Display for Comparison {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let t = &self.tolerance;
-        writeln!(f, "{}: {} of {} compared pixels over tolerance", verdict(self), self.over_tolerance, self.compared)?;
+        write!(f, "{}: {} of {} compared pixels over tolerance", verdict(self), self.over_tolerance, self.compared)?;
+        match self.exempt_differing {
+            0 => writeln!(f)?,
+            n => writeln!(f, ", and {n} exempt pixels both images cover with a wrong colour")?,
+        }
         writeln!(f, "  tolerance      {} = {:.6} per channel ({})", t.name, t.max_abs, t.why)?;
         writeln!(
             f,
             "  image          {}x{}, {} exempt (coverage {}, depth {})",
             self.width, self.height, self.exempt.total, self.exempt.coverage, self.exempt.depth
         )?;
+        writeln!(
+            f,
+            "  exempt         {} covered by both compared for colour: {} differing, {} matching another surface",
+            self.exempt_covered, self.exempt_differing, self.exempt_alternative
+        )?;
+        if let Some(p) = &self.exempt_worst {
+            writeln!(
+                f,
+                "    worst exempt ({}, {}): expected {} actual {}  error {:.6}",
+                p.x,
+                p.y,
+                rgba(&p.expected),
+                rgba(&p.actual),
+                p.error
+            )?;
+        }
         writeln!(f, "  max |diff|     R G B A {}", rgba(&self.max_abs))?;
         writeln!(f, "  RMSE           R G B A {}", rgba(&self.rmse))?;
         writeln!(
@@ -101,9 +123,23 @@ mod tests {
         ));
         assert!(report.contains("(2, 1): expected [0.500000 0.500000 0.500000 1.000000] actual [0.500000 0.750000"));
 
+        assert!(report.contains("1 covered by both compared for colour: 0 differing, 0 matching"), "{report}");
+
+        // A wrong colour on the exempt pixel: said in the first line, with the pixel.
+        actual.set(0, 0, [0.5, 0.5, 0.25, 1.0]);
+        let e = compare(&expected, &actual, &mask, &Tolerance::new("gpu", 0.01, "f32 rounding")).unwrap();
+        let report = e.to_string();
+        assert!(
+            report.starts_with("FAIL: 2 of 15 compared pixels over tolerance, and 1 exempt pixels both"),
+            "{report}"
+        );
+        assert!(report.contains("worst exempt (0, 0): expected [0.500000 0.500000 0.500000 1.000000] actual [0.500000 0.500000 0.250000"), "{report}");
+        assert!(e.summary().contains("exempt 1 exempt-differing 1 "), "{}", e.summary());
+
         assert_eq!(
             c.summary(),
-            "FAIL tol gpu=0.010000 max|diff| 0.250000 rmse 0.066815 over 2/15 exempt 1 coverage-mismatch 0 non-finite 1"
+            "FAIL tol gpu=0.010000 max|diff| 0.250000 rmse 0.066815 over 2/15 exempt 1 exempt-differing 0 coverage-mismatch 0 \
+             non-finite 1"
         );
     }
 }

@@ -167,6 +167,14 @@ pub struct SceneResult {
     /// Pixels compared, and pixels exempt (within 1/256 px of an edge, depth ties).
     pub compared: u64,
     pub exempt: u64,
+    /// Exempt pixels both images cover whose colour is over tolerance (of the reference and of every other
+    /// surface that may show there): a wrong colour an exemption must not hide. Each fails the scene.
+    #[serde(default)]
+    pub exempt_differing: u64,
+    /// Where the worst exempt pixel both images cover is, (x, y), and its error; reported whether or not
+    /// it is over tolerance.
+    #[serde(default)]
+    pub exempt_worst: Option<(u32, u32, f32)>,
     /// Where the worst error is: (x, y).
     pub worst_pixel: Option<(u32, u32)>,
     /// NaN or infinite pixels, reported as such (never folded into an error of 0).

@@ -86,8 +86,9 @@ impl Report {
         !self.results.is_empty() && self.results.iter().all(|r| r.verdict.passed())
     }
 
-    /// The results as a fixed-width table: scene, model, adapter, max error, RMSE, exempt pixels,
-    /// tolerance, verdict. Errors and failures are explained below the table.
+    /// The results as a fixed-width table: scene, model, adapter, max error, RMSE, exempt pixels, exempt
+    /// pixels with a wrong colour ("ex.diff", each a failure), tolerance, verdict. Errors and failures are
+    /// explained below the table.
     pub fn table(&self) -> String {
         // Columns as wide as their widest entry: every row names its adapter in full (backend, name,
         // driver and version), never truncated.
@@ -97,27 +98,26 @@ impl Report {
         let (ws, wa) = (width(&|r| r.scene.len(), "scene"), width(&|r| r.adapter.chars().count(), "adapter"));
         let wh = width(&|r| shader_label(&r.shader).chars().count(), "shader");
         let mut out = format!(
-            "{:<ws$} {:<8} {:<wh$} {:<wa$} {:>10} {:>10} {:>7} {:>9}  {}\n",
-            "scene", "model", "shader", "adapter", "max err", "rmse", "exempt", "tolerance", "verdict"
+            "{:<ws$} {:<8} {:<wh$} {:<wa$} {:>10} {:>10} {:>7} {:>7} {:>9}  {}\n",
+            "scene", "model", "shader", "adapter", "max err", "rmse", "exempt", "ex.diff", "tolerance", "verdict"
         );
         for r in &self.results {
-            let (max, rmse, exempt, tol) = match &r.reference {
-                Some(c) if c.non_finite > 0 => (
-                    format!("{} NaN/Inf", c.non_finite),
-                    format!("{:.2e}", c.max_rmse()),
-                    c.exempt.total.to_string(),
-                    format!("{:.1e}", c.tolerance.max_abs),
-                ),
+            let (max, rmse, exempt, differing, tol) = match &r.reference {
                 Some(c) => (
-                    format!("{:.2e}", c.max_error()),
+                    if c.non_finite > 0 {
+                        format!("{} NaN/Inf", c.non_finite)
+                    } else {
+                        format!("{:.2e}", c.max_error())
+                    },
                     format!("{:.2e}", c.max_rmse()),
                     c.exempt.total.to_string(),
+                    c.exempt_differing.to_string(),
                     format!("{:.1e}", c.tolerance.max_abs),
                 ),
-                None => ("-".into(), "-".into(), "-".into(), "-".into()),
+                None => ("-".into(), "-".into(), "-".into(), "-".into(), "-".into()),
             };
             out += &format!(
-                "{:<ws$} {:<8} {:<wh$} {:<wa$} {:>10} {:>10} {:>7} {:>9}  {}\n",
+                "{:<ws$} {:<8} {:<wh$} {:<wa$} {:>10} {:>10} {:>7} {:>7} {:>9}  {}\n",
                 r.scene,
                 r.model,
                 shader_label(&r.shader),
@@ -125,6 +125,7 @@ impl Report {
                 max,
                 rmse,
                 exempt,
+                differing,
                 tol,
                 r.verdict.label()
             );
@@ -220,6 +221,28 @@ mod tests {
         let table = report.table();
         assert_eq!(table.matches("expected global item").count(), 1, "{table}");
         assert!(table.contains("3 cases (directional-one phong on vulkan/llvmpipe …)"), "{table}");
+    }
+
+    #[test]
+    fn the_table_counts_exempt_pixels_with_a_wrong_colour() {
+        // Pixel (1, 0) exempt: the blue that is off there is not in the max error, but it is counted apart
+        // and fails.
+        let expected = Image::new(2, 2, [0.25, 0.5, 0.75, 1.0]);
+        let mut actual = expected.clone();
+        actual.set(1, 0, [0.25, 0.5, 0.8, 1.0]);
+        let mut mask = Mask::none(2, 2);
+        mask.exempt(1, 0, framebuffer::Exemption::Coverage);
+        let tolerance = compare::Tolerance::new("test", 1e-4, "a test");
+        let comparison = compare::compare(&expected, &actual, &mask, &tolerance).unwrap();
+        assert_eq!((comparison.over_tolerance, comparison.exempt_differing), (0, 1));
+        let mut r = result(Verdict::Fail { reason: format!("against the CPU reference: {comparison}") });
+        r.reference = Some(comparison);
+        let table = Report { results: vec![r] }.table();
+        assert!(table.contains("ex.diff"), "{table}");
+        let row = table.lines().find(|l| l.starts_with("directional-one")).unwrap();
+        let cells: Vec<&str> = row.split_whitespace().collect();
+        assert_eq!(cells[cells.len() - 5..], ["0.00e0", "1", "1", "1.0e-4", "FAIL"], "{table}");
+        assert!(table.contains("and 1 exempt pixels both images cover with a wrong colour"), "{table}");
     }
 
     #[test]

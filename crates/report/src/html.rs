@@ -186,7 +186,7 @@ fn scene_table(out: &mut String, graded: &Graded, l: &Labels) {
             escape(&error_text(s.tolerance)),
             escape(&ratio_text(ratio(s))),
             escape(&error_text(s.rmse)),
-            escape(&exempt_text(s)),
+            escape(&exempt_text(s, graded.lang)),
             escape(&non_finite_text(s, graded.lang)),
             points_text(s.points),
             points_text(s.max_points),
@@ -219,7 +219,7 @@ fn scene_card(out: &mut String, index: usize, scene: &SceneResult, graded: &Grad
         (l.ratio, ratio_text(ratio(scene))),
         (l.rmse, error_text(scene.rmse)),
         (l.compared, scene.compared.to_string()),
-        (l.exempt, exempt_text(scene)),
+        (l.exempt, exempt_text(scene, graded.lang)),
         (l.non_finite, non_finite_text(scene, graded.lang)),
     ];
     if let Some((x, y)) = scene.worst_pixel {

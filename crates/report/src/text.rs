@@ -67,13 +67,22 @@ pub(crate) fn seconds(value: f64) -> f64 {
     (finite(value).max(0.0) * 1e3).round() / 1e3
 }
 
-/// The exempt pixels as a count and a share of the scene's pixels: `12 (0.3%)`.
-pub(crate) fn exempt_text(scene: &SceneResult) -> String {
+/// The exempt pixels as a count and a share of the scene's pixels, `12 (0.3%)`, and those of them with a
+/// wrong colour: `12 (0.3%), 1 with a wrong colour, the worst at (4, 7)`.
+pub(crate) fn exempt_text(scene: &SceneResult, lang: grade::Lang) -> String {
     let total = scene.compared + scene.exempt;
-    if total == 0 {
-        return scene.exempt.to_string();
+    let mut text = if total == 0 {
+        scene.exempt.to_string()
+    } else {
+        format!("{} ({:.1}%)", scene.exempt, 100.0 * scene.exempt as f64 / total as f64)
+    };
+    if scene.exempt_differing > 0 {
+        text += &format!(", {} {}", scene.exempt_differing, labels(lang).exempt_differing);
+        if let Some((x, y, _)) = scene.exempt_worst {
+            text += &format!(" ({x}, {y})");
+        }
     }
-    format!("{} ({:.1}%)", scene.exempt, 100.0 * scene.exempt as f64 / total as f64)
+    text
 }
 
 /// The non-finite pixels: `0`, or `3 (first at 10, 4)`.
@@ -93,7 +102,7 @@ pub(crate) fn scene_numbers(scene: &SceneResult, lang: grade::Lang) -> String {
         format!("{}: {}", l.ratio, ratio_text(ratio(scene))),
         format!("{}: {}", l.rmse, error_text(scene.rmse)),
         format!("{}: {}", l.compared, scene.compared),
-        format!("{}: {}", l.exempt, exempt_text(scene)),
+        format!("{}: {}", l.exempt, exempt_text(scene, lang)),
         format!("{}: {}", l.non_finite, non_finite_text(scene, lang)),
     ];
     if let Some((x, y)) = scene.worst_pixel {

@@ -47,6 +47,21 @@ fn a_failing_report_shows_every_number_the_verdicts_the_hint_and_the_images() {
 }
 
 #[test]
+fn exempt_pixels_with_a_wrong_colour_are_shown_apart_in_both_languages() {
+    let dir = scratch("html-exempt");
+    let mut g = failing_with_hint("Zoë", None);
+    g.scenes[1].exempt_differing = 2;
+    g.scenes[1].exempt_worst = Some((17, 3, 0.25));
+    let html = std::fs::read_to_string(report::write_html_report(&g, &dir.join("en")).unwrap()).unwrap();
+    assert_eq!(html.matches("120 (0.7%), 2 with a wrong colour, the worst at (17, 3)").count(), 2, "table and card");
+    assert_eq!(html.matches("120 (0.7%)").count(), 4, "the passing scene shows its count alone");
+    g.lang = grade::Lang::PtBr;
+    let html = std::fs::read_to_string(report::write_html_report(&g, &dir.join("pt")).unwrap()).unwrap();
+    assert!(html.contains("120 (0.7%), 2 com a cor errada, o pior em (17, 3)"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn a_rejected_report_lists_every_problem_with_its_source_line() {
     let html = report::html_report(&rejected("cy"));
     assert!(html.contains("<h2>Problems (2)</h2>"));

@@ -76,6 +76,10 @@ interface-problem = { $file }: { $what }
 scene-pass = passed: max error { $error } within the tolerance { $tolerance }
 scene-pass-reading = passed with the contract's { $reading } Phong reading: max error { $error } within { $tolerance }
 scene-fail = max error { $error } at pixel ({ $x }, { $y }) is { $ratio } times the tolerance { $tolerance }
+scene-fail-exempt = { $count ->
+    [one] 1 pixel on an edge has
+   *[other] { $count } pixels on an edge have
+  } the wrong colour: at ({ $x }, { $y }) it is off by { $error }, over the tolerance { $tolerance } (a pixel on an edge may be drawn or not, but where it is drawn its colour must be right)
 scene-fail-coverage = the image covers other pixels than the reference: { $count ->
     [one] 1 pixel differs
    *[other] { $count } pixels differ

@@ -86,6 +86,10 @@ scene-pass-reading = passou com uma leitura de Phong aceita pelo contrato ({ $re
    *[other] { $reading }
   }): erro máximo { $error } dentro de { $tolerance }
 scene-fail = o erro máximo { $error } no pixel ({ $x }, { $y }) é { $ratio } vezes a tolerância { $tolerance }
+scene-fail-exempt = { $count ->
+    [one] 1 pixel numa aresta tem
+   *[other] { $count } pixels numa aresta têm
+  } a cor errada: em ({ $x }, { $y }) ela difere em { $error }, acima da tolerância { $tolerance } (um pixel numa aresta pode ser desenhado ou não, mas onde é desenhado sua cor tem de estar certa)
 scene-fail-coverage = a imagem cobre outros pixels que a referência: { $count ->
     [one] 1 pixel difere
    *[other] { $count } pixels diferem

@@ -133,6 +133,8 @@ pub fn assemble(header: &Header, events: &[Event], ending: &Ending, seconds: f64
                 tolerance: None,
                 compared: 0,
                 exempt: 0,
+                exempt_differing: 0,
+                exempt_worst: None,
                 worst_pixel: None,
                 non_finite: None,
                 reading: None,

@@ -72,6 +72,16 @@ pub fn judge(
         (None, true, None) => {
             Message::new("scene-pass").arg("error", sci(error.into())).arg("tolerance", sci(tol.into()))
         }
+        (None, false, _) if comparison.over_tolerance == 0 => {
+            // Only exempt pixels differ: the compared ones are all within tolerance.
+            let w = comparison.exempt_worst.as_ref();
+            Message::new("scene-fail-exempt")
+                .arg("count", comparison.exempt_differing)
+                .arg("x", w.map_or(0, |p| p.x))
+                .arg("y", w.map_or(0, |p| p.y))
+                .arg("error", sci(w.map_or(0.0, |p| p.error).into()))
+                .arg("tolerance", sci(tol.into()))
+        }
         (None, false, _) if comparison.coverage_mismatches > 0 && comparison.max_abs[3] >= error => {
             Message::new("scene-fail-coverage").arg("count", comparison.coverage_mismatches)
         }
@@ -95,6 +105,8 @@ pub fn judge(
         tolerance: Some(tol),
         compared: comparison.compared as u64,
         exempt: comparison.exempt.total as u64,
+        exempt_differing: comparison.exempt_differing as u64,
+        exempt_worst: comparison.exempt_worst.as_ref().map(|p| (p.x, p.y, p.error)),
         worst_pixel: worst,
         non_finite,
         reading,
@@ -117,5 +129,41 @@ mod tests {
         image.set(2, 1, [f32::NAN, 0.0, 0.0, 1.0]);
         image.set(1, 2, [0.0, f32::INFINITY, 0.0, 1.0]);
         assert_eq!(non_finite(&image), Some(NonFinite { count: 2, first: (2, 1) }));
+    }
+
+    #[test]
+    fn a_wrong_colour_on_an_exempt_pixel_fails_the_scene_and_says_where() {
+        let image = Image::new(4, 4, [0.5, 0.5, 0.5, 1.0]);
+        let mut mask = framebuffer::Mask::none(4, 4);
+        mask.exempt(1, 2, framebuffer::Exemption::Coverage);
+        mask.exempt(3, 3, framebuffer::Exemption::Coverage);
+        // (3, 3) may show another surface, whose colour the submission has there.
+        let expected = Render {
+            image: image.clone(),
+            mask,
+            stats: Default::default(),
+            alternatives: vec![(15, [0.0, 0.0, 0.0, 1.0])],
+        };
+        let mut submitted = image.clone();
+        submitted.set(3, 3, [0.0, 0.0, 0.0, 1.0]);
+        let tolerance = compare::Tolerance::new("test", 1e-3, "a test");
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/cube.toml");
+        let frame = scene::Scene::load(std::path::Path::new(path)).unwrap().frame().unwrap();
+        let judged = |image: &Image| {
+            judge("cube", "", &frame, ShadingModel::Gouraud, &expected, image, &tolerance, 1.0, Lang::En).unwrap()
+        };
+        let ok = judged(&submitted);
+        assert_eq!((ok.status, ok.exempt_differing, ok.exempt_worst), (SceneStatus::Pass, 0, None));
+        submitted.set(1, 2, [0.5, 0.5, 0.4, 1.0]);
+        let wrong = judged(&submitted);
+        assert_eq!((wrong.status, wrong.exempt, wrong.exempt_differing), (SceneStatus::Fail, 2, 1));
+        assert_eq!(wrong.exempt_worst.map(|(x, y, _)| (x, y)), Some((1, 2)));
+        assert_eq!(wrong.message.message.id, "scene-fail-exempt");
+        assert!(
+            wrong.message.text.contains("at (1, 2)") && wrong.message.text.contains("1 pixel on an edge"),
+            "{}",
+            wrong.message.text
+        );
+        assert_eq!(wrong.points, 0.0);
     }
 }

@@ -59,6 +59,8 @@ pub fn pass_scene(scene: &str, model: &str) -> SceneResult {
         tolerance: Some(4.0e-3),
         compared: 16_000,
         exempt: 120,
+        exempt_differing: 0,
+        exempt_worst: None,
         worst_pixel: Some((31, 12)),
         non_finite: None,
         reading: None,
