@@ -96,7 +96,7 @@ fn project_shaders_conform_on_every_adapter() {
 
 /// No pixel unchecked: on every adapter, a wrong colour put on one exempt pixel that both images cover (the
 /// cube's creases and silhouette) fails the comparison as exempt and differing, while the render as drawn
-/// passes; and the comparisons of the whole catalog found none.
+/// passes, and so does one whose crease pixel shows the face on the other side.
 #[test]
 fn a_wrong_colour_on_an_exempt_pixel_is_caught() {
     let Some(adapters) = adapters() else { return };
@@ -127,6 +127,14 @@ fn a_wrong_colour_on_an_exempt_pixel_is_caught() {
         }
         println!("{adapter}: cube phong, a wrong green on each of its {injected} covered exempt pixels is caught");
         assert_eq!(injected, c.exempt_covered);
+        // A crease that flips shows the other face: allowed, with the reference's record of it, and only so.
+        let (i, other) = r.alternatives[0];
+        let mut flipped = render.image.clone();
+        flipped.pixels[i as usize] = other;
+        let c = compare::compare_with(&r.image, &r.alternatives, &flipped, &r.mask, &tolerance).unwrap();
+        assert!(c.passed() && c.exempt_alternative == 1, "{adapter}: {c}");
+        let c = compare::compare(&r.image, &flipped, &r.mask, &tolerance).unwrap();
+        assert_eq!(c.exempt_differing, 1, "{adapter}: without the alternatives the other face is differing");
     }
 }
 

@@ -207,3 +207,30 @@ fn a_crease_pixel_records_the_other_face_as_its_alternative() {
     let lone = draw(&window_frame(8, 8, &SQUARE, &[0, 2, 3]));
     assert_eq!((lone.stats.coverage_exempt, lone.alternatives.len()), (18, 0));
 }
+
+#[test]
+fn the_catalog_cube_records_the_other_face_on_its_crease_pixels() {
+    // The catalog's cube: its exempt pixels lie on silhouettes (the background behind: no alternative)
+    // and on creases between faces, whose other face is recorded with its own, different colour.
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/cube.toml");
+    let frame = scene::Scene::load(std::path::Path::new(path)).unwrap().frame().unwrap();
+    for model in [ShadingModel::Gouraud, ShadingModel::Phong] {
+        let r = render(&frame, &Options::new(model)).unwrap();
+        let mut pixels: Vec<u32> = r.alternatives.iter().map(|a| a.0).collect();
+        pixels.dedup();
+        let off = |(i, alt): &(u32, [f32; 4])| {
+            let e = r.image.pixels[*i as usize];
+            (0..3).map(|c| (e[c] - alt[c]).abs()).fold(0.0, f32::max)
+        };
+        let least = r.alternatives.iter().map(off).fold(f32::INFINITY, f32::min);
+        println!(
+            "cube {model}: {} exempt pixels, {} with an alternative ({} alternatives), the least off by {least:.3e}",
+            r.mask.count(),
+            pixels.len(),
+            r.alternatives.len()
+        );
+        assert_eq!(r.mask.count(), 45);
+        assert_eq!((pixels.len(), r.alternatives.len()), (41, 41));
+        assert!(least > 0.01, "another face is another colour");
+    }
+}
