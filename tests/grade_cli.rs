@@ -142,8 +142,10 @@ fn a_class_folder_grades_every_row_whatever_it_holds() {
         class.to_str().unwrap(),
         "--expect",
         "phong",
+        // Caio's shader runs ~forever, so any limit stops it; 5 s leaves the others room on a loaded
+        // 2-core machine (three workers at once, one of them spinning).
         "--timeout",
-        "2",
+        "5",
         "--report",
         out.to_str().unwrap(),
     ]);
