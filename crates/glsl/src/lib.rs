@@ -59,6 +59,13 @@ pub fn front_end(sources: &Sources) -> Result<Translated, Vec<GlslProblem>> {
             }
         }
     }
+    // GLSL has no NUL character (and glslang takes C strings): say where it is instead.
+    for stage in [Stage::Vertex, Stage::Fragment] {
+        let source = sources.stage(stage);
+        if let Some(at) = source.text.find('\0') {
+            problems.push(GlslProblem::new("nul", source.place(at)).arg("stage", stage.name()));
+        }
+    }
     if !problems.is_empty() {
         return Err(problems);
     }

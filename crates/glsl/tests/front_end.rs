@@ -177,3 +177,13 @@ fn a_uniform_block_is_not_the_books_interface() {
     let p = one_problem(&pair(a.vertex, &f), "uniform-block");
     assert_eq!(p.get("name"), Some("Extra"));
 }
+
+#[test]
+fn a_nul_character_is_reported_at_its_place_not_a_crash() {
+    // Found by the glsl_front fuzz target: glslang takes C strings, and its Rust binding panicked.
+    let (v, f) = book_phong();
+    let f = f.replacen("uniform", "u\0niform", 1);
+    let p = one_problem(&pair(&v, &f), "nul");
+    let at = p.at.clone().unwrap();
+    assert_eq!((p.get("stage"), at.line, at.column), (Some("fragment"), line_of(&f, "u\0niform"), 2));
+}

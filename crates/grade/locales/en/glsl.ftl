@@ -17,6 +17,10 @@ glsl-pair-missing = { $file }: the { $stage ->
 
 ## Validation as a browser does it
 glsl-version = { $file }:{ $line }:{ $column }: `#version { $version }` is not a WebGL version; write `#version 300 es` (WebGL 2) or no #version line (WebGL 1, GLSL ES 1.00)
+glsl-nul = { $file }:{ $line }:{ $column }: the { $stage ->
+    [vertex] vertex
+   *[other] fragment
+  } shader contains a NUL character (byte 0), which GLSL does not allow; save the file again as plain text
 glsl-version-mismatch = { $file }: the vertex shader is { $vertex } and the fragment shader { $fragment }; WebGL links only shaders of the same version
 glsl-es = { $file }:{ $line }:{ $column }: the { $stage ->
     [vertex] vertex

@@ -17,6 +17,10 @@ glsl-pair-missing = { $file }: falta o shader de { $stage ->
 
 ## Validação como a de um navegador
 glsl-version = { $file }:{ $line }:{ $column }: `#version { $version }` não é uma versão de WebGL; escreva `#version 300 es` (WebGL 2) ou nenhuma linha #version (WebGL 1, GLSL ES 1.00)
+glsl-nul = { $file }:{ $line }:{ $column }: o shader de { $stage ->
+    [vertex] vértice
+   *[other] fragmento
+  } contém um caractere NUL (byte 0), que o GLSL não permite; salve o arquivo de novo como texto simples
 glsl-version-mismatch = { $file }: o shader de vértice é { $vertex } e o de fragmento { $fragment }; o WebGL só liga shaders da mesma versão
 glsl-es = { $file }:{ $line }:{ $column }: o shader de { $stage ->
     [vertex] vértice

@@ -29,8 +29,8 @@ pub fn problem(p: &glsl::GlslProblem, lang: Lang) -> Problem {
     }
     let stage = match p.id.as_str() {
         id if id.starts_with("html-") || id.starts_with("pair-") => Stage::Read,
-        "es" | "es-whole" | "es-link" | "es-unavailable" | "version" | "version-mismatch" | "no-main" | "translate"
-        | "translate-internal" => Stage::Validate,
+        "es" | "es-whole" | "es-link" | "es-unavailable" | "nul" | "version" | "version-mismatch" | "no-main"
+        | "translate" | "translate-internal" => Stage::Validate,
         _ => Stage::Interface,
     };
     Problem {
