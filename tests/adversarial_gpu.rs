@@ -161,6 +161,14 @@ fn adversarial_scenes_conform_or_are_flagged_ill_conditioned_on_every_adapter() 
                 c.estimated_position_error_px,
                 if c.ill_conditioned { "ILL-CONDITIONED" } else { "well-conditioned" },
             );
+            // conform says so on a failing row itself (and only on a failing one).
+            assert_eq!(
+                r.ill_conditioned.is_some(),
+                c.ill_conditioned && !r.verdict.passed(),
+                "{} {} on {adapter}: the row's ill-conditioned note",
+                r.scene,
+                r.model
+            );
             if c.ill_conditioned {
                 flagged += 1;
             } else {

@@ -162,6 +162,7 @@ pub fn unopened(expected: &[Expected], adapter: &str, why: &str) -> Vec<CaseResu
             perceptual: None,
             artifacts: None,
             flip_map: None,
+            ill_conditioned: None,
         })
         .collect()
 }
@@ -188,6 +189,7 @@ fn judge(
         perceptual: None,
         artifacts: None,
         flip_map: None,
+        ill_conditioned: None,
     };
     if let Some(problem) = &e.golden_problem {
         result.verdict = Verdict::Error { message: problem.clone() };
@@ -241,6 +243,19 @@ fn judge(
         reasons.push(format!("against the golden: {g}"));
     }
     if !reasons.is_empty() {
+        // Only for failures: the estimate costs ~50 ms a scene, more than the render.
+        let conditioning = reference::conditioning(&e.case.frame, tolerance.max_abs);
+        if conditioning.ill_conditioned {
+            let causes: Vec<String> = conditioning.causes.iter().map(|c| c.to_string()).collect();
+            let note = format!(
+                "ill-conditioned: f32 on a GPU is estimated to lose {:.1e} here (tolerance {:.1e}): {}",
+                conditioning.estimated_colour_error,
+                tolerance.max_abs,
+                causes.join("; ")
+            );
+            reasons.push(note.clone());
+            result.ill_conditioned = Some(note);
+        }
         result.verdict = Verdict::Fail { reason: reasons.join("\n") };
         let stem = e.case.stem();
         match compare::write_failure_artifacts(

@@ -59,6 +59,11 @@ pub struct CaseResult {
     pub perceptual: Option<PerceptualScore>,
     /// Expected/actual/diff images written on failure.
     pub artifacts: Option<Artifacts>,
+    /// For a failing case: why f32 arithmetic on a GPU legitimately loses more than the tolerance on
+    /// this scene (`reference::conditioning`'s causes), when it does — the failure may then be the
+    /// scene's, not the shader's. `None` for a case that passed or is well conditioned.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ill_conditioned: Option<String>,
     /// FLIP's heat map, written beside the other artifacts when FLIP was computed for a failure.
     pub flip_map: Option<PathBuf>,
 }
@@ -197,6 +202,7 @@ mod tests {
             perceptual: None,
             artifacts: None,
             flip_map: None,
+            ill_conditioned: None,
         }
     }
 
