@@ -295,12 +295,7 @@ fn glsl_model_answers_conform_and_cover_what_the_wgsl_ones_cover() {
     for adapter in &adapters {
         let gpu = gpu::Gpu::open(adapter).unwrap_or_else(|e| panic!("{adapter}: cannot open: {e}"));
         for profile in [glsl::Profile::Book, glsl::Profile::Lights] {
-            let translate = |model| {
-                let answer = glsl::answers::answer(profile, model);
-                let t = glsl::front_end(&answer.sources()).unwrap_or_else(|p| panic!("{}: {p:?}", answer.name));
-                (format!("shaders/glsl/{}.vert", answer.name), t.wgsl)
-            };
-            let pair = ShaderPair { gouraud: translate(ShadingModel::Gouraud), phong: translate(ShadingModel::Phong) };
+            let pair = ShaderPair::glsl(profile).unwrap_or_else(|e| panic!("{e}"));
             let cases: Vec<Expected> =
                 expected().iter().filter(|e| profile.expresses(&e.case.frame).is_ok()).cloned().collect();
             assert_eq!(cases.len(), if profile == glsl::Profile::Book { 20 } else { 42 }, "{profile:?}");

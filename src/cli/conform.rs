@@ -91,23 +91,10 @@ pub(crate) fn conform(args: ConformArgs) -> Result<ExitCode> {
     Ok(if report.passed() { ExitCode::SUCCESS } else { ExitCode::FAILURE })
 }
 
-/// The GLSL ES model answers of each profile, translated into the contract's WGSL, as shader pairs
-/// named by their vertex files.
+/// The GLSL ES model answers of each profile, translated into the contract's WGSL.
 fn glsl_answers() -> Result<Vec<(glsl::Profile, grade::ShaderPair)>> {
-    let translate = |profile, model| -> Result<(String, String)> {
-        let answer = glsl::answers::answer(profile, model);
-        let translated = glsl::front_end(&answer.sources())
-            .map_err(|problems| anyhow::anyhow!("shaders/glsl/{} does not translate: {problems:?}", answer.name))?;
-        Ok((format!("shaders/glsl/{}.vert", answer.name), translated.wgsl))
-    };
     [glsl::Profile::Book, glsl::Profile::Lights]
         .into_iter()
-        .map(|p| {
-            let pair = grade::ShaderPair {
-                gouraud: translate(p, ShadingModel::Gouraud)?,
-                phong: translate(p, ShadingModel::Phong)?,
-            };
-            Ok((p, pair))
-        })
+        .map(|p| Ok((p, grade::ShaderPair::glsl(p).map_err(anyhow::Error::msg)?)))
         .collect()
 }

@@ -116,9 +116,8 @@ pub fn front_end(sources: &Sources) -> Result<Translated, Vec<GlslProblem>> {
     ];
     let wgsl = translate::translate([&lowered[0], &lowered[1]], [&sources.vertex, &sources.fragment])?;
     let mut notes = Vec::new();
-    if let Some(t) = tokens::tokenize(&sources.fragment.text)
-        .into_iter()
-        .find(|t| t.text(&sources.fragment.text) == "mediump" || t.text(&sources.fragment.text).contains("mediump"))
+    if let Some(t) =
+        tokens::tokenize(&sources.fragment.text).into_iter().find(|t| t.text(&sources.fragment.text) == "mediump")
     {
         notes.push(GlslProblem::new("mediump", sources.fragment.place(t.start)));
     }

@@ -80,6 +80,18 @@ impl ShaderPair {
         ShaderPair { gouraud: own(ShadingModel::Gouraud), phong: own(ShadingModel::Phong) }
     }
 
+    /// The project's GLSL ES answers of `profile` (`shaders/glsl/<profile>/`), translated into the
+    /// contract's WGSL and named by their vertex files; `Err` lists why one does not translate.
+    pub fn glsl(profile: glsl::Profile) -> Result<Self, String> {
+        let translate = |model| {
+            let answer = glsl::answers::answer(profile, model);
+            let translated = glsl::front_end(&answer.sources())
+                .map_err(|problems| format!("shaders/glsl/{} does not translate: {problems:?}", answer.name))?;
+            Ok::<_, String>((format!("shaders/glsl/{}.vert", answer.name), translated.wgsl))
+        };
+        Ok(ShaderPair { gouraud: translate(ShadingModel::Gouraud)?, phong: translate(ShadingModel::Phong)? })
+    }
+
     /// The (path, source) for `model`.
     pub fn for_model(&self, model: ShadingModel) -> (&str, &str) {
         let (path, source) = match model {
