@@ -9,7 +9,7 @@ use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use reference::Options;
-use scene::Frame;
+use scene::{Frame, Specialisation};
 
 fn catalog() -> Vec<golden::Case> {
     golden::catalog_cases(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes")).expect("the catalog loads")
@@ -51,7 +51,10 @@ fn gpu_vs_cpu(c: &mut Criterion) {
             let frame = resized(&case.frame, side);
             let id = |what: &str| BenchmarkId::new(format!("{}/{what}", case.stem()), side);
             for all_terms in [false, true] {
-                let options = Options { all_terms, ..Options::new(case.model) };
+                let options = Options {
+                    force: if all_terms { Specialisation::FULL } else { Specialisation::NONE },
+                    ..Options::new(case.model)
+                };
                 let what = if all_terms { "cpu-reference-all-terms" } else { "cpu-reference" };
                 group.bench_function(id(what), |b| b.iter(|| reference::render(&frame, &options).unwrap()));
             }

@@ -160,6 +160,9 @@ fn a_wrong_shader_is_rejected() {
                 ShadingModel::Phong => &mut pair.phong,
             };
             *slot = (format!("{path} with {}", mistake.id), wrong);
+            // A mistake breaks the contract the specialisation assumes (ignores-light-count reads the
+            // decoy slots, which a frame without lights gets no normals to light).
+            pair.specialise = false;
             for scene in mistake.exposed_by {
                 let cases: Vec<&Expected> =
                     expected().iter().filter(|e| e.case.scene == *scene && e.case.model == model).collect();
@@ -262,6 +265,7 @@ fn the_other_phong_readings_are_accepted() {
     for (reading, wgsl) in readings {
         let mut pair = ShaderPair::project();
         pair.phong = (format!("{path} ({reading} reading)"), wgsl);
+        pair.specialise = false;
         for adapter in &adapters {
             let gpu = gpu::Gpu::open(adapter).unwrap();
             let results = conform(&phong, &gpu, &pair, &artifacts().join("readings"), Perceptual::OnFailure);

@@ -42,9 +42,11 @@ pub(crate) fn conform(args: ConformArgs) -> Result<ExitCode> {
     let mut shaders = grade::ShaderPair::project();
     if let Some(p) = gouraud {
         shaders.gouraud = read_shader(&p)?;
+        shaders.specialise = false;
     }
     if let Some(p) = phong {
         shaders.phong = read_shader(&p)?;
+        shaders.specialise = false;
     }
     let cases: Vec<golden::Case> = match scenes.as_deref() {
         Some(d) => golden::catalog_cases(d)?,

@@ -25,8 +25,9 @@ pub(crate) struct Encoded {
 }
 
 impl Gpu {
-    /// Records the draw of `frame` with `pipeline` and the copy of the image into a readback buffer.
-    pub(crate) fn encode(&self, frame: &Frame, pipeline: &wgpu::RenderPipeline) -> Encoded {
+    /// Records the draw of `frame` with `pipeline` and the copy of the image into a readback buffer;
+    /// `depth`: whether the pipeline has a depth test (else the pass has no depth attachment at all).
+    pub(crate) fn encode(&self, frame: &Frame, pipeline: &wgpu::RenderPipeline, depth: bool) -> Encoded {
         let device = &self.device;
         let (width, height) = (frame.width, frame.height);
         let init = |label: &str, contents: &[u8], usage| {
@@ -71,9 +72,9 @@ impl Gpu {
             self.format.wgpu(),
             wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
         );
-        let depth = texture("depth", DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
+        let depth = depth.then(|| texture("depth", DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT));
         let colour_view = colour.create_view(&wgpu::TextureViewDescriptor::default());
-        let depth_view = depth.create_view(&wgpu::TextureViewDescriptor::default());
+        let depth_view = depth.as_ref().map(|d| d.create_view(&wgpu::TextureViewDescriptor::default()));
 
         // Rows of the readback buffer are padded to wgpu's copy alignment (256 bytes).
         let row = width * self.format.bytes_per_pixel();
@@ -98,8 +99,8 @@ impl Gpu {
                         store: wgpu::StoreOp::Store,
                     },
                 })],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &depth_view,
+                depth_stencil_attachment: depth_view.as_ref().map(|view| wgpu::RenderPassDepthStencilAttachment {
+                    view,
                     depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
                     stencil_ops: None,
                 }),
@@ -139,8 +140,8 @@ impl Gpu {
             padded_row,
             resources: Resources {
                 _buffers: [positions, normals, indices].into_iter().chain(blocks).collect(),
-                _textures: vec![colour, depth],
-                _views: vec![colour_view, depth_view],
+                _textures: std::iter::once(colour).chain(depth).collect(),
+                _views: std::iter::once(colour_view).chain(depth_view).collect(),
                 _bind_group: bind_group,
             },
         }

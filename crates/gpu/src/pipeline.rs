@@ -18,12 +18,23 @@ use crate::{GpuError, TargetFormat};
 pub(crate) struct PipelineKey {
     source_hash: u64,
     constants: Vec<(String, u64)>,
+    /// Whether the pipeline has a depth test (see [`depth_test`]).
+    depth: bool,
     format: TargetFormat,
+}
+
+/// Whether a pipeline under `specialisation` depth-tests: always, unless a specialisation says the
+/// frame's front faces cannot overlap (`depth_test == false`, a convex mesh). `None` (a student's
+/// shader: its vertex stage may put vertices anywhere) keeps the test.
+pub(crate) fn depth_test(specialisation: Option<&Specialisation>) -> bool {
+    specialisation.is_none_or(|s| s.depth_test)
 }
 
 pub(crate) struct CachedPipeline {
     source: String,
     pub pipeline: wgpu::RenderPipeline,
+    /// Whether `pipeline` expects a depth attachment.
+    pub depth: bool,
 }
 
 impl Gpu {
@@ -38,7 +49,7 @@ impl Gpu {
             None => Vec::new(),
             Some(s) => shaders::override_constants(s).into_iter().map(|(k, v)| (k, v.to_bits())).collect(),
         };
-        PipelineKey { source_hash: hasher.finish(), constants, format: self.format }
+        PipelineKey { source_hash: hasher.finish(), constants, depth: depth_test(specialisation), format: self.format }
     }
 
     /// The cached pipeline for `key`, if it was built from `source`.
@@ -103,7 +114,7 @@ impl Gpu {
                     polygon_mode: wgpu::PolygonMode::Fill,
                     conservative: false,
                 },
-                depth_stencil: Some(wgpu::DepthStencilState {
+                depth_stencil: depth_test(specialisation).then(|| wgpu::DepthStencilState {
                     format: DEPTH_FORMAT,
                     depth_write_enabled: Some(true),
                     depth_compare: Some(wgpu::CompareFunction::Less),
@@ -137,7 +148,8 @@ impl Gpu {
             });
         }
         self.pipelines_created.fetch_add(1, Ordering::Relaxed);
-        let cached = Arc::new(CachedPipeline { source: validated.source.clone(), pipeline });
+        let cached =
+            Arc::new(CachedPipeline { source: validated.source.clone(), pipeline, depth: depth_test(specialisation) });
         self.pipelines.lock().unwrap_or_else(|p| p.into_inner()).insert(key, Arc::clone(&cached));
         Ok(cached)
     }

@@ -265,7 +265,7 @@ impl Gpu {
                 self.build_pipeline(&validated, specialisation.as_ref(), key)?
             }
         };
-        self.draw_and_read(frame, &pipeline.pipeline, shader_path)
+        self.draw_and_read(frame, &pipeline, shader_path)
     }
 
     /// Renders `frame` with a module `shaders::validate` made (parsed once, however many
@@ -288,15 +288,15 @@ impl Gpu {
             Some(hit) => hit,
             None => self.build_pipeline(validated, specialisation.as_ref(), key)?,
         };
-        self.draw_and_read(frame, &pipeline.pipeline, &validated.path)
+        self.draw_and_read(frame, &pipeline, &validated.path)
     }
 
     /// Draws `frame` with `pipeline` within the draw time limit and reads the image back.
-    fn draw_and_read(&self, frame: &Frame, pipeline: &wgpu::RenderPipeline, path: &str) -> Result<GpuRender, GpuError> {
+    fn draw_and_read(&self, frame: &Frame, pipeline: &CachedPipeline, path: &str) -> Result<GpuRender, GpuError> {
         let deadline = Instant::now() + self.draw_timeout();
         let draw_error =
             |message: String| GpuError::Draw { adapter: self.adapter.to_string(), path: path.to_string(), message };
-        let (encoded, errors) = scoped(&self.device, || self.encode(frame, pipeline));
+        let (encoded, errors) = scoped(&self.device, || self.encode(frame, &pipeline.pipeline, pipeline.depth));
         let mut errors = errors;
         errors.extend(self.take_uncaptured());
         self.check_alive()?;

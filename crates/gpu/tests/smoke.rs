@@ -41,7 +41,12 @@ fn ambient_frame(width: u32, height: u32) -> Frame {
     // A back-facing (clockwise) triangle in the upper-right corner: it must be culled.
     let back = [[0.2, 0.2, -0.5], [0.2, 0.9, -0.5], [0.9, 0.2, -0.5]];
     let positions: Vec<[f32; 3]> = FRONT.iter().chain(back.iter()).copied().collect();
-    let mesh = MeshData { normals: vec![[0.0, 0.0, 1.0]; positions.len()], positions, indices: (0..6).collect() };
+    let mesh = MeshData {
+        normals: vec![[0.0, 0.0, 1.0]; positions.len()],
+        positions,
+        indices: (0..6).collect(),
+        convex: false,
+    };
     let identity3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
     let uniforms = Uniforms {
         transforms: Transforms { model_view: IDENTITY, projection: ORTHOGRAPHIC, normal_matrix: identity3 },
@@ -172,7 +177,7 @@ fn smoke(report: &mut Report) {
 
     // Timings for a 256x256 frame: the first draw of a new pipeline, then a warm draw.
     let big = ambient_frame(256, 256);
-    let spec = Some(Specialisation { light_count: 1, specular: false, attenuation: false });
+    let spec = Some(Specialisation { light_count: 1, specular: false, attenuation: false, ..Specialisation::FULL });
     let t = Instant::now();
     let first = gpu.render(&big, shaders::PHONG_WGSL, shaders::PHONG_PATH, spec);
     let first_ms = ms(t);

@@ -29,7 +29,7 @@ fn perspective() -> [[f32; 4]; 4] {
 fn lit_frame() -> Frame {
     let positions = vec![[-1.0, -1.0, -1.5], [1.0, -1.0, -1.5], [1.0, 1.0, -4.0], [-1.0, 1.0, -4.0]];
     let normals = vec![[0.0, 0.3, 1.0], [0.3, 0.3, 1.0], [0.3, 0.0, 1.0], [0.0, 0.0, 1.0]];
-    let mesh = MeshData { positions, normals, indices: vec![0, 1, 2, 0, 2, 3] };
+    let mesh = MeshData { positions, normals, indices: vec![0, 1, 2, 0, 2, 3], convex: false };
     let identity3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
     let unused =
         Light { position: [0.0, 0.0, 1.0, 1.0], diffuse: [1.0; 3], specular: [1.0; 3], attenuation: [1.0, 0.0, 0.0] };

@@ -28,7 +28,7 @@ const SLACK: Duration = Duration::from_millis(1500);
 fn frame(side: u32, work: f32) -> Frame {
     // Depth 0.5 in clip space (the projection is the identity), counter-clockwise.
     let positions = vec![[-1.0, -1.0, 0.5], [3.0, -1.0, 0.5], [-1.0, 3.0, 0.5]];
-    let mesh = MeshData { normals: vec![[0.0, 0.0, 1.0]; 3], positions, indices: vec![0, 1, 2] };
+    let mesh = MeshData { normals: vec![[0.0, 0.0, 1.0]; 3], positions, indices: vec![0, 1, 2], convex: false };
     let light =
         Light { position: [0.0, 0.0, 1.0, 0.0], diffuse: [0.5; 3], specular: [0.0; 3], attenuation: [1.0, 0.0, 0.0] };
     let uniforms = Uniforms {

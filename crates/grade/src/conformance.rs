@@ -68,6 +68,11 @@ pub struct ShaderPair {
     pub gouraud: (String, String),
     /// (path, source) of the Phong shader.
     pub phong: (String, String),
+    /// Render each frame specialised for what it needs ([`scene::Frame::specialisation`]: pipeline
+    /// constants, no depth buffer for a convex mesh). Only for shaders known to follow the contract, the
+    /// project's own: the skips assume that a shader reads only `count` lights, so a mistaken one that
+    /// reads the decoy slots would have its mistake hidden on a scene without lights (no normals).
+    pub specialise: bool,
 }
 
 impl ShaderPair {
@@ -77,7 +82,7 @@ impl ShaderPair {
             let (path, source) = shaders::reference(m);
             (path.to_string(), source.to_string())
         };
-        ShaderPair { gouraud: own(ShadingModel::Gouraud), phong: own(ShadingModel::Phong) }
+        ShaderPair { gouraud: own(ShadingModel::Gouraud), phong: own(ShadingModel::Phong), specialise: true }
     }
 
     /// The project's GLSL ES answers of `profile` (`shaders/glsl/<profile>/`), translated into the
@@ -89,7 +94,11 @@ impl ShaderPair {
                 .map_err(|problems| format!("shaders/glsl/{} does not translate: {problems:?}", answer.name))?;
             Ok::<_, String>((format!("shaders/glsl/{}.vert", answer.name), translated.wgsl))
         };
-        Ok(ShaderPair { gouraud: translate(ShadingModel::Gouraud)?, phong: translate(ShadingModel::Phong)? })
+        Ok(ShaderPair {
+            gouraud: translate(ShadingModel::Gouraud)?,
+            phong: translate(ShadingModel::Phong)?,
+            specialise: true,
+        })
     }
 
     /// The (path, source) for `model`.
@@ -207,7 +216,8 @@ fn judge(
         result.verdict = Verdict::Error { message: problem.clone() };
         return result;
     }
-    let render = match gpu.render(&e.case.frame, source, path, Some(e.case.frame.specialisation())) {
+    let specialisation = shaders.specialise.then(|| e.case.frame.specialisation());
+    let render = match gpu.render(&e.case.frame, source, path, specialisation) {
         Ok(r) => r,
         Err(err) => {
             result.verdict = Verdict::Error { message: err.to_string() };

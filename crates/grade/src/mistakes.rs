@@ -77,8 +77,8 @@ pub const KNOWN: &[Mistake] = &[
         id: "normal-not-normalized",
         models: GOURAUD,
         edits: &[(
-            "let n = normalize(transforms.normal_matrix * vertex.normal);",
-            "let n = transforms.normal_matrix * vertex.normal;",
+            "n = normalize(transforms.normal_matrix * vertex.normal);",
+            "n = transforms.normal_matrix * vertex.normal;",
         )],
         exposed_by: &["non-uniform-scale", "squashed-torus"],
     },

@@ -337,7 +337,9 @@ pub fn run(config: &Config, gpus: &[Arc<Gpu>], progress: &dyn Fn(&str)) -> Resul
                             cells.entry(at).or_default();
                         }
                         for (id, _, label, edited) in wrong.iter().filter(|w| w.1 == model) {
-                            let image = gpu.render(&frame, edited, label, specialisation).map_err(gpu_error)?.image;
+                            // Unspecialised, as the grader renders a submission: a mistake may break the
+                            // contract the skips assume (ignores-light-count reads the decoy slots).
+                            let image = gpu.render(&frame, edited, label, None).map_err(gpu_error)?.image;
                             renders += 1;
                             for (a, r) in &refs {
                                 let at = Coordinates {

@@ -8,7 +8,7 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use scene::ShadingModel;
+use scene::{ShadingModel, Specialisation};
 use shadecheck_reference::{render, Options};
 
 #[path = "../tests/common/mod.rs"]
@@ -37,7 +37,11 @@ fn terms(c: &mut Criterion) {
     assert!(!frame.specialisation().specular);
     for model in ShadingModel::ALL {
         for all_terms in [false, true] {
-            let options = Options { all_terms, threads: Some(2), ..Options::new(model) };
+            let options = Options {
+                force: if all_terms { Specialisation::FULL } else { Specialisation::NONE },
+                threads: Some(2),
+                ..Options::new(model)
+            };
             let name = format!("{model}/512/2t/{}", if all_terms { "all_terms" } else { "specialised" });
             group.bench_function(name, |b| b.iter(|| render(black_box(&frame), &options).unwrap()));
         }

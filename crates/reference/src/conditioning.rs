@@ -361,7 +361,7 @@ fn estimate(inputs: &ShadeInputs<DVec3>, s: &Sample, lights: &[(DVec3, [f64; 3])
 /// skipped; a frame the reference cannot shade is ill-conditioned ([`Cause::Unrenderable`]).
 pub fn conditioning(frame: &Frame, max_abs: f32) -> Conditioning {
     let max_abs = f64::from(max_abs);
-    let inputs = match ShadeInputs::<DVec3>::new(frame, false) {
+    let inputs = match ShadeInputs::<DVec3>::new(frame, &frame.specialisation()) {
         Ok(inputs) => inputs,
         Err(e) => {
             return Conditioning {

@@ -1,7 +1,7 @@
 //! What a render is asked to do: the shading model and the reading of the contract it follows, the
 //! precision of the shading arithmetic, and how many threads to use.
 
-use scene::ShadingModel;
+use scene::{ShadingModel, Specialisation};
 
 /// Which vertex-stage normal the Phong model interpolates. The contract accepts all three; they agree
 /// exactly under a rigid or uniformly scaled model-view and differ by a few 1e-3 under non-uniform scale.
@@ -41,10 +41,11 @@ pub struct Options {
     pub phong_normal: PhongNormal,
     /// The shading arithmetic's precision.
     pub precision: Precision,
-    /// Evaluate every term of the colour equation even where the frame's [`scene::Specialisation`] says
-    /// it is exactly zero (specular) or one (attenuation). The image is bit-identical either way; this
-    /// exists to measure the saving and to test that claim.
-    pub all_terms: bool,
+    /// Work to do even where the frame's [`scene::Specialisation`] says it is not needed: the render
+    /// uses `frame.specialisation().union(force)`. [`Specialisation::NONE`] (the default) skips all the
+    /// frame allows; [`Specialisation::FULL`] skips nothing. The image, mask and alternatives are
+    /// bit-identical either way; this exists to measure each skip's saving and to test that claim.
+    pub force: Specialisation,
     /// `Some(n)`: render on a rayon pool of n threads (pools are built once per size and kept for the
     /// process); `None`: rayon's global pool. The result does not depend on the thread count.
     pub threads: Option<usize>,
@@ -52,13 +53,13 @@ pub struct Options {
 
 impl Options {
     /// `model` with the defaults: [`PhongNormal::NormalizedPerVertex`], [`Precision::F64`], specialised
-    /// terms, the global thread pool.
+    /// every skip the frame allows, the global thread pool.
     pub fn new(model: ShadingModel) -> Self {
         Options {
             model,
             phong_normal: PhongNormal::default(),
             precision: Precision::default(),
-            all_terms: false,
+            force: Specialisation::NONE,
             threads: None,
         }
     }

@@ -67,7 +67,8 @@ pub(crate) fn run<V: Vector3>(frame: &Frame, options: &Options) -> Result<Render
     if mesh.positions.len() != mesh.normals.len() {
         return Err(RenderError::NormalCount { positions: mesh.positions.len(), normals: mesh.normals.len() });
     }
-    let inputs = ShadeInputs::<V>::new(frame, options.all_terms)?;
+    let spec = frame.specialisation().union(options.force);
+    let inputs = ShadeInputs::<V>::new(frame, &spec)?;
     let (width, height) = (frame.width, frame.height);
     let (verts, varyings) = vertex::run(frame, &inputs, options.model, options.phong_normal);
     validate(frame, &verts)?;
@@ -106,7 +107,7 @@ pub(crate) fn run<V: Vector3>(frame: &Frame, options: &Options) -> Result<Render
 
     let shader =
         Shader { inputs: &inputs, varyings: &varyings, model: options.model, phong_normal: options.phong_normal };
-    let draw = Draw { tris: &tris, bins: &bins, shader: &shader, width };
+    let draw = Draw { tris: &tris, bins: &bins, shader: &shader, width, depth_test: spec.depth_test };
     let len = width as usize * height as usize;
     let mut mask = Mask::none(width, height);
     let mut pixels: Vec<[f32; 4]> = Vec::with_capacity(len);
@@ -141,6 +142,8 @@ struct Draw<'a, V: Vector3> {
     bins: &'a Bins,
     shader: &'a Shader<'a, V>,
     width: u32,
+    /// Whether fragments are depth-tested, or (a convex mesh) each simply overwrites the pixel.
+    depth_test: bool,
 }
 
 impl<V: Vector3> Draw<'_, V> {
@@ -158,7 +161,7 @@ impl<V: Vector3> Draw<'_, V> {
         let (tris, shader, w) = (self.tris, self.shader, self.width as usize);
         let y0 = b as u32 * BAND_ROWS;
         vis.reset(pixels.len());
-        rasterize_band(tris, self.bins.band(b), i64::from(y0), (pixels.len() / w) as i64, w, vis);
+        rasterize_band(tris, self.bins.band(b), i64::from(y0), (pixels.len() / w) as i64, w, self.depth_test, vis);
         let mut s = Stats { fragments: vis.fragments, ..Stats::default() };
         let (coverage, depth) = (mask::bit(Exemption::Coverage), mask::bit(Exemption::Depth));
 

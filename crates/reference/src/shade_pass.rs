@@ -53,6 +53,7 @@ impl<V: Vector3> Shader<'_, V> {
         let lerp = |j: usize| v0[j] * w[0] + v1[j] * w[1] + v2[j] * w[2];
         match self.model {
             ShadingModel::Gouraud => Surface { p: lerp(0), n: V::ZERO },
+            ShadingModel::Phong if !self.inputs.normals => Surface { p: lerp(0), n: V::ZERO },
             ShadingModel::Phong => {
                 let mut n = lerp(1);
                 if self.phong_normal == PhongNormal::ObjectSpace {

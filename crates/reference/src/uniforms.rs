@@ -1,7 +1,7 @@
 //! The f32 uniform blocks converted to `lighting`'s types at the shading precision.
 
 use lighting::{Light, LightSource, Material, Real, Terms, Vector3};
-use scene::{Frame, Uniforms};
+use scene::{Frame, Specialisation, Uniforms};
 
 use crate::RenderError;
 
@@ -13,8 +13,10 @@ pub(crate) struct ShadeInputs<V: Vector3> {
     /// The first `Lighting::count` slots only (the rest are decoys a conforming shader never reads).
     pub lights: Vec<Light<V>>,
     pub material: Material<V>,
-    /// The frame's specialisation, or [`Terms::ALL`] when forced.
+    /// The specialisation's colour-equation terms.
     pub terms: Terms,
+    /// Whether the colour depends on n at all (some light is in use): if not, no K·n is computed.
+    pub normals: bool,
     /// Columns of K = (M⁻¹)ᵀ, as the uniform block holds it.
     pub normal_matrix: [V; 3],
 }
@@ -56,7 +58,7 @@ impl<V: Vector3> ShadeInputs<V> {
     /// Converts `frame`'s uniforms. A directional light (w = 0) becomes
     /// `LightSource::Directional { direction: xyz }` (its attenuation field ignored), any other w a
     /// `Positional` light at xyz with (kc, kl, kq).
-    pub fn new(frame: &Frame, all_terms: bool) -> Result<Self, RenderError> {
+    pub fn new(frame: &Frame, spec: &Specialisation) -> Result<Self, RenderError> {
         let Uniforms { transforms, lighting, material } = &frame.uniforms;
         if lighting.count > 4 {
             return Err(RenderError::LightCount { count: lighting.count });
@@ -77,9 +79,7 @@ impl<V: Vector3> ShadeInputs<V> {
                 Light { source, diffuse: vec3(l.diffuse), specular: vec3(l.specular) }
             })
             .collect();
-        let spec = frame.specialisation();
-        let terms =
-            if all_terms { Terms::ALL } else { Terms { specular: spec.specular, attenuation: spec.attenuation } };
+        let terms = Terms { specular: spec.specular, attenuation: spec.attenuation };
         Ok(ShadeInputs {
             ambient_light: vec3(lighting.ambient),
             lights,
@@ -90,6 +90,7 @@ impl<V: Vector3> ShadeInputs<V> {
                 shininess: V::Real::from_f64(f64::from(material.shininess)),
             },
             terms,
+            normals: spec.normals,
             normal_matrix: transforms.normal_matrix.map(vec3),
         })
     }

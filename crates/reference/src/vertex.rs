@@ -99,6 +99,9 @@ pub(crate) fn run<V: Vector3>(
             let position = V::from_f64s(eye.truncate().to_array());
             let normal = V::from_f64s(normal.map(f64::from));
             let varying = match (model, phong_normal) {
+                // No light: the colour is C_a ⊙ I_a whatever the normal, so none is computed.
+                (ShadingModel::Gouraud, _) if !inputs.normals => [inputs.shade(position, V::ZERO), V::ZERO],
+                (ShadingModel::Phong, _) if !inputs.normals => [position, V::ZERO],
                 (ShadingModel::Gouraud, _) => {
                     [inputs.shade(position, normalize_or_zero(inputs.transform_normal(normal))), V::ZERO]
                 }

@@ -98,10 +98,13 @@ impl Visibility {
         self.fragments = 0;
     }
 
+    /// Applies fragment (triangle `n`, depth `z`) to pixel `i`: with `depth_test`, it wins if strictly
+    /// nearer; without (a convex mesh: at most one front face covers a sample), it overwrites, as a
+    /// pipeline without a depth buffer does. Its depth is still kept, for the mask.
     #[inline]
-    fn depth_test(&mut self, i: usize, n: u32, z: f32) {
+    fn apply(&mut self, i: usize, n: u32, z: f32, depth_test: bool) {
         self.fragments += 1;
-        if z < self.best[i] {
+        if !depth_test || z < self.best[i] {
             if self.winner[i] != NONE {
                 self.competitors.push((i as u32, self.best[i], self.winner[i]));
             }
@@ -115,7 +118,16 @@ impl Visibility {
 
 /// Rasterizes the band of rows `y0..y0 + rows` (of an image `width` pixels wide) into `vis`, which the
 /// caller has reset. `bin` lists the positions in `tris` to draw, in draw order.
-pub(crate) fn rasterize_band(tris: &[Triangle], bin: &[u32], y0: i64, rows: i64, width: usize, vis: &mut Visibility) {
+/// `depth_test`: see [`Visibility::apply`].
+pub(crate) fn rasterize_band(
+    tris: &[Triangle],
+    bin: &[u32],
+    y0: i64,
+    rows: i64,
+    width: usize,
+    depth_test: bool,
+    vis: &mut Visibility,
+) {
     for &n in bin {
         let t = &tris[n as usize];
         let margin = t.needs_margin();
@@ -147,7 +159,7 @@ pub(crate) fn rasterize_band(tris: &[Triangle], bin: &[u32], y0: i64, rows: i64,
             if !margin {
                 // Every sample in the span is covered.
                 for px in lo..=hi {
-                    vis.depth_test(row + px as usize, n, t.depth.at(px as f64 + 0.5, yc));
+                    vis.apply(row + px as usize, n, t.depth.at(px as f64 + 0.5, yc), depth_test);
                 }
                 continue;
             }
@@ -162,7 +174,7 @@ pub(crate) fn rasterize_band(tris: &[Triangle], bin: &[u32], y0: i64, rows: i64,
                     let i = row + px as usize;
                     let z = if t.drawn { t.depth.at(px as f64 + 0.5, yc) } else { t.depth.z_min };
                     if covered {
-                        vis.depth_test(i, n, z);
+                        vis.apply(i, n, z, depth_test);
                     }
                     if near {
                         vis.near_edge.push((i as u32, z, n));

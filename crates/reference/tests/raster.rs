@@ -165,6 +165,7 @@ fn attributes_are_interpolated_perspective_correctly() {
             positions,
             normals: vec![[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]],
             indices: vec![0, 1, 2, 0, 2, 3],
+            convex: false,
         },
         uniforms: u,
     };

@@ -97,7 +97,7 @@ fn skipping_terms_a_scene_does_not_need_changes_no_bit() {
     for model in ShadingModel::ALL {
         for precision in [Precision::F64, Precision::F32] {
             let lean = render(&f, &Options { precision, ..opts(model) }).unwrap();
-            let full = render(&f, &Options { precision, all_terms: true, ..opts(model) }).unwrap();
+            let full = render(&f, &Options { precision, force: scene::Specialisation::FULL, ..opts(model) }).unwrap();
             assert_eq!(lean, full, "{model} {precision:?}");
         }
     }
@@ -169,7 +169,12 @@ fn both_models_match_a_ray_cast_through_the_pixel_centre() {
     f.uniforms.transforms.normal_matrix = Mat3::from_mat4(model_view).inverse().transpose().to_cols_array_2d();
     f.uniforms.lighting.lights[0] = light;
     f.uniforms.material.shininess = 20.0;
-    f.mesh = scene::MeshData { positions: positions.to_vec(), normals: normals.to_vec(), indices: vec![0, 1, 2] };
+    f.mesh = scene::MeshData {
+        positions: positions.to_vec(),
+        normals: normals.to_vec(),
+        indices: vec![0, 1, 2],
+        convex: false,
+    };
 
     // The same inputs, in f64, by hand.
     let d3 = |v: [f32; 3]| DVec3::from(v.map(f64::from));

@@ -44,6 +44,11 @@ pub struct MeshData {
     pub normals: Vec<[f32; 3]>,
     /// Three indices per triangle into `positions`/`normals`.
     pub indices: Vec<u32>,
+    /// Every vertex lies on or behind the plane of every triangle (a convex body's surface, or a flat
+    /// sheet): however it is placed, its front faces never overlap on screen, so no depth test can
+    /// change the image (see [`crate::Specialisation::depth_test`]). Set by construction for the
+    /// generated sphere, cube and plane; false (the safe value) for everything else.
+    pub convex: bool,
 }
 
 /// The contract's `Transforms` block. Matrices are column-major: `model_view[c][r]` is column c, row r.
@@ -105,35 +110,6 @@ pub struct Uniforms {
     pub material: Material,
 }
 
-/// Which terms of the colour equation a scene needs. A term left out contributes exactly zero (or
-/// exactly the factor 1) for this scene, so skipping it changes no bit of the result.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub struct Specialisation {
-    /// Lights in use (= `Lighting::count`).
-    pub light_count: u32,
-    /// Some light in use has a non-zero specular colour and the material's specular colour is non-zero.
-    pub specular: bool,
-    /// Some positional light in use has attenuation other than (1, 0, 0).
-    pub attenuation: bool,
-}
-
-impl Specialisation {
-    /// Everything on, for all four lights: what an unspecialised shader computes.
-    pub const FULL: Specialisation = Specialisation { light_count: 4, specular: true, attenuation: true };
-
-    /// The terms `uniforms` needs; see the field docs for the rules.
-    pub fn of(uniforms: &Uniforms) -> Self {
-        let lighting = &uniforms.lighting;
-        let used = &lighting.lights[..lighting.count.min(4) as usize];
-        let nonzero = |c: &[f32; 3]| c.iter().any(|&v| v != 0.0);
-        Specialisation {
-            light_count: lighting.count,
-            specular: nonzero(&uniforms.material.specular) && used.iter().any(|l| nonzero(&l.specular)),
-            attenuation: used.iter().any(|l| l.position[3] != 0.0 && l.attenuation != [1.0, 0.0, 0.0]),
-        }
-    }
-}
-
 /// One draw, fully resolved: image size, vertex data and uniform values.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Frame {
@@ -145,11 +121,4 @@ pub struct Frame {
     pub mesh: MeshData,
     /// The uniform blocks.
     pub uniforms: Uniforms,
-}
-
-impl Frame {
-    /// The terms this frame's colour equation needs.
-    pub fn specialisation(&self) -> Specialisation {
-        Specialisation::of(&self.uniforms)
-    }
 }

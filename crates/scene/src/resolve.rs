@@ -56,11 +56,21 @@ fn mat4(m: DMat4) -> [[f32; 4]; 4] {
     m.to_cols_array_2d().map(f32s)
 }
 
+/// How [`Scene::frame`] obtains K.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum NormalMatrix {
+    /// M₃ when the model-view is rigid, else the inverse transpose.
+    Specialised,
+    /// Always the inverse transpose.
+    Inverse,
+}
+
 impl Scene {
     /// Resolves the scene into the numbers a GPU receives, all computed in f64 and rounded to f32 once:
     /// - mesh positions and unit normals in object space;
     /// - `model_view` = view · M_model, `projection` (wgpu depth: clip z in [0, w]);
-    /// - `normal_matrix` K = ((model_view's 3×3)⁻¹)ᵀ, from `lighting::normal_matrix`;
+    /// - `normal_matrix` K = ((model_view's 3×3)⁻¹)ᵀ, from `lighting::normal_matrix`, or M₃ itself when
+    ///   the model-view is rigid ([`Scene::rigid`]: the `no-inverse` skip);
     /// - lights in eye space: positions transformed by the view (w = 1), directions by the view's 3×3
     ///   (w = 0) and *not* normalized (the shader does that); attenuation passed through;
     /// - slots at index ≥ count filled per [`Scene::unused_slots`] ([`DECOY_LIGHTS`] by default);
@@ -75,9 +85,30 @@ impl Scene {
     /// [`crate::MAX_SHADED_DISTANCE`] from a positional light; [`ErrorKind::Placement`] when it is that far
     /// from the eye. Each names the field to change (see `resolve_check`).
     pub fn frame(&self) -> Result<Frame, SceneError> {
+        self.resolve(NormalMatrix::Specialised)
+    }
+
+    /// [`Scene::frame`] with K always computed by inverting M₃, rigid or not: what the `no-inverse`
+    /// skip is tested and measured against.
+    pub fn frame_inverting(&self) -> Result<Frame, SceneError> {
+        self.resolve(NormalMatrix::Inverse)
+    }
+
+    /// Whether the model-view is a rotation and translation: the model's scale is exactly (1, 1, 1)
+    /// (the view is rigid by construction and the rotation is built from an axis and an angle).
+    pub fn rigid(&self) -> bool {
+        self.model.scale == DVec3::ONE
+    }
+
+    fn resolve(&self, rule: NormalMatrix) -> Result<Frame, SceneError> {
         let view = self.camera.view();
         let model_view = view * self.model.matrix();
-        let k = normal_matrix(self.model.scale, model_view).map_err(|detail| SceneError {
+        let k = match rule {
+            // (R⁻¹)ᵀ = R for a rotation: K is M₃ itself, and nothing can be singular.
+            NormalMatrix::Specialised if self.rigid() => Ok(DMat3::from_mat4(model_view)),
+            _ => normal_matrix(self.model.scale, model_view),
+        };
+        let k = k.map_err(|detail| SceneError {
             file: self.file.clone(),
             position: self.positions.scale,
             field: Some("model.scale".into()),
@@ -92,6 +123,7 @@ impl Scene {
             positions: self.mesh.positions.iter().map(|p| f32s(p.to_array())).collect(),
             normals: self.mesh.normals.iter().map(|n| f32s(n.to_array())).collect(),
             indices: self.mesh.triangles.iter().flatten().copied().collect(),
+            convex: self.mesh_spec.shape.convex(),
         };
 
         let mut lights = match self.unused_slots {

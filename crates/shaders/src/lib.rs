@@ -33,7 +33,7 @@ pub use pack::{
     pack, pack_lighting, pack_material, pack_transforms, UniformBytes, LIGHTING_SIZE, MATERIAL_SIZE, TRANSFORMS_SIZE,
 };
 pub use source::{snippet, Location, MAX_SOURCE_BYTES};
-pub use specialise::{fold_overrides, override_constants, ATTENUATION, MAX_LIGHTS, SPECULAR};
+pub use specialise::{fold_overrides, override_constants, ATTENUATION, MAX_LIGHTS, NORMALS, SPECULAR};
 pub use validate::{validate, ShaderError, Validated};
 
 /// Re-exported so that callers name the same naga version as this crate.

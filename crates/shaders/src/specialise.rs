@@ -11,6 +11,8 @@ pub const MAX_LIGHTS: &str = "MAX_LIGHTS";
 pub const SPECULAR: &str = "SPECULAR";
 /// `override ATTENUATION: bool`: false makes `att = 1` for every light.
 pub const ATTENUATION: &str = "ATTENUATION";
+/// `override NORMALS: bool`: false (no light in use) computes no K·n and passes a zero normal.
+pub const NORMALS: &str = "NORMALS";
 
 /// The contract's `array<Light, 4>`: no loop ever needs more.
 const LIGHT_SLOTS: u32 = 4;
@@ -25,6 +27,7 @@ pub fn override_constants(spec: &Specialisation) -> Vec<(String, f64)> {
         (MAX_LIGHTS.to_string(), f64::from(spec.light_count.min(LIGHT_SLOTS))),
         (SPECULAR.to_string(), flag(spec.specular)),
         (ATTENUATION.to_string(), flag(spec.attenuation)),
+        (NORMALS.to_string(), flag(spec.normals)),
     ]
 }
 
@@ -89,7 +92,7 @@ mod tests {
         for shader in reference_shaders() {
             let mut declared = shader.declared_overrides();
             declared.sort();
-            assert_eq!(declared, [ATTENUATION, MAX_LIGHTS, SPECULAR], "{}", shader.path);
+            assert_eq!(declared, [ATTENUATION, MAX_LIGHTS, NORMALS, SPECULAR], "{}", shader.path);
         }
     }
 
@@ -99,9 +102,11 @@ mod tests {
             for light_count in 0..=5 {
                 for specular in [false, true] {
                     for attenuation in [false, true] {
-                        let spec = Specialisation { light_count, specular, attenuation };
+                        let normals = light_count > 0;
+                        let spec =
+                            Specialisation { light_count, specular, attenuation, normals, ..Specialisation::FULL };
                         let constants = shader.pipeline_constants(Some(&spec));
-                        assert_eq!(constants.len(), 3);
+                        assert_eq!(constants.len(), 4);
                         let folded = fold_overrides(&shader, &constants)
                             .unwrap_or_else(|e| panic!("{}: {spec:?} does not fold: {e}", shader.path));
                         // Every use of an override is now a constant with the value we set.
@@ -114,6 +119,7 @@ mod tests {
                         assert_eq!(value(MAX_LIGHTS), Literal(L::U32(light_count.min(4))), "{}", shader.path);
                         assert_eq!(value(SPECULAR), Literal(L::Bool(specular)), "{}", shader.path);
                         assert_eq!(value(ATTENUATION), Literal(L::Bool(attenuation)), "{}", shader.path);
+                        assert_eq!(value(NORMALS), Literal(L::Bool(normals)), "{}", shader.path);
                         // The folded module is what a backend compiles: no override may be left in it.
                         naga::valid::Validator::new(naga::valid::ValidationFlags::all(), Default::default())
                             .validate_resolved_overrides(&folded)
@@ -126,7 +132,7 @@ mod tests {
 
     #[test]
     fn light_count_is_clamped_to_the_four_slots() {
-        let spec = Specialisation { light_count: 9, specular: true, attenuation: false };
+        let spec = Specialisation { light_count: 9, specular: true, attenuation: false, ..Specialisation::FULL };
         let constants = override_constants(&spec);
         assert_eq!(constants[0], (MAX_LIGHTS.to_string(), 4.0));
         assert_eq!(constants[1], (SPECULAR.to_string(), 1.0));
@@ -146,7 +152,7 @@ mod tests {
     #[test]
     fn a_module_for_a_pipeline_is_folded_and_valid() {
         for shader in reference_shaders() {
-            let spec = Specialisation { light_count: 2, specular: false, attenuation: true };
+            let spec = Specialisation { light_count: 2, specular: false, attenuation: true, ..Specialisation::FULL };
             let module = shader.for_pipeline(Some(&spec)).unwrap_or_else(|e| panic!("{}: {e}", shader.path));
             let max_lights = module.constants.iter().find(|(_, c)| c.name.as_deref() == Some(MAX_LIGHTS)).unwrap().1;
             assert_eq!(module.global_expressions[max_lights.init], naga::Expression::Literal(naga::Literal::U32(2)));
@@ -154,7 +160,7 @@ mod tests {
                 .validate_resolved_overrides(&module)
                 .unwrap_or_else(|e| panic!("{}: {e}", shader.path));
             // The validated module itself is untouched: the next specialisation starts from it.
-            assert_eq!(shader.declared_overrides().len(), 3);
+            assert_eq!(shader.declared_overrides().len(), 4);
         }
     }
 }

@@ -43,7 +43,12 @@ pub fn window_frame(width: u32, height: u32, verts: &[[f32; 3]], indices: &[u32]
     Frame {
         width,
         height,
-        mesh: MeshData { positions, normals: vec![[0.0, 0.0, 1.0]; verts.len()], indices: indices.to_vec() },
+        mesh: MeshData {
+            positions,
+            normals: vec![[0.0, 0.0, 1.0]; verts.len()],
+            indices: indices.to_vec(),
+            convex: false,
+        },
         uniforms: uniforms([1.0; 3], [1.0; 3], &[]),
     }
 }
@@ -85,7 +90,7 @@ pub fn sphere(segments: u32, rings: u32) -> MeshData {
         let outward = (v(b) - v(a)).cross(v(c) - v(a)).dot(v(a) + v(b) + v(c)) > 0.0;
         indices.extend(if outward { [a, b, c] } else { [a, c, b] });
     }
-    MeshData { normals: positions.clone(), positions, indices }
+    MeshData { normals: positions.clone(), positions, indices, convex: false }
 }
 
 /// The benchmark scene: a radius-1 sphere at z = −3 seen with a 45° field of view, one directional

@@ -90,6 +90,17 @@ pub enum Shape {
     },
 }
 
+impl Shape {
+    /// Whether the generated surface is convex — every vertex on or behind every triangle's plane — by
+    /// construction: the UV sphere (its vertices lie on a sphere; each band's quad is a planar trapezoid
+    /// of their hull), the cube and the plane (one flat sheet). The torus is not; an OBJ is not assumed
+    /// to be. Affine maps keep convexity, so this holds under any model transform (see
+    /// [`crate::Specialisation::depth_test`]).
+    pub fn convex(&self) -> bool {
+        matches!(self, Shape::Sphere { .. } | Shape::Cube { .. } | Shape::Plane { .. })
+    }
+}
+
 /// Where the vertex normals come from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum NormalSource {
