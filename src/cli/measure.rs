@@ -31,6 +31,9 @@ pub(crate) struct MeasureArgs {
     /// Also write the whole sweep (every point's matrices, per adapter) as JSON here.
     #[arg(long)]
     pub(crate) json: Option<PathBuf>,
+    /// Timed runs of each render behind the skip figures (0: do not time the skips).
+    #[arg(long, default_value_t = 7)]
+    pub(crate) skip_runs: usize,
     /// Do not sweep: analyse and write the sweep saved by an earlier `--json` (grading is timed anew).
     #[arg(long, conflicts_with_all = ["quick", "sizes", "tessellations", "json"])]
     pub(crate) from: Option<PathBuf>,
@@ -90,6 +93,13 @@ pub(crate) fn measure(args: MeasureArgs) -> Result<ExitCode> {
         }
     };
     let mut report = Report::new(command, sweep);
+    if args.skip_runs > 0 {
+        let adapters = gpu::adapters();
+        let gpus = adapters.iter().map(gpu::Gpu::open).collect::<Result<Vec<_>, _>>()?;
+        let catalog = measure::sweep::catalog_scenes(&Config::full())?;
+        report.skips = measure::skips::measure(&catalog, &gpus, args.skip_runs, &|line| eprintln!("measure: {line}"))?;
+        report.skip_repeats = args.skip_runs;
+    }
     if args.grade_runs > 0 {
         let exe = std::env::current_exe()?;
         let artifacts = PathBuf::from("target/shadecheck/measure");

@@ -12,8 +12,10 @@ pub mod analysis;
 mod error;
 pub mod machine;
 mod markdown;
+mod markdown_skips;
 pub mod matrix;
 pub mod plot;
+pub mod skips;
 pub mod sweep;
 pub mod timing;
 pub mod variant;
@@ -27,6 +29,7 @@ pub use error::MeasureError;
 pub use machine::Machine;
 pub use markdown::markdown;
 pub use matrix::{Matrix, MIN_MARGIN, MIN_SCENES};
+pub use skips::{SkipMeasure, SkipSide};
 pub use sweep::{run, Arithmetic, Config, Sweep};
 pub use timing::{time_grade, GradeTiming, Submission};
 
@@ -46,16 +49,22 @@ pub struct Report {
     /// The quick subset, from the catalog as written (f64 reference, every adapter).
     pub quick: Option<Quick>,
     pub timings: Vec<GradeTiming>,
+    /// What each skip of the scene-needs analysis saves, on the CPU and on each adapter.
+    #[serde(default)]
+    pub skips: Vec<SkipMeasure>,
+    /// Timed runs behind each skip figure.
+    #[serde(default)]
+    pub skip_repeats: usize,
 }
 
 impl Report {
-    /// The curve, the chosen defaults and the quick subset of `sweep`; `timings` are added later
-    /// ([`Report::timings`]), since they need the quick list in the binary.
+    /// The curve, the chosen defaults and the quick subset of `sweep`; `timings` and `skips` are added
+    /// later ([`Report::timings`] needs the quick list in the binary; [`skips::measure`] times anew).
     pub fn new(command: String, sweep: Sweep) -> Report {
         let curve = analysis::curve(&sweep);
         let (side, milli) = analysis::catalog_point(&sweep);
         let quick = quick_subset(&analysis::margins(&sweep, side, milli, Arithmetic::F64).by_mistake());
-        Report { command, sweep, curve, quick, timings: Vec::new() }
+        Report { command, sweep, curve, quick, timings: Vec::new(), skips: Vec::new(), skip_repeats: 0 }
     }
 
     /// The defaults the curve chooses ([`chosen_defaults`]).

@@ -411,5 +411,6 @@ pub fn markdown(report: &Report, plot: &str) -> String {
         }
         let _ = writeln!(w);
     }
+    crate::markdown_skips::section(w, report);
     out
 }
