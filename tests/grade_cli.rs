@@ -197,3 +197,77 @@ fn course_platform_formats_are_printed_on_stdout() {
     assert_eq!(results["score"], 2.0);
     assert_eq!(results["tests"].as_array().map(|t| t.len()), Some(2));
 }
+
+/// A sphere 3000 of its radii from the eye (a narrow field of view fills the image with it) under a
+/// positional light 1/100 of a radius above it: rounding p to f32 moves the point relative to the light,
+/// so a correct shader legitimately misses the f32-target tolerance. From `tests/adversarial_gpu.rs`'s
+/// sweep (its case 320), where every adapter fails it and `reference::conditioning` flags it.
+const ILL_CONDITIONED_SCENE: &str = r#"format = 1
+name = "far-sphere-near-light"
+description = "a sphere 3000 radii away under a light a hundredth of a radius above it"
+ambient = [0.05, 0.05, 0.05]
+[image]
+width = 32
+height = 32
+[camera]
+eye = [0, 0, 3000]
+target = [0, 0, 0]
+fov_y_degrees = 4.2017e-2
+near = 2998.5
+far = 3001.5
+[mesh]
+shape = "sphere"
+stacks = 12
+slices = 16
+[model]
+rotate_axis = [1, 1, 0]
+rotate_degrees = 30
+[[lights]]
+kind = "positional"
+position = [0, 0.606, 0.808]
+attenuation = [0.2, 1, 0]
+diffuse = [0.7, 0.6, 0.5]
+specular = [0.5, 0.5, 0.5]
+[material]
+ambient = [1, 1, 1]
+diffuse = [0.8, 0.7, 0.6]
+specular = [0.6, 0.6, 0.6]
+shininess = 20
+"#;
+
+#[test]
+fn a_failure_on_an_ill_conditioned_scene_says_it_may_be_rounding() {
+    if !have_gpu() {
+        return;
+    }
+    let dir = scratch("ill-conditioned");
+    let scenes = dir.join("scenes");
+    std::fs::create_dir_all(&scenes).unwrap();
+    std::fs::write(scenes.join("far-sphere-near-light.toml"), ILL_CONDITIONED_SCENE).unwrap();
+    let json = dir.join("graded.json");
+    let phong = repo("shaders/phong.wgsl");
+    let args =
+        ["grade", &phong, "--expect", "phong", "--scenes", scenes.to_str().unwrap(), "--json", json.to_str().unwrap()];
+    let run = shadecheck(&args);
+    let out = text(&run);
+    // The project's own shader fails here: the verdict stands, and the note says why it may.
+    assert_eq!(run.status.code(), Some(1), "{out}");
+    assert!(out.contains("ill-conditioned for a GPU's 32-bit arithmetic"), "{out}");
+    assert!(out.contains("from light 0, changes its colour by about"), "{out}");
+    let graded: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let scene = &graded["scenes"][0];
+    assert_eq!(scene["status"], "fail", "{scene}");
+    let ill = &scene["ill_conditioned"];
+    assert_eq!(ill["note"]["id"], "scene-ill-conditioned", "{ill}");
+    assert_eq!(ill["causes"][0]["id"], "cause-position-rounding-light", "{ill}");
+    let estimate = ill["estimated_error"].as_f64().unwrap();
+    assert!(estimate > scene["tolerance"].as_f64().unwrap(), "{ill}");
+    // Rounding explains the images (the error is within the estimate), so the hint names no mistake,
+    // though on this scene ten of them render the very images of the correct shader.
+    assert_eq!(graded["hint"]["diagnosis"]["kind"], "rounding", "{}", graded["hint"]);
+    assert!(out.contains("no mistake is named"), "{out}");
+
+    // In Portuguese, the same note.
+    let run = shadecheck(&[&args[..6], &["--lang", "pt-BR"]].concat());
+    assert!(text(&run).contains("mal condicionada"), "{}", text(&run));
+}

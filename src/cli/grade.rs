@@ -346,6 +346,13 @@ fn terminal(g: &Graded) -> String {
     let status_width = g.scenes.iter().map(|s| status(s).chars().count()).max().unwrap_or(0);
     for s in &g.scenes {
         out += &format!("  {:<width$}  {:<status_width$}  {}\n", s.scene, status(s), s.message.text);
+        if let Some(ill) = &s.ill_conditioned {
+            let indent = " ".repeat(width + status_width + 6);
+            out += &format!("{indent}{}\n", ill.note.text);
+            for cause in &ill.causes {
+                out += &format!("{indent}  - {}\n", cause.text);
+            }
+        }
     }
     let skipped = l.render(&Message::new("term-skipped"));
     for s in &g.skipped {

@@ -19,8 +19,8 @@ pub use conformance::{conform, unopened, Expected, GradeError, Perceptual, Shade
 pub use grader::{assert_passes, check_shader, grade_file, GradeOptions, Isolation};
 pub use message::{Arg, Lang, Localizer, Message};
 pub use outcome::{
-    Diagnosis, Graded, Hint, Location, NonFinite, Problem, SceneImages, SceneResult, SceneStatus, Skipped, Stage,
-    Status, Text, SCHEMA_VERSION,
+    Diagnosis, Graded, Hint, IllConditioned, Location, NonFinite, Problem, SceneImages, SceneResult, SceneStatus,
+    Skipped, Stage, Status, Text, SCHEMA_VERSION,
 };
 pub use tolerance::{golden_tolerance, tolerance_for, F16_TARGET_MAX_ABS, F32_TARGET_MAX_ABS};
 pub use verdict::{CaseResult, Report, Verdict};

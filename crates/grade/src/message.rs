@@ -112,11 +112,13 @@ impl Lang {
                 ("en/grade.ftl", include_str!("../locales/en/grade.ftl")),
                 ("en/mistakes.ftl", include_str!("../locales/en/mistakes.ftl")),
                 ("en/glsl.ftl", include_str!("../locales/en/glsl.ftl")),
+                ("en/conditioning.ftl", include_str!("../locales/en/conditioning.ftl")),
             ],
             Lang::PtBr => &[
                 ("pt-BR/grade.ftl", include_str!("../locales/pt-BR/grade.ftl")),
                 ("pt-BR/mistakes.ftl", include_str!("../locales/pt-BR/mistakes.ftl")),
                 ("pt-BR/glsl.ftl", include_str!("../locales/pt-BR/glsl.ftl")),
+                ("pt-BR/conditioning.ftl", include_str!("../locales/pt-BR/conditioning.ftl")),
             ],
         }
     }

@@ -190,6 +190,23 @@ pub struct SceneResult {
     pub images: Option<SceneImages>,
     /// Wall-clock time of the render and comparison, in seconds.
     pub seconds: f64,
+    /// On a failing scene: f32 arithmetic may legitimately miss the tolerance here
+    /// (`reference::conditioning`), so the failure may be the GPU's rounding. The scene still fails.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ill_conditioned: Option<IllConditioned>,
+}
+
+/// Why a scene is ill-conditioned for f32: the estimate and its causes, most severe first.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct IllConditioned {
+    /// Estimated largest |f32 GPU − reference| of a colour channel on the scene.
+    pub estimated_error: f64,
+    /// Estimated largest movement of a vertex on screen by f32 rounding, in pixels.
+    pub estimated_position_error_px: f64,
+    /// `scene-ill-conditioned`: what it means for the student.
+    pub note: Text,
+    /// One `cause-*` message per cause.
+    pub causes: Vec<Text>,
 }
 
 /// What a hint says a wrong image shows.
@@ -204,6 +221,9 @@ pub enum Diagnosis {
     Term { term: String, factor: f64 },
     /// Only the ambient term is there, as in the templates: the lights are not computed yet.
     Unfinished,
+    /// Every failing scene is ill-conditioned for f32 and the images are within what rounding explains
+    /// there ([`SceneResult::ill_conditioned`]): no mistake is named.
+    Rounding,
     /// Nothing explains them well; `region` says where the error lives.
     Unexplained,
 }
@@ -243,6 +263,7 @@ impl Hint {
             Diagnosis::WrongModel { .. } => "wrong-model".into(),
             Diagnosis::Term { term, .. } => format!("term-{term}"),
             Diagnosis::Unfinished => "unfinished".into(),
+            Diagnosis::Rounding => "rounding".into(),
             Diagnosis::Unexplained => "unexplained".into(),
         }
     }

@@ -143,11 +143,15 @@ fn hint_panel(out: &mut String, hint: &Hint, lang: Lang, l: &Labels) {
     let _ = writeln!(out, "<h3>{}</h3>", escape(&hint.name.text));
     let _ = writeln!(out, "<p>{}</p>", escape(&hint.advice.text));
     let diagnosis = crate::text::diagnosis_text(hint, lang);
-    let mut rows: Vec<(&str, String)> = vec![
-        (l.confidence, crate::text::confidence_text(hint, lang)),
-        (l.distance, format!("{} {} {}", sci(hint.distance), l.distance_against, sci(hint.reference_distance))),
-        (l.diagnosis, diagnosis),
-    ];
+    let mut rows: Vec<(&str, String)> = vec![(l.confidence, crate::text::confidence_text(hint, lang))];
+    // A rounding diagnosis compares no images.
+    if hint.diagnosis != grade::Diagnosis::Rounding {
+        rows.push((
+            l.distance,
+            format!("{} {} {}", sci(hint.distance), l.distance_against, sci(hint.reference_distance)),
+        ));
+    }
+    rows.push((l.diagnosis, diagnosis));
     if let Some(region) = &hint.region {
         rows.push((l.region, region_text(region, lang)));
     }
@@ -207,6 +211,13 @@ fn scene_card(out: &mut String, index: usize, scene: &SceneResult, graded: &Grad
         let _ = writeln!(out, "<p class=\"muted\">{}</p>", escape(&scene.description));
     }
     let _ = writeln!(out, "<p>{}</p>", escape(&scene.message.text));
+    if let Some(ill) = &scene.ill_conditioned {
+        let _ = writeln!(out, "<div class=\"ill-conditioned\">\n<p>{}</p>\n<ul>", escape(&ill.note.text));
+        for cause in &ill.causes {
+            let _ = writeln!(out, "<li>{}</li>", escape(&cause.text));
+        }
+        let _ = writeln!(out, "</ul>\n</div>");
+    }
     match &scene.images {
         Some(images) => image_row(out, images, l),
         None => {

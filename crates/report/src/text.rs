@@ -116,7 +116,14 @@ pub(crate) fn scene_numbers(scene: &SceneResult, lang: grade::Lang) -> String {
 
 /// A scene's message and numbers, the text of its test.
 pub(crate) fn scene_output(scene: &SceneResult, lang: grade::Lang) -> String {
-    format!("{}\n{}", scene.message.text, scene_numbers(scene, lang))
+    let mut out = format!("{}\n{}", scene.message.text, scene_numbers(scene, lang));
+    if let Some(ill) = &scene.ill_conditioned {
+        out.push_str(&format!("\n{}", ill.note.text));
+        for cause in &ill.causes {
+            out.push_str(&format!("\n  - {}", cause.text));
+        }
+    }
+    out
 }
 
 /// `read`, `validate`, `interface`, `render`.
@@ -198,6 +205,7 @@ pub(crate) fn diagnosis_text(hint: &Hint, lang: grade::Lang) -> String {
             Message::new("diagnosis-term").arg("term", term.as_str()).arg("factor", format!("{factor:.3}"))
         }
         Diagnosis::Unfinished => Message::new("diagnosis-unfinished"),
+        Diagnosis::Rounding => Message::new("diagnosis-rounding"),
         Diagnosis::Unexplained => Message::new("diagnosis-unexplained"),
     };
     grade::Localizer::get(lang).render(&message)
@@ -207,15 +215,17 @@ pub(crate) fn diagnosis_text(hint: &Hint, lang: grade::Lang) -> String {
 pub(crate) fn hint_text(hint: &Hint, lang: grade::Lang) -> String {
     let l = labels(lang);
     let mut out = format!("{}: {}\n{}", l.hint, hint.name.text, hint.advice.text);
-    out.push_str(&format!(
-        "\n{}: {}; {}: {} {} {}",
-        l.confidence,
-        confidence_text(hint, lang),
-        l.distance,
-        sci(hint.distance),
-        l.distance_against,
-        sci(hint.reference_distance)
-    ));
+    out.push_str(&format!("\n{}: {}", l.confidence, confidence_text(hint, lang)));
+    // A rounding diagnosis compares no images.
+    if hint.diagnosis != grade::Diagnosis::Rounding {
+        out.push_str(&format!(
+            "; {}: {} {} {}",
+            l.distance,
+            sci(hint.distance),
+            l.distance_against,
+            sci(hint.reference_distance)
+        ));
+    }
     if !hint.scenes.is_empty() {
         out.push_str(&format!(" ({}: {})", l.measured_on, hint.scenes.join(", ")));
     }

@@ -41,6 +41,7 @@ struct Material {
 override MAX_LIGHTS: u32 = 4u;      // the loop never goes past this many lights
 override SPECULAR: bool = true;     // false: no light in use has a specular contribution
 override ATTENUATION: bool = true;  // false: every positional light in use has (kc, kl, kq) = (1, 0, 0)
+override NORMALS: bool = true;      // false: no light is in use, so the colour does not depend on n
 
 // ---- Attributes: one value per vertex, from the vertex buffers (the lecture's ARRAY BUFFERs) ----
 
@@ -92,7 +93,10 @@ fn vs_main(vertex: VertexInput) -> Varyings {
     var out: Varyings;
     out.clip_position = transforms.projection * eye;
     out.eye_position = eye.xyz;
-    out.normal = normalize(transforms.normal_matrix * vertex.normal);
+    out.normal = vec3<f32>(0.0);
+    if NORMALS {
+        out.normal = normalize(transforms.normal_matrix * vertex.normal);
+    }
     return out;
 }
 

@@ -41,6 +41,7 @@ struct Material {
 override MAX_LIGHTS: u32 = 4u;      // the loop never goes past this many lights
 override SPECULAR: bool = true;     // false: no light in use has a specular contribution
 override ATTENUATION: bool = true;  // false: every positional light in use has (kc, kl, kq) = (1, 0, 0)
+override NORMALS: bool = true;      // false: no light is in use, so the colour does not depend on n
 
 // ---- Attributes: one value per vertex, from the vertex buffers (the lecture's ARRAY BUFFERs) ----
 
@@ -88,7 +89,10 @@ fn shade(p: vec3<f32>, n: vec3<f32>) -> vec3<f32> {
 @vertex
 fn vs_main(vertex: VertexInput) -> Varyings {
     let eye = transforms.model_view * vec4<f32>(vertex.position, 1.0);
-    let n = transforms.normal_matrix * vertex.normal;
+    var n = vec3<f32>(0.0);
+    if NORMALS {
+        n = transforms.normal_matrix * vertex.normal;
+    }
     var out: Varyings;
     out.clip_position = transforms.projection * eye;
     out.colour = shade(eye.xyz, n);  // lighting per vertex

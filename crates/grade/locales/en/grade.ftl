@@ -114,6 +114,8 @@ hint-wrong-model-advice = { $expected ->
   }
 hint-unfinished = the images show the ambient term alone: the lights (the Lambert diffuse and Phong specular terms) are not computed yet
 hint-unfinished-advice = follow the TODOs of templates/{ $model }.wgsl: for each light j < lighting.count, add C_m,d * C_l,d * max(n·l, 0) and the specular term, scaled by the attenuation
+hint-rounding = every failing scene is ill-conditioned for 32-bit arithmetic, and your images are as close to the reference as rounding can explain: no mistake is named
+hint-rounding-advice = nothing to fix on these scenes: their failure is the GPU's rounding (see each scene's note); grade on the catalog's scenes, or ask your instructor
 hint-term = no known mistake explains the images; the { $term } term looks scaled by { $factor } (the rest fits)
 hint-term-advice = { $term ->
     [ambient] check the ambient term C_a * I_a (material.ambient times lighting.ambient)
@@ -160,4 +162,5 @@ hint-confidence = { $confidence ->
 diagnosis-wrong-model = the { $submitted } model handed in for { $expected }
 diagnosis-term = { $term } term × { $factor }
 diagnosis-unfinished = unfinished (the ambient term only)
+diagnosis-rounding = rounding (ill-conditioned scenes)
 diagnosis-unexplained = unexplained

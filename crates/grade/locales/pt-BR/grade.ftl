@@ -132,6 +132,8 @@ hint-wrong-model-advice = { $expected ->
   }
 hint-unfinished = as imagens mostram só a componente ambiente: as luzes (a reflexão difusa de Lambert e a componente especular de Phong) ainda não são calculadas
 hint-unfinished-advice = siga os TODOs de templates/pt-BR/{ $model }.wgsl: para cada luz j < lighting.count, some C_m,d * C_l,d * max(n·l, 0) e a componente especular, multiplicadas pela atenuação
+hint-rounding = toda cena reprovada é mal condicionada para a aritmética de 32 bits, e suas imagens estão tão perto da referência quanto o arredondamento explica: nenhum erro é apontado
+hint-rounding-advice = nada a corrigir nestas cenas: a falha delas é o arredondamento da GPU (veja a nota de cada cena); avalie com as cenas do catálogo ou consulte seu professor
 hint-term = nenhum erro conhecido explica as imagens; a componente { $term ->
     [ambient] ambiente
     [diffuse] difusa
@@ -193,4 +195,5 @@ diagnosis-term = componente { $term ->
    *[specular] especular
   } × { $factor }
 diagnosis-unfinished = inacabado (só a componente ambiente)
+diagnosis-rounding = arredondamento (cenas mal condicionadas)
 diagnosis-unexplained = sem explicação

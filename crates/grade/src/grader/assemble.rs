@@ -143,6 +143,7 @@ pub fn assemble(header: &Header, events: &[Event], ending: &Ending, seconds: f64
                 message: Text::new(message, lang),
                 images: None,
                 seconds: 0.0,
+                ill_conditioned: None,
             });
         }
     }

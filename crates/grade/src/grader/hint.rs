@@ -57,6 +57,17 @@ fn plausible(mistake: &Mistake, input: &HintInput) -> bool {
             .all(|scene| input.results.iter().find(|r| r.scene == *scene).is_none_or(|r| !r.status.passed()))
 }
 
+/// Whether f32 rounding explains a failing scene: it is ill-conditioned, and its largest error is
+/// within the conditioning estimate (a mistake there shows as an error beyond what rounding can do).
+/// On such a scene most mistakes render the very same images as the correct shader, so a match with
+/// them says nothing.
+fn rounding_explains(result: &SceneResult) -> bool {
+    match (&result.ill_conditioned, result.max_error, &result.non_finite) {
+        (Some(ill), Some(error), None) => f64::from(error) <= ill.estimated_error,
+        _ => false,
+    }
+}
+
 /// The diagnosis of the failing scenes of `input`; `None` if every scene passed.
 pub fn diagnose(
     input: &HintInput,
@@ -67,6 +78,21 @@ pub fn diagnose(
     let mut failing: Vec<usize> = (0..input.results.len()).filter(|&i| !input.results[i].status.passed()).collect();
     if failing.is_empty() {
         return None;
+    }
+    if failing.iter().all(|&i| rounding_explains(&input.results[i])) {
+        let lang = input.lang;
+        return Some(Hint {
+            diagnosis: Diagnosis::Rounding,
+            distance: 0.0,
+            reference_distance: 0.0,
+            confidence: "sure".into(),
+            scenes: failing.iter().map(|&i| input.scenes[i].name.clone()).collect(),
+            region: None,
+            name: Text::new(Message::new("hint-rounding"), lang),
+            advice: Text::new(Message::new("hint-rounding-advice"), lang),
+            runners_up: Vec::new(),
+            equivalent: Vec::new(),
+        });
     }
     // Every candidate is rendered on every scene compared, so bound them: the worst failures, in
     // catalog order (a deterministic choice).

@@ -115,6 +115,7 @@ pub fn judge(
         message: Text::new(message, lang),
         images: None,
         seconds: 0.0,
+        ill_conditioned: if passed { None } else { super::conditioning::ill_conditioned(frame, tol, lang) },
     })
 }
 

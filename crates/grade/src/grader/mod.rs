@@ -8,6 +8,7 @@ mod assemble;
 pub mod batch;
 mod cache;
 mod check;
+mod conditioning;
 mod distance;
 mod hint;
 mod job;

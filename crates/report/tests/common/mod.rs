@@ -69,6 +69,7 @@ pub fn pass_scene(scene: &str, model: &str) -> SceneResult {
         message: text(Message::new("scene-pass").arg("error", "1.20e-3").arg("tolerance", "4.00e-3")),
         images: None,
         seconds: 0.031,
+        ill_conditioned: None,
     }
 }
 
