@@ -133,6 +133,17 @@ fn every_example_gets_its_expected_verdict_and_hint() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
+/// The known mistakes' renders, shared by every example this process grades.
+fn mistake_cache() -> &'static std::path::Path {
+    static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = std::env::temp_dir().join(format!("shadecheck-examples-cache-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    })
+}
+
 /// Grades one example; `Some(why)` when it does not get what `expected.toml` says.
 fn grade_one(folder: &str, e: &Expectation, model: ShadingModel) -> Option<String> {
     let path = submission(folder, model).expect("only folders with a submission are graded");
@@ -151,6 +162,8 @@ fn grade_one(folder: &str, e: &Expectation, model: ShadingModel) -> Option<Strin
         // cost more than grading.
         images: None,
         isolation: Isolation::InProcess,
+        // As a class batch does: each known mistake is rendered once per scene, not once per example.
+        cache: Some(mistake_cache().to_path_buf()),
         ..GradeOptions::new(PathBuf::new())
     };
     let graded = grade_file(&path, folder, &options);

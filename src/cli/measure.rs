@@ -134,13 +134,24 @@ pub(crate) fn measure(args: MeasureArgs) -> Result<ExitCode> {
         println!("wrote {}", path.display());
     }
     match (report.chosen(), &report.quick) {
-        (Some(c), Some(q)) => println!(
-            "defaults: {}² at tessellation {}× ({:.1} ms a submission); quick subset: {}",
-            c.side,
-            c.tessellation,
-            c.seconds * 1000.0,
-            q.scenes.join(", ")
-        ),
+        (Some(c), Some(q)) => {
+            println!(
+                "defaults: {}² at tessellation {}× ({:.1} ms a submission); quick subset: {}",
+                c.side,
+                c.tessellation,
+                c.seconds * 1000.0,
+                q.scenes.join(", ")
+            );
+            if let Some(v) = measure::chosen_visible_defaults(&report.curve) {
+                println!(
+                    "with every mistake on at least {} pixels: {}² at tessellation {}× ({:.1} ms)",
+                    measure::MIN_EVIDENCE,
+                    v.side,
+                    v.tessellation,
+                    v.seconds * 1000.0
+                );
+            }
+        }
         _ => println!(
             "some mistake is not caught on two scenes at any point: see {}",
             args.out.join(measure::MARKDOWN).display()

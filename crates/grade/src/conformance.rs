@@ -266,7 +266,7 @@ fn judge(
     }
     if !reasons.is_empty() {
         // Only for failures: the estimate costs ~50 ms a scene, more than the render.
-        let conditioning = reference::conditioning(&e.case.frame, tolerance.max_abs);
+        let conditioning = crate::grader::conditioning(&e.case.frame, tolerance.max_abs);
         if conditioning.ill_conditioned {
             let causes: Vec<String> = conditioning.causes.iter().map(|c| c.to_string()).collect();
             let note = format!(

@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::matrix::{Margins, Score, MIN_MARGIN};
+use crate::matrix::{margin, Margins, Score, MIN_MARGIN, MIN_SCENES};
 use crate::sweep::{Arithmetic, Coordinates, Sweep};
 use crate::variant::CATALOG_TESSELLATION;
 
@@ -23,12 +23,32 @@ pub struct CurvePoint {
     /// On the Pareto front of time against the weakest margin, among the points of its arithmetic
     /// ([`pareto`]).
     pub pareto: bool,
+    /// The smallest evidence of a mistake: over rows (mistake × model) and adapters, the pixels over
+    /// [`MIN_MARGIN`] × the widest tolerance on the row's [`MIN_SCENES`]-th best catching scene (0 for a
+    /// row caught on fewer). See [`MIN_EVIDENCE`].
+    #[serde(default)]
+    pub evidence: u64,
+    /// The row it belongs to, `mistake (model)`.
+    #[serde(default)]
+    pub evidence_row: String,
 }
+
+/// The fewest pixels a mistake's margin may rest on, on each of its [`MIN_SCENES`] catching scenes: an
+/// 8×8 patch. The margin is a maximum, which one pixel can carry; the evidence says how much of the
+/// image carries it, so a mistake that shows only in a small region (a highlight, a rim) — and those
+/// not yet in the catalog — needs pixels there to be seen at all. It is a judgement, not a measurement:
+/// the report prints the evidence of every point beside it.
+pub const MIN_EVIDENCE: u64 = 64;
 
 impl CurvePoint {
     /// Every mistake caught with margin ≥ 10× on at least two scenes.
     pub fn catches_all(&self) -> bool {
         self.score.caught == self.score.mistakes
+    }
+
+    /// [`CurvePoint::catches_all`], each on at least [`MIN_EVIDENCE`] pixels.
+    pub fn catches_all_visibly(&self) -> bool {
+        self.catches_all() && self.evidence >= MIN_EVIDENCE
     }
 }
 
@@ -58,6 +78,31 @@ pub fn margins(sweep: &Sweep, side: u32, milli: u32, precision: Arithmetic) -> M
     Margins::min_of(&per)
 }
 
+/// The smallest [`CurvePoint::evidence`] at (side, tessellation, precision) and its row.
+fn weakest_evidence(sweep: &Sweep, side: u32, milli: u32, precision: Arithmetic) -> (u64, String) {
+    let mut weakest = (u64::MAX, String::new());
+    for m in sweep.matrices.iter().filter(|m| same_point(&m.at, side, milli, precision)) {
+        for row in &m.rows {
+            let mut counts: Vec<u64> = row
+                .errors
+                .iter()
+                .zip(&row.evidence)
+                .filter(|(e, _)| margin(**e, sweep.widest_tolerance) >= MIN_MARGIN)
+                .map(|(_, n)| *n)
+                .collect();
+            counts.sort_unstable_by(|a, b| b.cmp(a));
+            let n = counts.get(MIN_SCENES - 1).copied().unwrap_or(0);
+            if n < weakest.0 {
+                weakest = (n, format!("{} ({})", row.mistake, m.at.model));
+            }
+        }
+    }
+    if weakest.0 == u64::MAX {
+        weakest.0 = 0;
+    }
+    weakest
+}
+
 /// The curve: one point per size × tessellation × arithmetic swept, with its Pareto flag.
 pub fn curve(sweep: &Sweep) -> Vec<CurvePoint> {
     let mut out = Vec::new();
@@ -75,6 +120,7 @@ pub fn curve(sweep: &Sweep) -> Vec<CurvePoint> {
                     .map(|p| p.noise.max_error.map_or(f32::INFINITY, |e| e / p.tolerance))
                     .fold(0.0, f32::max);
                 let score = margins(sweep, side, milli, precision).score();
+                let (evidence, evidence_row) = weakest_evidence(sweep, side, milli, precision);
                 out.push(CurvePoint {
                     side,
                     tessellation: factor,
@@ -83,6 +129,8 @@ pub fn curve(sweep: &Sweep) -> Vec<CurvePoint> {
                     noise_ratio,
                     score,
                     pareto: false,
+                    evidence,
+                    evidence_row,
                 });
             }
         }
@@ -138,6 +186,15 @@ pub fn chosen_defaults(curve: &[CurvePoint]) -> Option<&CurvePoint> {
     curve
         .iter()
         .filter(|p| p.precision == Arithmetic::F64 && p.catches_all())
+        .min_by(|a, b| a.seconds.total_cmp(&b.seconds))
+}
+
+/// [`chosen_defaults`] with every mistake also caught on at least [`MIN_EVIDENCE`] pixels
+/// ([`CurvePoint::catches_all_visibly`]).
+pub fn chosen_visible_defaults(curve: &[CurvePoint]) -> Option<&CurvePoint> {
+    curve
+        .iter()
+        .filter(|p| p.precision == Arithmetic::F64 && p.catches_all_visibly())
         .min_by(|a, b| a.seconds.total_cmp(&b.seconds))
 }
 

@@ -24,7 +24,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-pub use analysis::{chosen_defaults, curve, quick_subset, CurvePoint, Quick};
+pub use analysis::{chosen_defaults, chosen_visible_defaults, curve, quick_subset, CurvePoint, Quick, MIN_EVIDENCE};
 pub use error::MeasureError;
 pub use machine::Machine;
 pub use markdown::markdown;

@@ -107,13 +107,13 @@ pub fn markdown(report: &Report, plot: &str) -> String {
     );
     let _ = writeln!(
         w,
-        "| size | tessellation | reference | time (ms) | noise floor / tolerance | caught (≥ {MIN_SCENES} scenes) | caught (≥ 1 scene) | weakest margin (mistake) | Pareto |"
+        "| size | tessellation | reference | time (ms) | noise floor / tolerance | caught (≥ {MIN_SCENES} scenes) | caught (≥ 1 scene) | weakest margin (mistake) | evidence (px) | Pareto |"
     );
-    let _ = writeln!(w, "|---:|---:|---|---:|---:|---:|---:|---|:---:|");
+    let _ = writeln!(w, "|---:|---:|---|---:|---:|---:|---:|---|---:|:---:|");
     for c in &report.curve {
         let _ = writeln!(
             w,
-            "| {}² | {} | {} | {} | {:.3} | {}/{} | {}/{} | {} ({}) | {} |",
+            "| {}² | {} | {} | {} | {:.3} | {}/{} | {}/{} | {} ({}) | {} | {} |",
             c.side,
             factor(c.tessellation),
             c.precision.name(),
@@ -125,9 +125,16 @@ pub fn markdown(report: &Report, plot: &str) -> String {
             c.score.mistakes,
             m(c.score.weakest),
             c.score.weakest_row,
+            c.evidence,
             if c.pareto { "★" } else { "" }
         );
     }
+    let _ = writeln!(
+        w,
+        "\n*Evidence*: the fewest pixels, over the mistakes (and models and adapters), whose error exceeds \
+         {MIN_MARGIN}× the widest tolerance on the mistake's {MIN_SCENES}nd-best catching scene: how much of the \
+         image the margin rests on."
+    );
 
     // ---- The defaults ----
     let (catalog_side, catalog_milli) = catalog_point(s);
@@ -150,8 +157,8 @@ pub fn markdown(report: &Report, plot: &str) -> String {
                         .to_string()
                 } else {
                     format!(
-                        "The catalog as written is {catalog_side}² at tessellation 1× (the README's *Time against \
-                         error* says why it stays there)."
+                        "The catalog as written is {catalog_side}² at tessellation 1× (the decision below says why \
+                         it stays there)."
                     )
                 }
             );
@@ -170,6 +177,47 @@ pub fn markdown(report: &Report, plot: &str) -> String {
                     m(hi),
                     s.config.sizes.iter().min().unwrap_or(&0),
                     s.config.sizes.iter().max().unwrap_or(&0)
+                );
+            }
+            let visible = crate::chosen_visible_defaults(&report.curve);
+            let catalog = report.curve.iter().find(|p| {
+                p.precision == Arithmetic::F64
+                    && p.side == catalog_side
+                    && (p.tessellation * 1000.0).round() as u32 == catalog_milli
+            });
+            let _ = match visible {
+                Some(v) => writeln!(
+                    w,
+                    "The margin is a maximum, which one pixel can carry. Asking also that every mistake show on at \
+                     least {} pixels (an 8×8 patch) on each of its {MIN_SCENES} catching scenes — so that a mistake \
+                     seen only in a small region, like the known ones confined to the highlight, has pixels to be \
+                     seen in — the cheapest point is **{}² at tessellation {}** ({} ms, evidence {} px, {}).\n",
+                    crate::MIN_EVIDENCE,
+                    v.side,
+                    factor(v.tessellation),
+                    ms(v.seconds),
+                    v.evidence,
+                    v.evidence_row
+                ),
+                None => writeln!(w, "No swept point shows every mistake on {} pixels.\n", crate::MIN_EVIDENCE),
+            };
+            if let (Some(cat), Some(v)) = (catalog, visible) {
+                let _ = writeln!(
+                    w,
+                    "**The decision: the catalog stays at {catalog_side}² × 1×.** It meets both rules (evidence \
+                     {} px, {:.0}× the floor) at {} ms a submission, {} ms more than {}² (×{:.1}); in a whole \
+                     `grade` process (below) that is a fraction of the start-up and the hint. What the extra \
+                     pixels buy is what neither rule measures: the images a student reads in the report \
+                     (reference, submission, heat map) at a size that shows a highlight's shape, the scenes built \
+                     around a tessellation keeping what they test, and room for the mistakes nobody has listed yet. \
+                     Re-run this command after adding a scene or a mistake; move the catalog when a point that \
+                     meets both rules costs a saving someone needs.\n",
+                    cat.evidence,
+                    cat.evidence as f64 / crate::MIN_EVIDENCE as f64,
+                    ms(cat.seconds),
+                    ms(cat.seconds - v.seconds),
+                    v.side,
+                    cat.seconds / v.seconds
                 );
             }
             let smaller: Vec<String> = report

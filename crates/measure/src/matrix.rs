@@ -30,6 +30,10 @@ pub struct Row {
     /// Per scene, the max per-channel error against the nearest accepted reference reading; `None`
     /// where the image holds NaN or infinite pixels (infinitely wrong).
     pub errors: Vec<Option<f32>>,
+    /// Per scene, the pixels whose error (against that nearest reading) exceeds [`MIN_MARGIN`] times
+    /// the widest tolerance: how much of the image the margin rests on.
+    #[serde(default)]
+    pub evidence: Vec<u64>,
 }
 
 /// `error` over `tolerance`; infinite for a non-finite image.

@@ -12,7 +12,7 @@ use reference::{Options, PhongNormal, Precision, Render};
 use scene::{Frame, Scene, ShadingModel};
 use serde::{Deserialize, Serialize};
 
-use crate::matrix::{Matrix, Row};
+use crate::matrix::{Matrix, Row, MIN_MARGIN};
 use crate::variant::{frame_at, CATALOG_TESSELLATION};
 use crate::MeasureError;
 
@@ -206,6 +206,9 @@ fn references(
     Ok(References { readings, seconds })
 }
 
+/// One mistake's row in the making: per scene its error and its evidence.
+type Cells = (Vec<Option<f32>>, Vec<u64>);
+
 /// The max error of `image` against the first of `readings` (`first_only`) or the nearest of them;
 /// `None` when the image has non-finite pixels (infinitely wrong).
 fn error_against(
@@ -215,19 +218,45 @@ fn error_against(
     first_only: bool,
     what: &str,
 ) -> Result<Option<f32>, MeasureError> {
-    let mut best: Option<Option<f32>> = None;
+    Ok(nearest_reading(readings, image, tolerance, first_only, None, what)?.0)
+}
+
+/// [`error_against`] and, against the same (nearest) reading, the pixels whose error exceeds
+/// `strict` (`None`: not counted, 0): the evidence behind a mistake's margin.
+fn nearest_reading(
+    readings: &[Render],
+    image: &framebuffer::Image,
+    tolerance: &compare::Tolerance,
+    first_only: bool,
+    strict: Option<f32>,
+    what: &str,
+) -> Result<(Option<f32>, u64), MeasureError> {
+    let mut best: Option<(Option<f32>, &Render)> = None;
     for r in readings.iter().take(if first_only { 1 } else { readings.len() }) {
         let c = compare::compare(&r.image, image, &r.mask, tolerance)
             .map_err(|source| MeasureError::Compare { what: what.to_string(), source })?;
         let e = (c.non_finite == 0).then(|| c.max_error());
-        best = Some(match (best, e) {
-            (None, e) => e,
-            (Some(None), e) => e,
-            (Some(Some(b)), Some(e)) => Some(b.min(e)),
-            (Some(Some(b)), None) => Some(b),
-        });
+        let better = match (&best, e) {
+            (None, _) => true,
+            (Some((None, _)), Some(_)) => true,
+            (Some((Some(b), _)), Some(e)) => e < *b,
+            _ => false,
+        };
+        if better {
+            best = Some((e, r));
+        }
     }
-    Ok(best.flatten())
+    let Some((error, nearest)) = best else { return Ok((None, 0)) };
+    let evidence = match strict {
+        Some(max_abs) => {
+            let strict = compare::Tolerance { max_abs, ..tolerance.clone() };
+            let c = compare::compare(&nearest.image, image, &nearest.mask, &strict)
+                .map_err(|source| MeasureError::Compare { what: what.to_string(), source })?;
+            (c.over_tolerance + c.non_finite) as u64
+        }
+        None => 0,
+    };
+    Ok((error, evidence))
 }
 
 /// The catalog scenes `config` selects, by file stem, in catalog order.
@@ -278,7 +307,7 @@ pub fn run(config: &Config, gpus: &[Arc<Gpu>], progress: &dyn Fn(&str)) -> Resul
         }
     }
     let mut costs: BTreeMap<Coordinates, (Cost, Noise, f32)> = BTreeMap::new();
-    let mut cells: BTreeMap<Coordinates, BTreeMap<&str, Vec<Option<f32>>>> = BTreeMap::new();
+    let mut cells: BTreeMap<Coordinates, BTreeMap<&str, Cells>> = BTreeMap::new();
     let mut renders = 0;
     for &side in &config.sizes {
         for &factor in &config.tessellations {
@@ -349,10 +378,16 @@ pub fn run(config: &Config, gpus: &[Arc<Gpu>], progress: &dyn Fn(&str)) -> Resul
                                     precision: *a,
                                     adapter: adapter.clone(),
                                 };
-                                let e = error_against(&r.readings, &image, &tolerances[g], false, &what)?;
-                                let row =
-                                    cells.entry(at).or_default().entry(id).or_insert_with(|| vec![None; scenes.len()]);
-                                row[s] = e;
+                                let strict = Some(MIN_MARGIN * widest);
+                                let (e, evidence) =
+                                    nearest_reading(&r.readings, &image, &tolerances[g], false, strict, &what)?;
+                                let row = cells
+                                    .entry(at)
+                                    .or_default()
+                                    .entry(id)
+                                    .or_insert_with(|| (vec![None; scenes.len()], vec![0; scenes.len()]));
+                                row.0[s] = e;
+                                row.1[s] = evidence;
                             }
                         }
                     }
@@ -369,8 +404,10 @@ pub fn run(config: &Config, gpus: &[Arc<Gpu>], progress: &dyn Fn(&str)) -> Resul
             scenes: scenes.clone(),
             // In the catalog's order of mistakes.
             rows: {
-                let mut rows: Vec<Row> =
-                    rows.into_iter().map(|(id, errors)| Row { mistake: id.to_string(), errors }).collect();
+                let mut rows: Vec<Row> = rows
+                    .into_iter()
+                    .map(|(id, (errors, evidence))| Row { mistake: id.to_string(), errors, evidence })
+                    .collect();
                 rows.sort_by_key(|r| KNOWN.iter().position(|m| m.id == r.mistake));
                 rows
             },

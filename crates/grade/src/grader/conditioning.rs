@@ -3,7 +3,10 @@
 //! scene fails either way, and the note tells the student (and the instructor) that the failure may be
 //! the GPU's rounding rather than their shader.
 
-use reference::{Cause, COVERAGE_MARGIN_PIXELS};
+use std::collections::HashMap;
+use std::sync::{Mutex, OnceLock};
+
+use reference::{Cause, Conditioning, COVERAGE_MARGIN_PIXELS};
 use scene::Frame;
 
 use crate::message::{sci, Message};
@@ -38,10 +41,32 @@ pub fn cause_message(cause: &Cause) -> Message {
     }
 }
 
+/// At most this many estimates are kept: a catalog's scenes on two adapters, many times over.
+const KEPT: usize = 512;
+
+/// `reference::conditioning(frame, max_abs)`, computed once per process for each frame (by content
+/// hash) and tolerance: it costs a pass over the frame (tens of milliseconds at 256²), and a batch or a
+/// conformance run asks it of the same scenes for every failing submission or mistake.
+pub fn conditioning(frame: &Frame, max_abs: f32) -> Conditioning {
+    static KNOWN: OnceLock<Mutex<HashMap<(String, u32), Conditioning>>> = OnceLock::new();
+    let known = KNOWN.get_or_init(Mutex::default);
+    let key = (frame.content_hash(), max_abs.to_bits());
+    if let Some(c) = known.lock().unwrap_or_else(|p| p.into_inner()).get(&key) {
+        return c.clone();
+    }
+    let c = reference::conditioning(frame, max_abs);
+    let mut known = known.lock().unwrap_or_else(|p| p.into_inner());
+    if known.len() >= KEPT {
+        known.clear();
+    }
+    known.insert(key, c.clone());
+    c
+}
+
 /// The note for a scene `frame` judged against `tolerance`, if the frame is ill-conditioned for it.
-/// Costs a pass over the frame (tens of milliseconds at 256²), so it is asked for failing scenes only.
+/// Asked for failing scenes only ([`conditioning`] is not free the first time).
 pub fn ill_conditioned(frame: &Frame, tolerance: f32, lang: Lang) -> Option<IllConditioned> {
-    let c = reference::conditioning(frame, tolerance);
+    let c = conditioning(frame, tolerance);
     if !c.ill_conditioned {
         return None;
     }

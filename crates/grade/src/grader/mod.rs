@@ -25,6 +25,7 @@ use std::time::Instant;
 
 pub use assemble::{assemble, Ending, Header};
 pub use check::check;
+pub use conditioning::conditioning;
 pub use job::{Event, Job};
 pub use read::{from_bytes, read_submission, Submission, DEFAULT_MAX_BYTES};
 pub use rubric::Rubric;
