@@ -173,7 +173,7 @@ pub const KNOWN: &[Mistake] = &[
         id: "attenuation-inverse-square",
         models: BOTH,
         edits: &[("att = 1.0 / (k.x + k.y * d + k.z * d * d);", "att = 1.0 / (d * d);")],
-        exposed_by: &["positional-attenuation", "mixed-lights", "oblique-floor"],
+        exposed_by: &["positional-attenuation", "mixed-lights", "oblique-floor", "back-light-rim"],
     },
     Mistake {
         id: "directional-attenuated",

@@ -80,6 +80,14 @@ pub enum NormalWeighting {
 /// The normal of every vertex, from the triangles that share it: the weighted sum of their face normals
 /// (see [`NormalWeighting`]), normalized. A degenerate triangle contributes nothing.
 ///
+/// The positions are first scaled by one power of two that brings the mesh's largest coordinate into
+/// [1, 2): exact, and every step after it (edge differences, cross products, their sums, [`normalize`]'s
+/// division by the largest component) is invariant under it, so the result is bit-identical to the plain
+/// formula wherever that neither overflows nor underflows — and still right where it would (f32 meshes
+/// beyond ~1e19 or below ~1e-19, whose edge products leave f32's range). A triangle far smaller than
+/// the mesh, whose cross product still underflows to zero, gets its direction from [`face_normal`]
+/// (under `Area` weighting it weighs nothing).
+///
 /// Entry i is [`Degenerate::Zero`] when vertex i is used by no (non-degenerate) triangle or its face
 /// normals cancel. Indices out of range are skipped (the caller validates meshes).
 pub fn vertex_normals<V: Vector3>(
@@ -87,13 +95,31 @@ pub fn vertex_normals<V: Vector3>(
     triangles: &[[u32; 3]],
     weighting: NormalWeighting,
 ) -> Vec<Result<V, Degenerate>> {
+    let largest = positions
+        .iter()
+        .flat_map(|p| p.to_array())
+        .filter(|x| x.is_finite())
+        .fold(V::Real::ZERO, |m, x| m.max(x.abs()));
+    let shift = -largest.exponent();
+    let scale = |v: V| {
+        let [x, y, z] = v.to_array();
+        V::new(x.scale_pow2(shift), y.scale_pow2(shift), z.scale_pow2(shift))
+    };
     let mut sums = vec![V::ZERO; positions.len()];
     for tri in triangles {
-        let Some(p) = tri.iter().map(|&i| positions.get(i as usize).copied()).collect::<Option<Vec<V>>>() else {
+        let Some(p) = tri.iter().map(|&i| positions.get(i as usize).map(|&v| scale(v))).collect::<Option<Vec<V>>>()
+        else {
             continue;
         };
         let cross = (p[1] - p[0]).cross(p[2] - p[0]);
-        let Ok(unit) = normalize(cross) else { continue };
+        let unit = match normalize(cross) {
+            Ok(unit) => unit,
+            Err(Degenerate::Zero) if weighting != NormalWeighting::Area => {
+                let Ok(unit) = face_normal(p[0], p[1], p[2]) else { continue };
+                unit
+            }
+            Err(_) => continue,
+        };
         for corner in 0..3 {
             let weighted = match weighting {
                 NormalWeighting::Unweighted => unit,
@@ -183,5 +209,42 @@ mod tests {
         assert_eq!(face_normal(a, b, c), normalize((b - a).cross(c - a)));
         assert_eq!(face_normal(DVec3::ZERO, DVec3::X, DVec3::X * 2.0), Err(Degenerate::Zero));
         assert_eq!(face_normal(DVec3::X * -f64::MAX, DVec3::X * f64::MAX, DVec3::Y), Err(Degenerate::NonFinite));
+    }
+
+    #[test]
+    fn vertex_normals_of_huge_and_tiny_f32_meshes() {
+        // A quad of two triangles in the xy plane, at scales whose edge products leave f32's range.
+        let quad = [[0.0f32, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]];
+        let triangles = [[0, 1, 2], [0, 2, 3]];
+        for scale in [1e-30f32, 1e-20, 1.0, 1e20, 1e30] {
+            let positions: Vec<Vec3> = quad.iter().map(|p| Vec3::from_array(*p) * scale).collect();
+            for weighting in [NormalWeighting::Unweighted, NormalWeighting::Area, NormalWeighting::Angle] {
+                let normals = vertex_normals(&positions, &triangles, weighting);
+                assert!(normals.iter().all(|n| *n == Ok(Vec3::Z)), "{scale:e} {weighting:?}: {normals:?}");
+            }
+        }
+        // A tiny triangle in a mesh of size 1: its cross product underflows, its direction does not.
+        let positions =
+            [Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::ZERO, Vec3::new(1e-25, 0.0, 0.0), Vec3::new(0.0, 1e-25, 0.0)];
+        assert_eq!((positions[4] - positions[3]).cross(positions[5] - positions[3]), Vec3::ZERO);
+        let normals = vertex_normals(&positions, &[[0, 1, 2], [3, 4, 5]], NormalWeighting::Unweighted);
+        assert_eq!(normals[4], Ok(Vec3::Z));
+    }
+
+    #[test]
+    fn vertex_normals_do_not_depend_on_a_power_of_two_scale() {
+        // The scaling is exact and everything after it is invariant: bit-identical normals.
+        let positions: Vec<DVec3> = [[0.1, 0.2, 0.3], [1.7, -0.4, 0.2], [0.3, 1.1, -0.9], [-0.8, 0.5, 1.3]]
+            .iter()
+            .map(|p| DVec3::from_array(*p))
+            .collect();
+        let triangles = [[0, 1, 2], [0, 2, 3], [0, 3, 1], [1, 3, 2]];
+        for weighting in [NormalWeighting::Unweighted, NormalWeighting::Area, NormalWeighting::Angle] {
+            let base = vertex_normals(&positions, &triangles, weighting);
+            for k in [-60, -7, 3, 90] {
+                let scaled: Vec<DVec3> = positions.iter().map(|p| *p * 2f64.powi(k)).collect();
+                assert_eq!(vertex_normals(&scaled, &triangles, weighting), base, "2^{k} {weighting:?}");
+            }
+        }
     }
 }
