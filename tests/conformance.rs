@@ -54,7 +54,13 @@ fn project_shaders_conform_on_every_adapter() {
     let mut report = Report::default();
     for adapter in &adapters {
         let gpu = gpu::Gpu::open(adapter).unwrap_or_else(|e| panic!("{adapter}: cannot open: {e}"));
-        report.results.extend(conform(expected, &gpu, &ShaderPair::project(), &artifacts(), Perceptual::OnFailure));
+        report.results.extend(conform(
+            expected,
+            &gpu,
+            &ShaderPair::project(),
+            Some(&artifacts()),
+            Perceptual::OnFailure,
+        ));
     }
     print!("{}", report.table());
     for r in &report.results {
@@ -170,14 +176,8 @@ fn a_wrong_shader_is_rejected() {
                 let one = Expected { golden: None, ..cases[0].clone() };
                 for (g, gpu) in gpus.iter().enumerate() {
                     let adapter = gpu.adapter().to_string();
-                    let result = conform(
-                        std::slice::from_ref(&one),
-                        gpu,
-                        &pair,
-                        &artifacts().join("mistakes"),
-                        Perceptual::Never,
-                    )
-                    .remove(0);
+                    // Verdicts and margins only: no failure images for the hundreds of failing cases.
+                    let result = conform(std::slice::from_ref(&one), gpu, &pair, None, Perceptual::Never).remove(0);
                     // A NaN or infinite pixel is infinitely wrong (max_error covers finite pixels only).
                     let (error, non_finite, own) = match &result.reference {
                         Some(c) if c.non_finite > 0 => (f32::INFINITY, c.non_finite, c.tolerance.max_abs),
@@ -268,7 +268,7 @@ fn the_other_phong_readings_are_accepted() {
         pair.specialise = false;
         for adapter in &adapters {
             let gpu = gpu::Gpu::open(adapter).unwrap();
-            let results = conform(&phong, &gpu, &pair, &artifacts().join("readings"), Perceptual::OnFailure);
+            let results = conform(&phong, &gpu, &pair, Some(&artifacts().join("readings")), Perceptual::OnFailure);
             for r in &results {
                 assert!(r.verdict.passed(), "{adapter}: {} with the {reading} reading: {:?}", r.scene, r.verdict);
             }
@@ -303,7 +303,7 @@ fn glsl_model_answers_conform_and_cover_what_the_wgsl_ones_cover() {
             let cases: Vec<Expected> =
                 expected().iter().filter(|e| profile.expresses(&e.case.frame).is_ok()).cloned().collect();
             assert_eq!(cases.len(), if profile == glsl::Profile::Book { 20 } else { 42 }, "{profile:?}");
-            report.results.extend(conform(&cases, &gpu, &pair, &artifacts(), Perceptual::OnFailure));
+            report.results.extend(conform(&cases, &gpu, &pair, Some(&artifacts()), Perceptual::OnFailure));
             for e in &cases {
                 let (path, glsl_wgsl) = pair.for_model(e.case.model);
                 let (wgsl_path, wgsl) = shaders::reference(e.case.model);

@@ -77,7 +77,7 @@ pub(crate) fn conform(args: ConformArgs) -> Result<ExitCode> {
         for pair in through {
             for (adapter, device) in &devices {
                 match device {
-                    Ok(g) => report.results.extend(grade::conform(&expected, g, pair, artifacts, perceptual)),
+                    Ok(g) => report.results.extend(grade::conform(&expected, g, pair, Some(artifacts), perceptual)),
                     Err(e) => report.results.extend(grade::unopened(&expected, &adapter.to_string(), e)),
                 }
             }

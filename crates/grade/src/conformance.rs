@@ -2,6 +2,7 @@
 //! reference and the golden, and judged.
 
 use std::path::{Path, PathBuf};
+use std::sync::{Arc, OnceLock};
 
 use framebuffer::{Image, Mask};
 use golden::Case;
@@ -30,6 +31,9 @@ pub struct Expected {
     /// Why the golden cannot be trusted (unreadable, wrong size, edited, or missing under CI): the
     /// case is then an error that names the file and says to re-bless, never blamed on the render.
     pub golden_problem: Option<String>,
+    /// The renders of the contract's other Phong readings, made the first time a failing Phong case
+    /// needs them and shared by every adapter and shader judged against this case (clones share them).
+    pub other_readings: Arc<OnceLock<Vec<(&'static str, Render)>>>,
 }
 
 impl Expected {
@@ -55,7 +59,7 @@ impl Expected {
                         Err(p) => (None, Some(p.to_string())),
                     },
                 };
-                Ok(Expected { case, reference, golden, golden_problem })
+                Ok(Expected { case, reference, golden, golden_problem, other_readings: Arc::default() })
             })
             .collect()
     }
@@ -123,12 +127,19 @@ fn matching_reading(
     actual: &Image,
     tolerance: &compare::Tolerance,
 ) -> Option<(&'static str, compare::Comparison)> {
-    OTHER_READINGS.iter().find_map(|&(phong_normal, name)| {
-        let options = Options { phong_normal, ..Options::new(ShadingModel::Phong) };
-        let render = reference::render(&e.case.frame, &options).ok()?;
+    let readings = e.other_readings.get_or_init(|| {
+        OTHER_READINGS
+            .iter()
+            .filter_map(|&(phong_normal, name)| {
+                let options = Options { phong_normal, ..Options::new(ShadingModel::Phong) };
+                reference::render(&e.case.frame, &options).ok().map(|r| (name, r))
+            })
+            .collect()
+    });
+    readings.iter().find_map(|(name, render)| {
         let comparison =
             compare::compare_with(&render.image, &render.alternatives, actual, &render.mask, tolerance).ok()?;
-        comparison.passed().then_some((name, comparison))
+        comparison.passed().then_some((*name, comparison))
     })
 }
 
@@ -152,17 +163,18 @@ fn slug(text: &str) -> String {
 
 /// Renders every expected case on `gpu` with `shaders` (specialised to each scene's needs, where the
 /// shader declares the overrides), compares with the reference and the golden, and judges each case.
-/// Failures leave expected/actual/diff PNGs under `artifacts_dir/<adapter>/`.
+/// Failures leave expected/actual/diff PNGs under `artifacts_dir/<adapter>/` (`None`: no images, for
+/// runs that need only the verdicts).
 pub fn conform(
     expected: &[Expected],
     gpu: &Gpu,
     shaders: &ShaderPair,
-    artifacts_dir: &Path,
+    artifacts_dir: Option<&Path>,
     perceptual: Perceptual,
 ) -> Vec<CaseResult> {
     let adapter = gpu.adapter().to_string();
-    let dir: PathBuf = artifacts_dir.join(slug(&adapter));
-    expected.iter().map(|e| judge(e, gpu, shaders, &adapter, &dir, perceptual)).collect()
+    let dir: Option<PathBuf> = artifacts_dir.map(|d| d.join(slug(&adapter)));
+    expected.iter().map(|e| judge(e, gpu, shaders, &adapter, dir.as_deref(), perceptual)).collect()
 }
 
 /// The rows of `expected` on an adapter whose device could not be opened: one error each, so an
@@ -193,7 +205,7 @@ fn judge(
     gpu: &Gpu,
     shaders: &ShaderPair,
     adapter: &str,
-    dir: &Path,
+    dir: Option<&Path>,
     perceptual: Perceptual,
 ) -> CaseResult {
     let (path, source) = shaders.for_model(e.case.model);
@@ -280,26 +292,30 @@ fn judge(
         }
         result.verdict = Verdict::Fail { reason: reasons.join("\n") };
         let stem = e.case.stem();
-        match compare::write_failure_artifacts(
-            dir,
-            &stem,
-            &e.reference.image,
-            &render.image,
-            &e.reference.mask,
-            &reference,
-        ) {
-            Ok(a) => result.artifacts = Some(a),
-            Err(err) => {
+        let written = dir.map(|dir| {
+            compare::write_failure_artifacts(
+                dir,
+                &stem,
+                &e.reference.image,
+                &render.image,
+                &e.reference.mask,
+                &reference,
+            )
+        });
+        match written {
+            Some(Ok(a)) => result.artifacts = Some(a),
+            Some(Err(err)) => {
                 result.verdict = Verdict::Fail {
                     reason: format!("{}\n(could not write the failure images: {err})", reasons.join("\n")),
                 }
             }
+            None => {}
         }
     }
     if perceptual == Perceptual::Always || (perceptual == Perceptual::OnFailure && !result.verdict.passed()) {
         if let Ok(flip) = compare::perceptual(&e.reference.image, &render.image, &e.reference.mask) {
             result.perceptual = Some(flip.score);
-            if !result.verdict.passed() {
+            if let Some(dir) = dir.filter(|_| !result.verdict.passed()) {
                 let path = dir.join(format!("{}.flip.png", e.case.stem()));
                 if framebuffer::write_rgba16_png(&path, &flip.heat_map).is_ok() {
                     result.flip_map = Some(path);
