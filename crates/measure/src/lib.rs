@@ -100,7 +100,7 @@ pub fn write(report: &Report, dir: &Path, font: Option<Vec<u8>>) -> Result<Vec<P
         None => false,
     };
     let mut written = Vec::new();
-    let png = plot::png(&report.curve, report.chosen(), text)?;
+    let png = plot::png(&report.curve, report.chosen(), chosen_visible_defaults(&report.curve), text)?;
     let mut put = |name: &str, bytes: &[u8]| -> Result<(), MeasureError> {
         let path = dir.join(name);
         framebuffer::write_atomic(&path, bytes)?;

@@ -133,7 +133,8 @@ pub fn markdown(report: &Report, plot: &str) -> String {
         w,
         "\n*Evidence*: the fewest pixels, over the mistakes (and models and adapters), whose error exceeds \
          {MIN_MARGIN}× the widest tolerance on the mistake's {MIN_SCENES}nd-best catching scene: how much of the \
-         image the margin rests on."
+         image the margin rests on (the plot's middle panel, the floor drawn at {} px).",
+        crate::MIN_EVIDENCE
     );
 
     // ---- The defaults ----

@@ -1,18 +1,19 @@
 //! The plot of time against error (plotters, bitmap backend, PNG): left, the mutation score's slack
-//! (the weakest mistake's second-best margin) against the time to grade one submission; right, the
-//! noise floor of the project's shader against the same time. Pareto fronts are drawn as lines,
-//! the chosen defaults ringed.
+//! (the weakest mistake's second-best margin) against the time to grade one submission; middle, the
+//! evidence (the fewest pixels a mistake's margin rests on) against the same time; right, the noise
+//! floor of the project's shader. Pareto fronts are drawn as lines, the chosen defaults ringed (in the
+//! middle panel, the choice with the evidence floor).
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::analysis::CurvePoint;
+use crate::analysis::{CurvePoint, MIN_EVIDENCE};
 use crate::matrix::MIN_MARGIN;
 use crate::sweep::Arithmetic;
 use crate::MeasureError;
 
 /// The plot's size in pixels.
-pub const SIZE: (u32, u32) = (1400, 620);
+pub const SIZE: (u32, u32) = (2100, 620);
 
 /// The families plotters looks fonts up by; [`register_font`] puts one under this name.
 const FAMILY: &str = "sans-serif";
@@ -63,22 +64,32 @@ struct Panel<'a> {
     line: Option<(f64, &'a str)>,
     /// A logarithmic value axis (else linear from 0).
     log: bool,
+    /// The point ringed, and its legend label.
+    chosen: Option<(&'a CurvePoint, &'a str)>,
 }
 
-/// Draws `curve` into an RGB PNG, `chosen` ringed; `text`: whether a font was registered.
-pub fn png(curve: &[CurvePoint], chosen: Option<&CurvePoint>, text: bool) -> Result<Vec<u8>, MeasureError> {
+/// Draws `curve` into an RGB PNG, `chosen` ringed (`visible`, the choice with the evidence floor, in
+/// the evidence panel); `text`: whether a font was registered.
+pub fn png(
+    curve: &[CurvePoint],
+    chosen: Option<&CurvePoint>,
+    visible: Option<&CurvePoint>,
+    text: bool,
+) -> Result<Vec<u8>, MeasureError> {
     let (w, h) = SIZE;
     let mut rgb = vec![0u8; (w * h * 3) as usize];
     {
         let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
         root.fill(&WHITE).map_err(plot_error)?;
-        let (left, right) = root.split_horizontally(w / 2);
+        let panels = root.split_evenly((1, 3));
         let slack = |p: &CurvePoint| f64::from(p.score.weakest);
+        let evidence = |p: &CurvePoint| p.evidence as f64;
         let noise = |p: &CurvePoint| f64::from(p.noise_ratio);
+        let floor = format!("{MIN_EVIDENCE} px: the floor");
+        let chosen = chosen.map(|c| (c, "chosen defaults"));
         panel(
-            &left,
+            &panels[0],
             curve,
-            chosen,
             text,
             &Panel {
                 title: "mutation score: weakest mistake's 2nd-best margin",
@@ -87,12 +98,26 @@ pub fn png(curve: &[CurvePoint], chosen: Option<&CurvePoint>, text: bool) -> Res
                 larger_is_better: true,
                 line: Some((f64::from(MIN_MARGIN), "10x: caught")),
                 log: true,
+                chosen,
             },
         )?;
         panel(
-            &right,
+            &panels[1],
             curve,
-            chosen,
+            text,
+            &Panel {
+                title: "evidence: pixels the weakest margin rests on",
+                y_desc: "pixels over 10x the tolerance, 2nd-best scene",
+                y: &evidence,
+                larger_is_better: true,
+                line: Some((MIN_EVIDENCE as f64, &floor)),
+                log: true,
+                chosen: visible.map(|c| (c, "chosen, with the floor")),
+            },
+        )?;
+        panel(
+            &panels[2],
+            curve,
             text,
             &Panel {
                 title: "noise floor: project's shader vs the reference",
@@ -101,6 +126,7 @@ pub fn png(curve: &[CurvePoint], chosen: Option<&CurvePoint>, text: bool) -> Res
                 larger_is_better: false,
                 line: Some((1.0, "tolerance")),
                 log: false,
+                chosen,
             },
         )?;
         root.present().map_err(plot_error)?;
@@ -117,7 +143,6 @@ use image::ImageEncoder;
 fn panel(
     area: &DrawingArea<BitMapBackend<'_>, Shift>,
     curve: &[CurvePoint],
-    chosen: Option<&CurvePoint>,
     text: bool,
     p: &Panel<'_>,
 ) -> Result<(), MeasureError> {
@@ -221,11 +246,11 @@ fn panel(
                     }
                 }
             }
-            if let Some(d) = chosen {
+            if let Some((d, label)) = p.chosen {
                 let at = (ms(d), clamp((p.y)(d)));
                 let series = chart.draw_series([Circle::new(at, 11, BLACK.stroke_width(2))]).map_err(plot_error)?;
                 if text {
-                    series.label("chosen defaults").legend(|(x, y)| Circle::new((x + 8, y), 6, BLACK.stroke_width(2)));
+                    series.label(label).legend(|(x, y)| Circle::new((x + 8, y), 6, BLACK.stroke_width(2)));
                 }
             }
             if text {
