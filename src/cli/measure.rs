@@ -152,8 +152,14 @@ pub(crate) fn measure(args: MeasureArgs) -> Result<ExitCode> {
                 );
             }
         }
-        _ => println!(
+        (None, _) => println!(
             "some mistake is not caught on two scenes at any point: see {}",
+            args.out.join(measure::MARKDOWN).display()
+        ),
+        // The quick subset is taken at the catalog's own point (its size, tessellation 1×).
+        (Some(_), None) => println!(
+            "no quick subset: the sweep leaves out the catalog's own point, or some mistake is caught on no \
+             scene there; see {}",
             args.out.join(measure::MARKDOWN).display()
         ),
     }

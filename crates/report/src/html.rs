@@ -190,13 +190,23 @@ fn scene_table(out: &mut String, graded: &Graded, l: &Labels) {
             escape(&error_text(s.tolerance)),
             escape(&ratio_text(ratio(s))),
             escape(&error_text(s.rmse)),
-            escape(&exempt_text(s, graded.lang)),
+            exempt_cell(s, graded.lang),
             escape(&non_finite_text(s, graded.lang)),
             points_text(s.points),
             points_text(s.max_points),
         );
     }
     out.push_str("</tbody>\n</table>\n");
+}
+
+/// The summary table's exempt cell: [`crate::text::exempt_text`] with its wrong-colour part on a second
+/// line, so the column stays narrow in every language.
+fn exempt_cell(scene: &SceneResult, lang: Lang) -> String {
+    let full = exempt_text(scene, lang);
+    match full.split_once(", ") {
+        Some((count, differing)) if scene.exempt_differing > 0 => format!("{}<br>{}", escape(count), escape(differing)),
+        _ => escape(&full),
+    }
 }
 
 fn scene_card(out: &mut String, index: usize, scene: &SceneResult, graded: &Graded, l: &Labels) {

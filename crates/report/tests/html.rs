@@ -53,7 +53,8 @@ fn exempt_pixels_with_a_wrong_colour_are_shown_apart_in_both_languages() {
     g.scenes[1].exempt_differing = 2;
     g.scenes[1].exempt_worst = Some((17, 3, 0.25));
     let html = std::fs::read_to_string(report::write_html_report(&g, &dir.join("en")).unwrap()).unwrap();
-    assert_eq!(html.matches("120 (0.7%), 2 with a wrong colour, the worst at (17, 3)").count(), 2, "table and card");
+    assert_eq!(html.matches("120 (0.7%), 2 with a wrong colour, the worst at (17, 3)").count(), 1, "the card");
+    assert_eq!(html.matches("120 (0.7%)<br>2 with a wrong colour, the worst at (17, 3)").count(), 1, "the table");
     assert_eq!(html.matches("120 (0.7%)").count(), 4, "the passing scene shows its count alone");
     g.lang = grade::Lang::PtBr;
     let html = std::fs::read_to_string(report::write_html_report(&g, &dir.join("pt")).unwrap()).unwrap();
