@@ -202,10 +202,9 @@ fn scene_table(out: &mut String, graded: &Graded, l: &Labels) {
 /// The summary table's exempt cell: [`crate::text::exempt_text`] with its wrong-colour part on a second
 /// line, so the column stays narrow in every language.
 fn exempt_cell(scene: &SceneResult, lang: Lang) -> String {
-    let full = exempt_text(scene, lang);
-    match full.split_once(", ") {
-        Some((count, differing)) if scene.exempt_differing > 0 => format!("{}<br>{}", escape(count), escape(differing)),
-        _ => escape(&full),
+    match crate::text::exempt_parts(scene, lang) {
+        (count, Some(differing)) => format!("{}<br>{}", escape(&count), escape(&differing)),
+        (count, None) => escape(&count),
     }
 }
 

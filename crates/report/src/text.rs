@@ -70,19 +70,28 @@ pub(crate) fn seconds(value: f64) -> f64 {
 /// The exempt pixels as a count and a share of the scene's pixels, `12 (0.3%)`, and those of them with a
 /// wrong colour: `12 (0.3%), 1 with a wrong colour, the worst at (4, 7)`.
 pub(crate) fn exempt_text(scene: &SceneResult, lang: grade::Lang) -> String {
+    match exempt_parts(scene, lang) {
+        (count, Some(differing)) => format!("{count}, {differing}"),
+        (count, None) => count,
+    }
+}
+
+/// [`exempt_text`]'s two parts: the count and share, and (when there are any) the wrong-colour ones.
+pub(crate) fn exempt_parts(scene: &SceneResult, lang: grade::Lang) -> (String, Option<String>) {
     let total = scene.compared + scene.exempt;
-    let mut text = if total == 0 {
+    let count = if total == 0 {
         scene.exempt.to_string()
     } else {
         format!("{} ({:.1}%)", scene.exempt, 100.0 * scene.exempt as f64 / total as f64)
     };
-    if scene.exempt_differing > 0 {
-        text += &format!(", {} {}", scene.exempt_differing, labels(lang).exempt_differing);
+    let differing = (scene.exempt_differing > 0).then(|| {
+        let mut text = format!("{} {}", scene.exempt_differing, labels(lang).exempt_differing);
         if let Some((x, y, _)) = scene.exempt_worst {
             text += &format!(" ({x}, {y})");
         }
-    }
-    text
+        text
+    });
+    (count, differing)
 }
 
 /// The non-finite pixels: `0`, or `3 (first at 10, 4)`.
