@@ -59,7 +59,7 @@ fn gpu_vs_cpu(c: &mut Criterion) {
                 group.bench_function(id(what), |b| b.iter(|| reference::render(&frame, &options).unwrap()));
             }
             for g in &gpus {
-                let (path, source) = shaders::reference(case.model);
+                let (path, source) = shaders::model_answer(case.model);
                 for specialise in [true, false] {
                     let spec = specialise.then(|| frame.specialisation());
                     g.render(&frame, source, path, spec).expect("warm-up render"); // pipeline built outside the timing

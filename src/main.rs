@@ -5,11 +5,19 @@ mod cli;
 use std::process::ExitCode;
 
 use clap::Parser;
+use grade::Exit;
 
 fn main() -> ExitCode {
-    let args = cli::Args::parse();
+    let args = match cli::Args::try_parse() {
+        Ok(args) => args,
+        Err(error) => {
+            let _ = error.print();
+            // --help and --version are answers; anything else is a command the tool could not run.
+            return if error.use_stderr() { Exit::ToolFailed } else { Exit::Passed }.into();
+        }
+    };
     match cli::run(args) {
-        Ok(code) => code,
+        Ok(exit) => exit.into(),
         Err(error) => {
             eprintln!("error: {error}");
             // A cause whose text the message already quotes would only repeat it.
@@ -21,7 +29,8 @@ fn main() -> ExitCode {
                     said.push_str(&cause);
                 }
             }
-            ExitCode::from(2)
+            // Rejections and failures are results, never errors: an error is always the tool's.
+            Exit::ToolFailed.into()
         }
     }
 }

@@ -5,8 +5,8 @@
 //! location, where there is one, that points into the submission.
 #![no_main]
 
-use grade::grader::{check, from_bytes};
-use grade::Lang;
+use intake::{check, from_bytes};
+use outcome::Lang;
 use libfuzzer_sys::fuzz_target;
 
 /// The read stage's limit here. The shaders crate has its own, smaller or equal cap
@@ -37,7 +37,7 @@ fuzz_target!(|data: &[u8]| {
 });
 
 /// What a student is shown: text, and a 1-based location inside the source.
-fn assert_readable(problem: &grade::outcome::Problem, source: Option<&str>) {
+fn assert_readable(problem: &outcome::Problem, source: Option<&str>) {
     assert!(!problem.message.text.trim().is_empty(), "a problem without text: {problem:?}");
     // Every rejection serializes (the `--json` report and the course platforms' formats carry it).
     serde_json::to_string(problem).expect("a problem serializes to JSON");

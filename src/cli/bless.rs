@@ -1,11 +1,11 @@
 //! `bless`: regenerate the goldens that are not current (repairing damaged ones), or only check them.
 
+use grade::Exit;
 use std::path::Path;
-use std::process::ExitCode;
 
 use anyhow::Result;
 
-pub(crate) fn bless(scenes: &Path, golden_dir: &Path, check_only: bool) -> Result<ExitCode> {
+pub(crate) fn bless(scenes: &Path, golden_dir: &Path, check_only: bool) -> Result<Exit> {
     let cases = golden::catalog_cases(scenes)?;
     let policy = if check_only { golden::Policy::CheckOnly } else { golden::Policy::for_bless() };
     if policy == golden::Policy::CheckOnly {
@@ -22,7 +22,7 @@ pub(crate) fn bless(scenes: &Path, golden_dir: &Path, check_only: bool) -> Resul
             String::new()
         };
         println!("{current} of {} goldens current{others}", cases.len());
-        return Ok(if problems.is_empty() { ExitCode::SUCCESS } else { ExitCode::FAILURE });
+        return Ok(if problems.is_empty() { Exit::Passed } else { Exit::Failed });
     }
     let report = golden::bless(golden_dir, &cases, policy)?;
     for path in &report.removed_temporaries {
@@ -54,5 +54,5 @@ pub(crate) fn bless(scenes: &Path, golden_dir: &Path, check_only: bool) -> Resul
         report.removed.len(),
         golden_dir.display()
     );
-    Ok(ExitCode::SUCCESS)
+    Ok(Exit::Passed)
 }

@@ -1,8 +1,8 @@
 //! `grade`: a student's submission (or a folder of them) judged over the catalog, with hints, reports
 //! and course-platform formats. Parsing and printing only: the work is in `grade::grader`.
 
+use grade::Exit;
 use std::path::PathBuf;
-use std::process::ExitCode;
 use std::time::Duration;
 
 use anyhow::{bail, Result};
@@ -11,7 +11,7 @@ use grade::{Graded, Lang};
 
 use super::Model;
 
-/// A course platform's result format.
+/// A course platform's result format (`report::Format`).
 #[derive(Clone, Copy, clap::ValueEnum)]
 pub(crate) enum Format {
     /// Gradescope autograder results.json.
@@ -24,18 +24,19 @@ pub(crate) enum Format {
     Junit,
 }
 
-fn formatted(format: Format, graded: &[Graded]) -> String {
-    match (format, graded) {
-        (Format::Junit, all) => report::junit(all),
-        (Format::Gradescope, [one]) => report::gradescope(one),
-        (Format::Prairielearn, [one]) => report::prairielearn(one),
-        (Format::GithubClassroom, [one]) => report::github_classroom(one),
-        // One submission per document: a class is a JSON array of them.
-        (f, all) => {
-            let each: Vec<String> = all.iter().map(|g| formatted(f, std::slice::from_ref(g))).collect();
-            format!("[\n{}\n]\n", each.join(",\n"))
+impl From<Format> for report::Format {
+    fn from(f: Format) -> Self {
+        match f {
+            Format::Gradescope => report::Format::Gradescope,
+            Format::Prairielearn => report::Format::Prairielearn,
+            Format::GithubClassroom => report::Format::GithubClassroom,
+            Format::Junit => report::Format::Junit,
         }
     }
+}
+
+fn formatted(format: Format, graded: &[Graded]) -> String {
+    report::formatted(format.into(), graded)
 }
 
 #[derive(clap::Args)]
@@ -113,12 +114,7 @@ fn lang(asked: Option<&str>) -> Result<Lang> {
             anyhow::anyhow!("--lang {tag}: no translation; the languages are {}", known.join(", "))
         });
     }
-    Ok(["LC_ALL", "LC_MESSAGES", "LANG"]
-        .iter()
-        .filter_map(|v| std::env::var(v).ok())
-        .find(|v| !v.is_empty())
-        .and_then(|v| Lang::parse(&v))
-        .unwrap_or_default())
+    Ok(Lang::from_env())
 }
 
 fn options(args: &GradeArgs) -> Result<GradeOptions> {
@@ -148,7 +144,7 @@ fn options(args: &GradeArgs) -> Result<GradeOptions> {
     })
 }
 
-pub(crate) fn grade(args: GradeArgs) -> Result<ExitCode> {
+pub(crate) fn grade(args: GradeArgs) -> Result<Exit> {
     if let Some(json) = &args.json {
         framebuffer::check_writable(json)?;
     }
@@ -174,7 +170,7 @@ pub(crate) fn grade(args: GradeArgs) -> Result<ExitCode> {
     let graded = grader::grade_file(&args.path, &student, &options);
     match args.format {
         Some(format) => emit(&formatted(format, std::slice::from_ref(&graded)), args.out.as_deref())?,
-        None => print!("{}", terminal(&graded)),
+        None => print!("{}", report::terminal(&graded)),
     }
     if let Some(path) = &args.json {
         framebuffer::write_atomic(path, serde_json::to_string_pretty(&graded)?.as_bytes())?;
@@ -184,11 +180,11 @@ pub(crate) fn grade(args: GradeArgs) -> Result<ExitCode> {
         let page = report::write_html_report(&graded, dir)?;
         eprintln!("wrote {}", page.display());
     }
-    Ok(ExitCode::from(graded.status.exit_code()))
+    Ok(graded.status.exit())
 }
 
 /// `--all-adapters`: the submission graded on each adapter in turn.
-fn grade_on_every_adapter(args: &GradeArgs, options: GradeOptions, student: &str) -> Result<ExitCode> {
+fn grade_on_every_adapter(args: &GradeArgs, options: GradeOptions, student: &str) -> Result<Exit> {
     if let Some(dir) = grader::sandbox::runtime_dir() {
         // Before the first wgpu instance of this process, which lists the GL backend too.
         std::env::set_var("XDG_RUNTIME_DIR", dir);
@@ -205,13 +201,13 @@ fn grade_on_every_adapter(args: &GradeArgs, options: GradeOptions, student: &str
         .collect();
     match args.format {
         Some(format) => emit(&formatted(format, &all), args.out.as_deref())?,
-        None => all.iter().for_each(|g| print!("{}", terminal(g))),
+        None => all.iter().for_each(|g| print!("{}", report::terminal(g))),
     }
     if let Some(path) = &args.json {
         framebuffer::write_atomic(path, serde_json::to_string_pretty(&all)?.as_bytes())?;
         eprintln!("wrote {}", path.display());
     }
-    Ok(ExitCode::from(all.iter().map(|g| g.status.exit_code()).max().unwrap_or(3)))
+    Ok(Exit::worst(all.iter().map(|g| g.status.exit())).unwrap_or(Exit::ToolFailed))
 }
 
 /// Prints `text` on stdout, or writes it to `out` atomically.
@@ -231,7 +227,7 @@ fn emit(text: &str, out: Option<&std::path::Path>) -> Result<()> {
 const CLASS_IMAGES: usize = 4;
 
 /// A class folder: every submission, in parallel, into a gradebook.
-fn grade_class(args: GradeArgs) -> Result<ExitCode> {
+fn grade_class(args: GradeArgs) -> Result<Exit> {
     // A class's pages show the images of each student's worst failures; every scene's numbers.
     let out = args.report.clone().unwrap_or_else(|| PathBuf::from("grades"));
     let options = GradeOptions { max_images: Some(CLASS_IMAGES), cache: Some(out.join(".cache")), ..options(&args)? };
@@ -281,7 +277,7 @@ fn grade_class(args: GradeArgs) -> Result<ExitCode> {
         book.index.display()
     );
     // A class is graded when every row is: failing students are not the tool's failure.
-    Ok(ExitCode::from(if tool_errors > 0 { 3 } else { 0 }))
+    Ok(if tool_errors > 0 { Exit::ToolFailed } else { Exit::Passed })
 }
 
 fn progress_bar(total: usize) -> Option<indicatif::ProgressBar> {
@@ -297,7 +293,7 @@ fn progress_bar(total: usize) -> Option<indicatif::ProgressBar> {
 }
 
 /// `merge`: joins the gradebooks of shards into one.
-pub(crate) fn merge(out: &std::path::Path, shards: &[PathBuf]) -> Result<ExitCode> {
+pub(crate) fn merge(out: &std::path::Path, shards: &[PathBuf]) -> Result<Exit> {
     let graded = report::merge_gradebooks(shards)?;
     let book = report::write_gradebook(&graded, out)?;
     println!(
@@ -307,69 +303,5 @@ pub(crate) fn merge(out: &std::path::Path, shards: &[PathBuf]) -> Result<ExitCod
         book.csv.display(),
         book.index.display()
     );
-    Ok(ExitCode::SUCCESS)
-}
-
-/// The terminal text: problems with their source lines, one line per scene, the verdict, the hint —
-/// every word in the report's language.
-fn terminal(g: &Graded) -> String {
-    use grade::{Localizer, Message};
-    let l = Localizer::get(g.lang);
-    let mut out = String::new();
-    for p in &g.problems {
-        out += &format!("{}\n", p.message.text);
-        if let Some(at) = &p.location {
-            out += &format!("    {}\n    {}^\n", at.source_line, " ".repeat(at.column.saturating_sub(1) as usize));
-        }
-    }
-    if let Some(a) = &g.adapter {
-        let model = g.judged_model.as_deref().unwrap_or("?");
-        let line =
-            Message::new("term-graded-as").arg("file", g.file.as_str()).arg("model", model).arg("adapter", a.as_str());
-        out += &format!("{}\n", l.render(&line));
-    }
-    if let Some(language) = &g.language {
-        out += &format!("  {}\n", language.text);
-    }
-    for n in &g.notes {
-        out += &format!("{}\n", n.message.text);
-    }
-    let status = |s: &grade::SceneResult| l.render(&Message::new("term-scene-status").arg("status", s.status.code()));
-    let width = g
-        .scenes
-        .iter()
-        .map(|s| &s.scene)
-        .chain(g.skipped.iter().map(|s| &s.scene))
-        .map(|s| s.chars().count())
-        .max()
-        .unwrap_or(0);
-    let status_width = g.scenes.iter().map(|s| status(s).chars().count()).max().unwrap_or(0);
-    for s in &g.scenes {
-        out += &format!("  {:<width$}  {:<status_width$}  {}\n", s.scene, status(s), s.message.text);
-        if let Some(ill) = &s.ill_conditioned {
-            let indent = " ".repeat(width + status_width + 6);
-            out += &format!("{indent}{}\n", ill.note.text);
-            for cause in &ill.causes {
-                out += &format!("{indent}  - {}\n", cause.text);
-            }
-        }
-    }
-    let skipped = l.render(&Message::new("term-skipped"));
-    for s in &g.skipped {
-        out += &format!("  {:<width$}  {:<status_width$}  {}\n", s.scene, skipped, s.reason.text);
-    }
-    let verdict = l.render(&Message::new("term-status").arg("status", g.status.code()));
-    out += &format!("{verdict}: {}\n", g.summary.text);
-    if let Some(h) = &g.hint {
-        let word = l.render(&Message::new("term-hint"));
-        let indent = " ".repeat(word.chars().count() + 2);
-        out += &format!("{word}: {}\n{indent}{}\n", h.name.text, h.advice.text);
-    }
-    let images: Vec<&std::path::Path> =
-        g.scenes.iter().filter_map(|s| s.images.as_ref()).filter_map(|i| i.diff.parent()).collect();
-    if let Some(dir) = images.first() {
-        out += &format!("{}\n", l.render(&Message::new("term-images").arg("dir", dir.display().to_string())));
-    }
-    out += &format!("({:.2} s)\n", g.seconds);
-    out
+    Ok(Exit::Passed)
 }

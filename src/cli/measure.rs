@@ -2,8 +2,8 @@
 //! timings, written as docs/benchmarks.md and its plot. Parsing and printing only: the work is in
 //! the `measure` crate.
 
+use grade::Exit;
 use std::path::PathBuf;
-use std::process::ExitCode;
 
 use anyhow::{bail, Context, Result};
 use measure::{Arithmetic, Config, Report, Submission};
@@ -48,7 +48,7 @@ const TIMED: [(&str, &str); 2] = [
     ("failing, with its hint (normal by the modelview)", "examples/submissions/normal-by-modelview/phong.wgsl"),
 ];
 
-pub(crate) fn measure(args: MeasureArgs) -> Result<ExitCode> {
+pub(crate) fn measure(args: MeasureArgs) -> Result<Exit> {
     let mut config = if args.quick { Config::quick() } else { Config::full() };
     if !args.sizes.is_empty() {
         config.sizes = args.sizes.clone();
@@ -166,5 +166,5 @@ pub(crate) fn measure(args: MeasureArgs) -> Result<ExitCode> {
     if report.quick.as_ref().is_some_and(|q| q.scenes != grade::quick::scenes()) {
         println!("the quick subset changed: rebuild (cargo build --release) so that `grade --quick` uses it");
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(Exit::Passed)
 }

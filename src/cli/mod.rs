@@ -6,8 +6,8 @@ mod grade;
 mod measure;
 mod render;
 
+use ::grade::Exit;
 use std::path::{Path, PathBuf};
-use std::process::ExitCode;
 
 use anyhow::{bail, Result};
 use clap::{Parser, Subcommand, ValueEnum};
@@ -142,7 +142,7 @@ enum Command {
     Adapters,
 }
 
-pub fn run(args: Args) -> Result<ExitCode> {
+pub fn run(args: Args) -> Result<Exit> {
     match args.command {
         Command::Render { scene, all, model, gpu, shader, out, out_dir, scenes } => {
             if all {
@@ -163,33 +163,32 @@ pub fn run(args: Args) -> Result<ExitCode> {
         Command::Template { which, lang } => {
             if which == "contract" {
                 print!("{}", shaders::CONTRACT_WGSL);
-                return Ok(ExitCode::SUCCESS);
+                return Ok(Exit::Passed);
             }
             if which == "glsl-contract" {
                 print!("{}", glsl::CONTRACT_GLSL);
-                return Ok(ExitCode::SUCCESS);
+                return Ok(Exit::Passed);
             }
             let lang = ::grade::Lang::parse(&lang).map(|l| l.tag()).unwrap_or("en");
             match shaders::TEMPLATES.iter().find(|(l, m, _)| *l == lang && m.name() == which) {
                 Some((_, _, source)) => print!("{source}"),
                 None => bail!("no template `{which}`: choose phong, gouraud, contract or glsl-contract"),
             }
-            Ok(ExitCode::SUCCESS)
+            Ok(Exit::Passed)
         }
         Command::GradeWorker => {
             ::grade::grader::sandbox::serve(std::io::stdin().lock(), std::io::stdout().lock())?;
-            Ok(ExitCode::SUCCESS)
+            Ok(Exit::Passed)
         }
         Command::Adapters => {
             let list = gpu::adapters();
             if list.is_empty() {
-                println!("no adapter found{}", filter_note());
-                return Ok(ExitCode::FAILURE);
+                bail!("no adapter found{}", filter_note());
             }
             for a in list {
                 println!("{a} ({})", a.device_type);
             }
-            Ok(ExitCode::SUCCESS)
+            Ok(Exit::Passed)
         }
     }
 }

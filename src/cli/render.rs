@@ -1,7 +1,7 @@
 //! `render`: one scene or the whole catalog, with the CPU reference or on a GPU adapter.
 
+use grade::Exit;
 use std::path::{Path, PathBuf};
-use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
@@ -21,7 +21,7 @@ pub(crate) fn render_one(
     on_gpu: bool,
     shader: Option<&Path>,
     out: &Path,
-) -> Result<ExitCode> {
+) -> Result<Exit> {
     let frame = Scene::load(scene_path)?.frame()?;
     // A path that cannot be written is found before the render, not after it.
     framebuffer::check_writable(out)?;
@@ -31,7 +31,7 @@ pub(crate) fn render_one(
         let (path, source) = match shader {
             Some(p) => read_shader(p)?,
             None => {
-                let (p, s) = shaders::reference(model);
+                let (p, s) = shaders::model_answer(model);
                 (p.to_string(), s.to_string())
             }
         };
@@ -57,7 +57,7 @@ pub(crate) fn render_one(
     };
     framebuffer::write_rgba16_png(out, &image)?;
     println!("wrote {} ({:.1} ms)", out.display(), started.elapsed().as_secs_f64() * 1e3);
-    Ok(ExitCode::SUCCESS)
+    Ok(Exit::Passed)
 }
 
 pub(crate) fn models(only: Option<ShadingModel>) -> Vec<ShadingModel> {
@@ -72,7 +72,7 @@ pub(crate) fn render_all(
     model: Option<ShadingModel>,
     on_gpu: bool,
     out_dir: &Path,
-) -> Result<ExitCode> {
+) -> Result<Exit> {
     let cases: Vec<golden::Case> = match scenes_dir {
         Some(d) => golden::catalog_cases(d)?,
         None => golden::builtin_cases()?,
@@ -95,7 +95,7 @@ pub(crate) fn render_all(
         let t = Instant::now();
         let image: Result<framebuffer::Image> = match &gpu {
             Some(g) => {
-                let (path, source) = shaders::reference(case.model);
+                let (path, source) = shaders::model_answer(case.model);
                 g.render(&case.frame, source, path, Some(case.frame.specialisation()))
                     .map(|r| r.image)
                     .map_err(Into::into)
@@ -115,5 +115,5 @@ pub(crate) fn render_all(
         framebuffer::write_atomic(out, png)?;
     }
     println!("{} renders in {:.2} s into {}", cases.len(), started.elapsed().as_secs_f64(), out_dir.display());
-    Ok(ExitCode::SUCCESS)
+    Ok(Exit::Passed)
 }

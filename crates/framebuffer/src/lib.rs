@@ -12,6 +12,7 @@
 
 mod atomic;
 mod error;
+mod format;
 mod image;
 mod mask;
 mod owned_dir;
@@ -20,6 +21,7 @@ mod temporary;
 
 pub use crate::atomic::{check_writable, write_atomic};
 pub use crate::error::IoError;
+pub use crate::format::TargetFormat;
 pub use crate::image::Image;
 pub use crate::mask::{Exemption, Mask};
 pub use crate::owned_dir::claim_dir;

@@ -69,7 +69,7 @@ impl Gpu {
         };
         let colour = texture(
             "colour",
-            self.format.wgpu(),
+            crate::wgpu_format(self.format),
             wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
         );
         let depth = depth.then(|| texture("depth", DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT));

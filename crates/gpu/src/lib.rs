@@ -17,7 +17,6 @@
 mod adapter;
 mod draw;
 mod error;
-mod format;
 mod half;
 mod pipeline;
 mod render;
@@ -25,6 +24,14 @@ mod watchdog;
 
 pub use adapter::{adapters, AdapterDescription};
 pub use error::GpuError;
-pub use format::TargetFormat;
+pub use framebuffer::TargetFormat;
 pub use half::f16_to_f32;
 pub use render::{Gpu, GpuRender, DRAW_TIMEOUT};
+
+/// The wgpu format of a colour target.
+pub(crate) fn wgpu_format(format: TargetFormat) -> wgpu::TextureFormat {
+    match format {
+        TargetFormat::Rgba32Float => wgpu::TextureFormat::Rgba32Float,
+        TargetFormat::Rgba16Float => wgpu::TextureFormat::Rgba16Float,
+    }
+}

@@ -127,7 +127,7 @@ impl Gpu {
                     entry_point: Some(FRAGMENT_ENTRY),
                     compilation_options: options.clone(),
                     targets: &[Some(wgpu::ColorTargetState {
-                        format: self.format.wgpu(),
+                        format: crate::wgpu_format(self.format),
                         blend: None,
                         write_mask: wgpu::ColorWrites::ALL,
                     })],

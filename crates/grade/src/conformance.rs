@@ -2,15 +2,12 @@
 //! reference and the golden, and judged.
 
 use std::path::{Path, PathBuf};
-use std::sync::{Arc, OnceLock};
 
-use framebuffer::{Image, Mask};
 use golden::Case;
 use gpu::Gpu;
-use reference::{Options, PhongNormal, Render};
 use scene::ShadingModel;
 
-use crate::{golden_tolerance, tolerance_for, CaseResult, Verdict};
+use crate::{CaseResult, Verdict};
 
 /// Why the expected images of a run could not be prepared.
 #[derive(Debug, thiserror::Error)]
@@ -21,19 +18,15 @@ pub enum GradeError {
     Golden(#[from] framebuffer::IoError),
 }
 
-/// What a case must look like: the live reference render and, where committed, the golden.
+/// What a case must look like: the judge's expected images (the live reference, the other readings on
+/// first need, the golden where committed) and why the golden cannot be used, if it cannot.
 #[derive(Clone)]
 pub struct Expected {
     pub case: Case,
-    pub reference: Render,
-    /// The golden image and mask from disk (16-bit codes back to floats).
-    pub golden: Option<(Image, Mask)>,
+    pub expected: judge::Expected,
     /// Why the golden cannot be trusted (unreadable, wrong size, edited, or missing under CI): the
     /// case is then an error that names the file and says to re-bless, never blamed on the render.
     pub golden_problem: Option<String>,
-    /// The renders of the contract's other Phong readings, made the first time a failing Phong case
-    /// needs them and shared by every adapter and shader judged against this case (clones share them).
-    pub other_readings: Arc<OnceLock<Vec<(&'static str, Render)>>>,
 }
 
 impl Expected {
@@ -43,7 +36,7 @@ impl Expected {
         cases
             .into_iter()
             .map(|case| {
-                let reference = reference::render(&case.frame, &Options::new(case.model))
+                let expected = judge::Expected::of(&case.frame, case.model)
                     .map_err(|source| GradeError::Reference { case: case.stem(), source })?;
                 // Under CI every catalog scene must have its golden; elsewhere a missing one is only
                 // not compared.
@@ -59,7 +52,7 @@ impl Expected {
                         Err(p) => (None, Some(p.to_string())),
                     },
                 };
-                Ok(Expected { case, reference, golden, golden_problem, other_readings: Arc::default() })
+                Ok(Expected { case, expected: expected.with_golden(golden), golden_problem })
             })
             .collect()
     }
@@ -83,7 +76,7 @@ impl ShaderPair {
     /// The project's own shaders, `shaders/gouraud.wgsl` and `shaders/phong.wgsl`.
     pub fn project() -> Self {
         let own = |m| {
-            let (path, source) = shaders::reference(m);
+            let (path, source) = shaders::model_answer(m);
             (path.to_string(), source.to_string())
         };
         ShaderPair { gouraud: own(ShadingModel::Gouraud), phong: own(ShadingModel::Phong), specialise: true }
@@ -113,34 +106,6 @@ impl ShaderPair {
         };
         (path, source)
     }
-}
-
-/// The other Phong readings the contract allows, with the names reports give them. (The two are the
-/// same function up to rounding — K is constant over a draw, so K·interpolated(n) = interpolated(K·n) —
-/// so the first is the one reported for either.)
-const OTHER_READINGS: [(PhongNormal, &str); 2] =
-    [(PhongNormal::Unnormalized, "unnormalized"), (PhongNormal::ObjectSpace, "object-space")];
-
-/// The first other Phong reading whose reference render `actual` matches within `tolerance`.
-fn matching_reading(
-    e: &Expected,
-    actual: &Image,
-    tolerance: &compare::Tolerance,
-) -> Option<(&'static str, compare::Comparison)> {
-    let readings = e.other_readings.get_or_init(|| {
-        OTHER_READINGS
-            .iter()
-            .filter_map(|&(phong_normal, name)| {
-                let options = Options { phong_normal, ..Options::new(ShadingModel::Phong) };
-                reference::render(&e.case.frame, &options).ok().map(|r| (name, r))
-            })
-            .collect()
-    });
-    readings.iter().find_map(|(name, render)| {
-        let comparison =
-            compare::compare_with(&render.image, &render.alternatives, actual, &render.mask, tolerance).ok()?;
-        comparison.passed().then_some((*name, comparison))
-    })
 }
 
 /// When to compute the perceptual (FLIP) score of a case.
@@ -236,39 +201,15 @@ fn judge(
             return result;
         }
     };
-    let tolerance = tolerance_for(render.format);
-    let r = &e.reference;
-    let against_reference = compare::compare_with(&r.image, &r.alternatives, &render.image, &r.mask, &tolerance);
-    // The contract accepts three Phong readings (the vertex stage may pass K·n normalized or not, or
-    // the object-space normal); the goldens record the project's own. Another reading is tried only
-    // when the default fails, so a conforming render is always judged against the golden too.
-    let alternative = match &against_reference {
-        Ok(c) if !c.passed() && e.case.model == ShadingModel::Phong => matching_reading(e, &render.image, &tolerance),
-        _ => None,
-    };
-    let (against_reference, against_golden) = match alternative {
-        Some((name, comparison)) => {
-            result.reading = Some(name.to_string());
-            (Ok(comparison), None)
-        }
-        None => (
-            against_reference,
-            e.golden
-                .as_ref()
-                // The golden is the live reference in 16 bits: the live render's alternatives stand for its own.
-                .map(|(image, mask)| {
-                    let tolerance = golden_tolerance(render.format);
-                    compare::compare_with(image, &e.reference.alternatives, &render.image, mask, &tolerance)
-                }),
-        ),
-    };
-    let (reference, golden) = match (against_reference, against_golden.transpose()) {
-        (Ok(r), Ok(g)) => (r, g),
-        (Err(err), _) | (_, Err(err)) => {
+    let judged = match judge::judge(&e.case.frame, &e.expected, &render.image, render.format) {
+        Ok(j) => j,
+        Err(err) => {
             result.verdict = Verdict::Error { message: err.to_string() };
             return result;
         }
     };
+    result.reading = judged.reading.map(|r| r.name().to_string());
+    let (reference, golden) = (&judged.comparison, &judged.golden);
     let mut reasons = Vec::new();
     if !reference.passed() {
         reasons.push(format!("against the CPU reference: {reference}"));
@@ -276,31 +217,23 @@ fn judge(
     if let Some(g) = golden.as_ref().filter(|g| !g.passed()) {
         reasons.push(format!("against the golden: {g}"));
     }
-    if !reasons.is_empty() {
-        // Only for failures: the estimate costs ~50 ms a scene, more than the render.
-        let conditioning = crate::grader::conditioning(&e.case.frame, tolerance.max_abs);
-        if conditioning.ill_conditioned {
-            let causes: Vec<String> = conditioning.causes.iter().map(|c| c.to_string()).collect();
-            let note = format!(
-                "ill-conditioned: f32 on a GPU is estimated to lose {:.1e} here (tolerance {:.1e}): {}",
-                conditioning.estimated_colour_error,
-                tolerance.max_abs,
-                causes.join("; ")
-            );
-            reasons.push(note.clone());
-            result.ill_conditioned = Some(note);
-        }
+    if let Some(c) = judged.ill_conditioned() {
+        let causes: Vec<String> = c.causes.iter().map(|c| c.to_string()).collect();
+        let note = format!(
+            "ill-conditioned: f32 on a GPU is estimated to lose {:.1e} here (tolerance {:.1e}): {}",
+            c.estimated_colour_error,
+            judged.tolerance.max_abs,
+            causes.join("; ")
+        );
+        reasons.push(note.clone());
+        result.ill_conditioned = Some(note);
+    }
+    let expected = &e.expected.reference;
+    if !judged.passed() {
         result.verdict = Verdict::Fail { reason: reasons.join("\n") };
         let stem = e.case.stem();
         let written = dir.map(|dir| {
-            compare::write_failure_artifacts(
-                dir,
-                &stem,
-                &e.reference.image,
-                &render.image,
-                &e.reference.mask,
-                &reference,
-            )
+            compare::write_failure_artifacts(dir, &stem, &expected.image, &render.image, &expected.mask, reference)
         });
         match written {
             Some(Ok(a)) => result.artifacts = Some(a),
@@ -313,7 +246,7 @@ fn judge(
         }
     }
     if perceptual == Perceptual::Always || (perceptual == Perceptual::OnFailure && !result.verdict.passed()) {
-        if let Ok(flip) = compare::perceptual(&e.reference.image, &render.image, &e.reference.mask) {
+        if let Ok(flip) = compare::perceptual(&expected.image, &render.image, &expected.mask) {
             result.perceptual = Some(flip.score);
             if let Some(dir) = dir.filter(|_| !result.verdict.passed()) {
                 let path = dir.join(format!("{}.flip.png", e.case.stem()));
@@ -323,7 +256,7 @@ fn judge(
             }
         }
     }
-    result.reference = Some(reference);
-    result.golden = golden;
+    result.reference = Some(judged.comparison);
+    result.golden = judged.golden;
     result
 }

@@ -6,7 +6,7 @@ use scene::ShadingModel;
 
 /// One known mistake: textual edits of the project's model answers that make it, and the catalog scenes
 /// built to expose it. Its name and hint are Fluent messages `mistake-<id>-name` and
-/// `mistake-<id>-hint` in `crates/grade/locales/<lang>/mistakes.ftl`, so reports stay
+/// `mistake-<id>-hint` in `crates/outcome/locales/<lang>/mistakes.ftl`, so reports stay
 /// language-independent (they carry `id`) and students read them in their language.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Mistake {
@@ -243,8 +243,9 @@ mod tests {
     use std::collections::BTreeSet;
 
     use super::*;
+    use outcome::{Lang, Localizer};
 
-    const MESSAGES: &str = include_str!("../locales/en/mistakes.ftl");
+    const MESSAGES: &str = include_str!("../../outcome/locales/en/mistakes.ftl");
 
     /// The ids of the messages `mistake-…` defined in `text` (one message per line, `id = value`).
     fn message_ids(text: &str) -> Vec<String> {
@@ -289,7 +290,7 @@ mod tests {
     fn every_mistake_applies_to_its_model_answer_and_has_a_unique_id() {
         for m in KNOWN {
             for &model in m.models {
-                let (path, source) = shaders::reference(model);
+                let (path, source) = shaders::model_answer(model);
                 let wrong =
                     m.apply(source).unwrap_or_else(|| panic!("{}: {path} no longer contains {:?}", m.id, m.edits));
                 assert_ne!(wrong, source);
@@ -297,6 +298,18 @@ mod tests {
                     .unwrap_or_else(|e| panic!("{}: the mistaken shader must still compile: {e}", m.id));
             }
             assert_eq!(KNOWN.iter().filter(|o| o.id == m.id).count(), 1, "{} twice", m.id);
+        }
+    }
+
+    #[test]
+    fn every_known_mistake_has_a_name_and_a_hint_in_every_language() {
+        for lang in Lang::ALL {
+            let localizer = Localizer::get(lang);
+            for mistake in KNOWN {
+                for id in [mistake.name_id(), mistake.hint_id()] {
+                    assert!(localizer.has(&id), "{}: no `{id}`", lang.tag());
+                }
+            }
         }
     }
 }

@@ -98,7 +98,7 @@ fn gpu_time(
 ) -> Result<(f64, f64), MeasureError> {
     let (mut with, mut without) = (0.0, 0.0);
     for model in ShadingModel::ALL {
-        let (path, source) = shaders::reference(model);
+        let (path, source) = shaders::model_answer(model);
         let (a, b) = paired(
             repeats,
             || gpu.render(frame, source, path, Some(spec)).map(drop),

@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 
 use gpu::Gpu;
 use grade::mistakes::{Mistake, KNOWN};
-use reference::{Options, PhongNormal, Precision, Render};
+use reference::{Options, Precision};
 use scene::{Frame, Scene, ShadingModel};
 use serde::{Deserialize, Serialize};
 
@@ -177,13 +177,10 @@ fn timed<T, E>(repeats: usize, mut f: impl FnMut() -> Result<T, E>) -> Result<(T
     Ok((last.expect("at least one run"), times[times.len() / 2]))
 }
 
-/// The contract's other Phong readings (see `grade`): a mistake is only as wrong as its nearest
-/// accepted reading, since the grader accepts any.
-const OTHER_READINGS: [PhongNormal; 2] = [PhongNormal::Unnormalized, PhongNormal::ObjectSpace];
-
-/// The reference renders of one scene and model in one arithmetic: the default reading first.
+/// The expected images of one scene and model in one arithmetic (the contract's other readings rendered
+/// on first need, by the judge), and the time the project's reading took to render.
 struct References {
-    readings: Vec<Render>,
+    expected: judge::Expected,
     seconds: Duration,
 }
 
@@ -197,66 +194,24 @@ fn references(
     let options = Options { precision: a.precision(), ..Options::new(model) };
     let error = |source| MeasureError::Reference { what: what.to_string(), source };
     let (first, seconds) = timed(repeats, || reference::render(frame, &options)).map_err(error)?;
-    let mut readings = vec![first];
-    if model == ShadingModel::Phong {
-        for phong_normal in OTHER_READINGS {
-            readings.push(reference::render(frame, &Options { phong_normal, ..options }).map_err(error)?);
-        }
-    }
-    Ok(References { readings, seconds })
+    Ok(References { expected: judge::Expected::new(first, options), seconds })
 }
 
 /// One mistake's row in the making: per scene its error and its evidence.
 type Cells = (Vec<Option<f32>>, Vec<u64>);
 
-/// The max error of `image` against the first of `readings` (`first_only`) or the nearest of them;
-/// `None` when the image has non-finite pixels (infinitely wrong).
-fn error_against(
-    readings: &[Render],
-    image: &framebuffer::Image,
-    tolerance: &compare::Tolerance,
-    first_only: bool,
-    what: &str,
-) -> Result<Option<f32>, MeasureError> {
-    Ok(nearest_reading(readings, image, tolerance, first_only, None, what)?.0)
-}
-
-/// [`error_against`] and, against the same (nearest) reading, the pixels whose error exceeds
-/// `strict` (`None`: not counted, 0): the evidence behind a mistake's margin.
+/// `judge::nearest_reading`, its error naming what was compared.
 fn nearest_reading(
-    readings: &[Render],
+    frame: &Frame,
+    r: &References,
     image: &framebuffer::Image,
     tolerance: &compare::Tolerance,
     first_only: bool,
     strict: Option<f32>,
     what: &str,
-) -> Result<(Option<f32>, u64), MeasureError> {
-    let mut best: Option<(Option<f32>, &Render)> = None;
-    for r in readings.iter().take(if first_only { 1 } else { readings.len() }) {
-        let c = compare::compare(&r.image, image, &r.mask, tolerance)
-            .map_err(|source| MeasureError::Compare { what: what.to_string(), source })?;
-        let e = (c.non_finite == 0).then(|| c.max_error());
-        let better = match (&best, e) {
-            (None, _) => true,
-            (Some((None, _)), Some(_)) => true,
-            (Some((Some(b), _)), Some(e)) => e < *b,
-            _ => false,
-        };
-        if better {
-            best = Some((e, r));
-        }
-    }
-    let Some((error, nearest)) = best else { return Ok((None, 0)) };
-    let evidence = match strict {
-        Some(max_abs) => {
-            let strict = compare::Tolerance { max_abs, ..tolerance.clone() };
-            let c = compare::compare(&nearest.image, image, &nearest.mask, &strict)
-                .map_err(|source| MeasureError::Compare { what: what.to_string(), source })?;
-            (c.over_tolerance + c.non_finite) as u64
-        }
-        None => 0,
-    };
-    Ok((error, evidence))
+) -> Result<judge::Nearest, MeasureError> {
+    judge::nearest_reading(frame, &r.expected, image, tolerance, first_only, strict)
+        .map_err(|source| MeasureError::Compare { what: what.to_string(), source })
 }
 
 /// The catalog scenes `config` selects, by file stem, in catalog order.
@@ -295,13 +250,13 @@ pub fn run(config: &Config, gpus: &[Arc<Gpu>], progress: &dyn Fn(&str)) -> Resul
     let scenes: Vec<String> = catalog.iter().map(|(n, _)| n.clone()).collect();
     let chosen = mistakes(config);
     let adapters: Vec<String> = gpus.iter().map(|g| g.adapter().to_string()).collect();
-    let tolerances: Vec<compare::Tolerance> = gpus.iter().map(|g| grade::tolerance_for(g.format())).collect();
+    let tolerances: Vec<compare::Tolerance> = gpus.iter().map(|g| judge::tolerance_for(g.format())).collect();
     let widest = tolerances.iter().map(|t| t.max_abs).fold(0.0, f32::max);
     // The mistaken shaders, made once: (mistake, model, label, source).
     let mut wrong = Vec::new();
     for m in &chosen {
         for &model in m.models {
-            let (path, source) = shaders::reference(model);
+            let (path, source) = shaders::model_answer(model);
             let edited = m.apply(source).ok_or_else(|| MeasureError::Mistake(m.id.to_string()))?;
             wrong.push((m.id, model, format!("{path} with {}", m.id), edited));
         }
@@ -322,7 +277,7 @@ pub fn run(config: &Config, gpus: &[Arc<Gpu>], progress: &dyn Fn(&str)) -> Resul
                         .iter()
                         .map(|&a| Ok((a, references(&frame, model, a, config.repeats, &what)?)))
                         .collect::<Result<_, MeasureError>>()?;
-                    let (path, source) = shaders::reference(model);
+                    let (path, source) = shaders::model_answer(model);
                     for (g, gpu) in gpus.iter().enumerate() {
                         let adapter = &adapters[g];
                         let gpu_error = |e: gpu::GpuError| MeasureError::Gpu {
@@ -345,7 +300,9 @@ pub fn run(config: &Config, gpus: &[Arc<Gpu>], progress: &dyn Fn(&str)) -> Resul
                                 adapter: adapter.clone(),
                             };
                             let (error, compare_seconds) = timed(config.repeats, || {
-                                error_against(&r.readings, &ours.image, &tolerances[g], true, &what)
+                                Ok::<_, MeasureError>(
+                                    nearest_reading(&frame, r, &ours.image, &tolerances[g], true, None, &what)?.error,
+                                )
                             })?;
                             let entry = costs.entry(at.clone()).or_insert((
                                 Cost::default(),
@@ -379,8 +336,8 @@ pub fn run(config: &Config, gpus: &[Arc<Gpu>], progress: &dyn Fn(&str)) -> Resul
                                     adapter: adapter.clone(),
                                 };
                                 let strict = Some(MIN_MARGIN * widest);
-                                let (e, evidence) =
-                                    nearest_reading(&r.readings, &image, &tolerances[g], false, strict, &what)?;
+                                let judge::Nearest { error: e, evidence, .. } =
+                                    nearest_reading(&frame, r, &image, &tolerances[g], false, strict, &what)?;
                                 let row = cells
                                     .entry(at)
                                     .or_default()

@@ -7,12 +7,7 @@ use measure::{Arithmetic, Config, Report};
 #[test]
 fn a_tiny_sweep_measures_catches_and_writes() {
     let adapters = gpu::adapters();
-    if adapters.is_empty() {
-        assert!(
-            !std::env::var("SHADECHECK_REQUIRE_GPU").is_ok_and(|v| v == "1"),
-            "SHADECHECK_REQUIRE_GPU=1 but no adapter"
-        );
-        println!("GPU test skipped: no wgpu adapter found");
+    if !testkit::present(testkit::Need::Gpu, !adapters.is_empty(), "no wgpu adapter found") {
         return;
     }
     let gpus: Vec<_> = adapters.iter().map(|a| gpu::Gpu::open(a).unwrap()).collect();

@@ -11,7 +11,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use scene::{ShadingModel, Specialisation};
 use shadecheck_reference::{render, Options};
 
-#[path = "../tests/common/mod.rs"]
+#[path = "../tests/it/common.rs"]
 mod common;
 
 fn sphere(c: &mut Criterion) {

@@ -68,7 +68,7 @@ use scene::Frame;
 pub use conditioning::{conditioning, Cause, Conditioning, CONDITIONING_SAFETY, COVERAGE_MARGIN_PIXELS};
 pub use error::RenderError;
 pub use mask::DEPTH_MARGIN_ULPS;
-pub use options::{Options, PhongNormal, Precision};
+pub use options::{readings, Options, PhongNormal, Precision};
 pub use output::{Render, Stats};
 pub use setup::COVERAGE_MARGIN_SUBPIXELS;
 pub use visibility::BAND_ROWS;

@@ -20,6 +20,31 @@ pub enum PhongNormal {
     ObjectSpace,
 }
 
+impl PhongNormal {
+    /// Every reading the contract accepts, the project's own (the goldens') first.
+    pub const ALL: [PhongNormal; 3] =
+        [PhongNormal::NormalizedPerVertex, PhongNormal::Unnormalized, PhongNormal::ObjectSpace];
+
+    /// `normalized-per-vertex`, `unnormalized`, `object-space`: the reading's name in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            PhongNormal::NormalizedPerVertex => "normalized-per-vertex",
+            PhongNormal::Unnormalized => "unnormalized",
+            PhongNormal::ObjectSpace => "object-space",
+        }
+    }
+}
+
+/// The readings of `model` the contract accepts, the project's own first: all three for Phong, the one
+/// reading there is for Gouraud (which lights each vertex with n = normalize(K·normal)). The one place
+/// that says which images a conforming shader may produce; every judge of an image asks here.
+pub fn readings(model: ShadingModel) -> &'static [PhongNormal] {
+    match model {
+        ShadingModel::Phong => &PhongNormal::ALL,
+        ShadingModel::Gouraud => &PhongNormal::ALL[..1],
+    }
+}
+
 /// The arithmetic of the shading stage: `lighting` instantiated with glam's `DVec3` (f64) or `Vec3`
 /// (f32), per-vertex values and interpolation included. Rasterization (vertex positions, coverage,
 /// depth, barycentrics) is always f64, so both precisions pick the same pixels.

@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use grade::{Graded, Lang, Status};
+use outcome::{Graded, Lang, Status};
 
 use crate::escape::escape;
 use crate::labels::{labels, status_word};

@@ -5,7 +5,7 @@
 //! or carriage return) is prefixed with `'`, so a student named `=HYPERLINK(…)` stays text in Excel or
 //! LibreOffice. The JSON gradebook keeps every name exactly.
 
-use grade::Graded;
+use outcome::Graded;
 
 use crate::text::{hint_id, points_text, seconds};
 

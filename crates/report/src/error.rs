@@ -44,7 +44,7 @@ pub enum ReportError {
         student: String,
         /// Its schema version …
         found: u32,
-        /// … and the one this build reads ([`grade::SCHEMA_VERSION`]).
+        /// … and the one this build reads ([`outcome::SCHEMA_VERSION`]).
         expected: u32,
     },
     /// Serializing the gradebook failed (not expected for well-formed data).

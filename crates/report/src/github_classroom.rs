@@ -3,7 +3,7 @@
 //! output): `{version: 1, status, max_score, tests: [{name, status, score, message}]}`, statuses
 //! `pass`, `fail` or `error`. The reporter adds up the tests' `score` against `max_score`.
 
-use grade::{Graded, SceneStatus, Status};
+use outcome::{Graded, SceneStatus, Status};
 use serde_json::{json, Value};
 
 use crate::json::{number, pretty};

@@ -14,7 +14,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use grade::{Graded, SCHEMA_VERSION};
+use outcome::{Graded, SCHEMA_VERSION};
 
 use crate::class_page::class_page;
 use crate::csv::gradebook_csv;

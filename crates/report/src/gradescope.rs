@@ -3,7 +3,7 @@
 //! `execution_time` and `output`, and one test per scene with `name`, `score`, `max_score`, `status`
 //! (`passed`/`failed`), `output` and `visibility`.
 
-use grade::Graded;
+use outcome::Graded;
 use serde_json::{json, Value};
 
 use crate::json::{number, pretty};

@@ -9,8 +9,8 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use grade::message::sci;
-use grade::{Graded, Hint, Lang, Localizer, Message, Problem, SceneImages, SceneResult};
+use outcome::message::sci;
+use outcome::{Graded, Hint, Lang, Localizer, Message, Problem, SceneImages, SceneResult};
 
 use crate::escape::escape;
 use crate::labels::{labels, Labels};
@@ -145,7 +145,7 @@ fn hint_panel(out: &mut String, hint: &Hint, lang: Lang, l: &Labels) {
     let diagnosis = crate::text::diagnosis_text(hint, lang);
     let mut rows: Vec<(&str, String)> = vec![(l.confidence, crate::text::confidence_text(hint, lang))];
     // A rounding diagnosis compares no images.
-    if hint.diagnosis != grade::Diagnosis::Rounding {
+    if hint.diagnosis != outcome::Diagnosis::Rounding {
         rows.push((
             l.distance,
             format!("{} {} {}", sci(hint.distance), l.distance_against, sci(hint.reference_distance)),

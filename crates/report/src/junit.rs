@@ -4,7 +4,7 @@
 
 use std::fmt::Write as _;
 
-use grade::{Graded, SceneResult, SceneStatus};
+use outcome::{Graded, SceneResult, SceneStatus};
 
 use crate::escape::{escape, escape_attr};
 use crate::text::{hint_id, overview, points_text, scene_numbers, scene_test_name, seconds, submission_test};

@@ -1,7 +1,7 @@
 //! The fixed words of the reports (headings, column names, image captions), per language. Student-facing
-//! sentences come from the grader as [`grade::Text`]; only these labels are the report's own.
+//! sentences come from the grader as [`outcome::Text`]; only these labels are the report's own.
 
-use grade::{Lang, SceneStatus, Status};
+use outcome::{Lang, SceneStatus, Status};
 
 /// The labels of one language.
 pub(crate) struct Labels {

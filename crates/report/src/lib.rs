@@ -1,4 +1,4 @@
-//! Reports of graded submissions ([`grade::Graded`]): the course platforms' formats, an HTML page per
+//! Reports of graded submissions ([`outcome::Graded`]): the course platforms' formats, an HTML page per
 //! submission, and a whole class's gradebook.
 //!
 //! Every function takes plain data and returns a string, or writes files atomically
@@ -12,6 +12,8 @@
 //! | [`prairielearn`] | PrairieLearn external grading `results.json`, images as `data:` URIs |
 //! | [`github_classroom`] | GitHub Classroom autograding result (`version: 1`) |
 //! | [`junit`] | JUnit XML, one `<testsuite>` per submission |
+//! | [`formatted`] | any of the four by [`Format`], for one submission or several |
+//! | [`terminal`] | the text `shadecheck grade` prints |
 //! | [`write_html_report`] | `DIR/index.html`, one self-contained page per submission |
 //! | [`write_gradebook`] | `gradebook.csv`, `gradebook.json`, `index.html` and `students/<name>/index.html` |
 //! | [`merge_gradebooks`] | the shards' `gradebook.json` joined, one entry per student |
@@ -22,6 +24,7 @@ mod class_page;
 mod csv;
 mod error;
 mod escape;
+mod format;
 mod github_classroom;
 mod gradebook;
 mod gradescope;
@@ -33,10 +36,12 @@ mod names;
 mod page;
 pub mod png;
 mod prairielearn;
+mod terminal;
 mod text;
 
 pub use crate::csv::CSV_COLUMNS;
 pub use crate::error::ReportError;
+pub use crate::format::{formatted, Format};
 pub use crate::github_classroom::github_classroom;
 pub use crate::gradebook::{
     merge_gradebooks, read_gradebook, write_gradebook, Gradebook, CLASS_PAGE, GRADEBOOK_CSV, GRADEBOOK_JSON,
@@ -47,4 +52,5 @@ pub use crate::html::{claim_report_dir, html_report, write_html_report, REPORT_M
 pub use crate::junit::junit;
 pub use crate::names::{sanitise_name, unique_names, EMPTY_NAME, MAX_NAME_BYTES};
 pub use crate::prairielearn::{prairielearn, IMAGE_BUDGET as PRAIRIELEARN_IMAGE_BUDGET};
+pub use crate::terminal::terminal;
 pub use crate::text::hint_id;

@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use grade::{Lang, SceneStatus, Status};
+use outcome::{Lang, SceneStatus, Status};
 
 use crate::escape::escape;
 use crate::labels::{labels, scene_status_word, status_word};

@@ -6,7 +6,7 @@
 //! PrairieLearn limits the file to 1 MB, so the images are embedded within [`IMAGE_BUDGET`] bytes:
 //! failing scenes first, each scene's three images all or none; a scene left out says so in its output.
 
-use grade::{Graded, SceneImages, Status};
+use outcome::{Graded, SceneImages, Status};
 use serde_json::{json, Value};
 
 use crate::json::{number, pretty};

@@ -1,7 +1,7 @@
 //! The plain-text pieces every format shares: test names, a scene's numbers, the problems, the hint.
 
-use grade::message::sci;
-use grade::{Graded, Hint, Problem, SceneResult, Stage, Status};
+use outcome::message::sci;
+use outcome::{Graded, Hint, Problem, SceneResult, Stage, Status};
 
 use crate::labels::labels;
 
@@ -69,7 +69,7 @@ pub(crate) fn seconds(value: f64) -> f64 {
 
 /// The exempt pixels as a count and a share of the scene's pixels, `12 (0.3%)`, and those of them with a
 /// wrong colour: `12 (0.3%), 1 with a wrong colour, the worst at (4, 7)`.
-pub(crate) fn exempt_text(scene: &SceneResult, lang: grade::Lang) -> String {
+pub(crate) fn exempt_text(scene: &SceneResult, lang: outcome::Lang) -> String {
     match exempt_parts(scene, lang) {
         (count, Some(differing)) => format!("{count}, {differing}"),
         (count, None) => count,
@@ -77,7 +77,7 @@ pub(crate) fn exempt_text(scene: &SceneResult, lang: grade::Lang) -> String {
 }
 
 /// [`exempt_text`]'s two parts: the count and share, and (when there are any) the wrong-colour ones.
-pub(crate) fn exempt_parts(scene: &SceneResult, lang: grade::Lang) -> (String, Option<String>) {
+pub(crate) fn exempt_parts(scene: &SceneResult, lang: outcome::Lang) -> (String, Option<String>) {
     let total = scene.compared + scene.exempt;
     let count = if total == 0 {
         scene.exempt.to_string()
@@ -95,7 +95,7 @@ pub(crate) fn exempt_parts(scene: &SceneResult, lang: grade::Lang) -> (String, O
 }
 
 /// The non-finite pixels: `0`, or `3 (first at 10, 4)`.
-pub(crate) fn non_finite_text(scene: &SceneResult, lang: grade::Lang) -> String {
+pub(crate) fn non_finite_text(scene: &SceneResult, lang: outcome::Lang) -> String {
     match scene.non_finite {
         Some(n) if n.count > 0 => format!("{} ({} {}, {})", n.count, labels(lang).first_at, n.first.0, n.first.1),
         _ => "0".to_string(),
@@ -103,7 +103,7 @@ pub(crate) fn non_finite_text(scene: &SceneResult, lang: grade::Lang) -> String 
 }
 
 /// A scene's numbers on one line each: max error, tolerance, ratio, RMSE, pixels, non-finite pixels.
-pub(crate) fn scene_numbers(scene: &SceneResult, lang: grade::Lang) -> String {
+pub(crate) fn scene_numbers(scene: &SceneResult, lang: outcome::Lang) -> String {
     let l = labels(lang);
     let mut lines = vec![
         format!("{}: {}", l.max_error, error_text(scene.max_error)),
@@ -124,7 +124,7 @@ pub(crate) fn scene_numbers(scene: &SceneResult, lang: grade::Lang) -> String {
 }
 
 /// A scene's message and numbers, the text of its test.
-pub(crate) fn scene_output(scene: &SceneResult, lang: grade::Lang) -> String {
+pub(crate) fn scene_output(scene: &SceneResult, lang: outcome::Lang) -> String {
     let mut out = format!("{}\n{}", scene.message.text, scene_numbers(scene, lang));
     if let Some(ill) = &scene.ill_conditioned {
         out.push_str(&format!("\n{}", ill.note.text));
@@ -197,14 +197,14 @@ pub fn hint_id(hint: &Hint) -> String {
 }
 
 /// How sure the hint is, in `lang` (`sure`, `likely`, `weak` are the stable codes in the JSON).
-pub(crate) fn confidence_text(hint: &Hint, lang: grade::Lang) -> String {
-    grade::Localizer::get(lang)
-        .render(&grade::Message::new("hint-confidence").arg("confidence", hint.confidence.as_str()))
+pub(crate) fn confidence_text(hint: &Hint, lang: outcome::Lang) -> String {
+    outcome::Localizer::get(lang)
+        .render(&outcome::Message::new("hint-confidence").arg("confidence", hint.confidence.as_str()))
 }
 
 /// What the hint diagnosed, in `lang`: the mistake's id, or the kind of diagnosis in words.
-pub(crate) fn diagnosis_text(hint: &Hint, lang: grade::Lang) -> String {
-    use grade::{Diagnosis, Message};
+pub(crate) fn diagnosis_text(hint: &Hint, lang: outcome::Lang) -> String {
+    use outcome::{Diagnosis, Message};
     let message = match &hint.diagnosis {
         Diagnosis::Mistake { id } => return id.clone(),
         Diagnosis::WrongModel { submitted, expected } => Message::new("diagnosis-wrong-model")
@@ -217,16 +217,16 @@ pub(crate) fn diagnosis_text(hint: &Hint, lang: grade::Lang) -> String {
         Diagnosis::Rounding => Message::new("diagnosis-rounding"),
         Diagnosis::Unexplained => Message::new("diagnosis-unexplained"),
     };
-    grade::Localizer::get(lang).render(&message)
+    outcome::Localizer::get(lang).render(&message)
 }
 
 /// The hint as text: its name and advice, then how well it matched.
-pub(crate) fn hint_text(hint: &Hint, lang: grade::Lang) -> String {
+pub(crate) fn hint_text(hint: &Hint, lang: outcome::Lang) -> String {
     let l = labels(lang);
     let mut out = format!("{}: {}\n{}", l.hint, hint.name.text, hint.advice.text);
     out.push_str(&format!("\n{}: {}", l.confidence, confidence_text(hint, lang)));
     // A rounding diagnosis compares no images.
-    if hint.diagnosis != grade::Diagnosis::Rounding {
+    if hint.diagnosis != outcome::Diagnosis::Rounding {
         out.push_str(&format!(
             "; {}: {} {} {}",
             l.distance,

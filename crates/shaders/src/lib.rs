@@ -58,8 +58,9 @@ pub fn shipped() -> [(&'static str, &'static str); 3] {
     [(GOURAUD_PATH, GOURAUD_WGSL), (PHONG_PATH, PHONG_WGSL), (CONTRACT_PATH, CONTRACT_WGSL)]
 }
 
-/// The project's reference shader for `model`, as `(path, source)`.
-pub fn reference(model: scene::ShadingModel) -> (&'static str, &'static str) {
+/// The project's model answer for `model` (`shaders/<model>.wgsl`), as `(path, source)`. ("Reference"
+/// is the CPU image everywhere else; this is the shader the project itself hands in.)
+pub fn model_answer(model: scene::ShadingModel) -> (&'static str, &'static str) {
     match model {
         scene::ShadingModel::Gouraud => (GOURAUD_PATH, GOURAUD_WGSL),
         scene::ShadingModel::Phong => (PHONG_PATH, PHONG_WGSL),

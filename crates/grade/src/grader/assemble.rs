@@ -1,9 +1,9 @@
 //! Events (from a worker, or from an in-process run) into a [`Graded`]: whatever arrived, so a worker
 //! that timed out or died still yields the scenes it finished and names the one it was in.
 
-use crate::message::Message;
-use crate::outcome::{Diagnosis, Graded, Problem, SceneResult, SceneStatus, Stage, Status, Text, SCHEMA_VERSION};
 use crate::Lang;
+use outcome::message::Message;
+use outcome::{Diagnosis, Graded, Problem, SceneResult, SceneStatus, Stage, Status, Text, SCHEMA_VERSION};
 
 use super::job::Event;
 

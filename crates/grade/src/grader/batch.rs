@@ -8,8 +8,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
 
-use crate::message::Message;
-use crate::outcome::{Graded, Problem, Stage, Text};
+use outcome::message::Message;
+use outcome::{Graded, Problem, Stage, Text};
 
 use super::assemble::{assemble, Ending, Header};
 use super::job::Event;

@@ -3,15 +3,11 @@
 //! scene fails either way, and the note tells the student (and the instructor) that the failure may be
 //! the GPU's rounding rather than their shader.
 
-use std::collections::HashMap;
-use std::sync::{Mutex, OnceLock};
-
 use reference::{Cause, Conditioning, COVERAGE_MARGIN_PIXELS};
-use scene::Frame;
 
-use crate::message::{sci, Message};
-use crate::outcome::{IllConditioned, Text};
 use crate::Lang;
+use outcome::message::{sci, Message};
+use outcome::{IllConditioned, Text};
 
 /// The message of one cause: `cause-<kind>` with its figures.
 pub fn cause_message(cause: &Cause) -> Message {
@@ -41,44 +37,18 @@ pub fn cause_message(cause: &Cause) -> Message {
     }
 }
 
-/// At most this many estimates are kept: a catalog's scenes on two adapters, many times over.
-const KEPT: usize = 512;
-
-/// `reference::conditioning(frame, max_abs)`, computed once per process for each frame (by content
-/// hash) and tolerance: it costs a pass over the frame (tens of milliseconds at 256²), and a batch or a
-/// conformance run asks it of the same scenes for every failing submission or mistake.
-pub fn conditioning(frame: &Frame, max_abs: f32) -> Conditioning {
-    static KNOWN: OnceLock<Mutex<HashMap<(String, u32), Conditioning>>> = OnceLock::new();
-    let known = KNOWN.get_or_init(Mutex::default);
-    let key = (frame.content_hash(), max_abs.to_bits());
-    if let Some(c) = known.lock().unwrap_or_else(|p| p.into_inner()).get(&key) {
-        return c.clone();
-    }
-    let c = reference::conditioning(frame, max_abs);
-    let mut known = known.lock().unwrap_or_else(|p| p.into_inner());
-    if known.len() >= KEPT {
-        known.clear();
-    }
-    known.insert(key, c.clone());
-    c
-}
-
-/// The note for a scene `frame` judged against `tolerance`, if the frame is ill-conditioned for it.
-/// Asked for failing scenes only ([`conditioning`] is not free the first time).
-pub fn ill_conditioned(frame: &Frame, tolerance: f32, lang: Lang) -> Option<IllConditioned> {
-    let c = conditioning(frame, tolerance);
-    if !c.ill_conditioned {
-        return None;
-    }
+/// The note for a failing scene whose judgement found it ill-conditioned (`conditioning`, estimated
+/// against `tolerance`), in `lang`.
+pub fn note(c: &Conditioning, tolerance: f32, lang: Lang) -> IllConditioned {
     let note = Message::new("scene-ill-conditioned")
         .arg("estimate", sci(c.estimated_colour_error))
         .arg("tolerance", sci(f64::from(tolerance)));
-    Some(IllConditioned {
+    IllConditioned {
         estimated_error: c.estimated_colour_error,
         estimated_position_error_px: c.estimated_position_error_px,
         note: Text::new(note, lang),
         causes: c.causes.iter().map(|cause| Text::new(cause_message(cause), lang)).collect(),
-    })
+    }
 }
 
 #[cfg(test)]

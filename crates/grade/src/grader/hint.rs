@@ -10,10 +10,10 @@ use scene::ShadingModel;
 use super::distance::{rms, squared};
 use super::scenes::{GradeScene, References};
 use super::terms::{fit, region, term_renders, TERMS};
-use crate::message::{sci, Message};
 use crate::mistakes::{Mistake, KNOWN};
-use crate::outcome::{Diagnosis, Hint, SceneResult};
 use crate::{Lang, Localizer, Text};
+use outcome::message::{sci, Message};
+use outcome::{Diagnosis, Hint, SceneResult};
 
 /// What the diagnosis looks at.
 pub struct HintInput<'a> {
@@ -143,7 +143,7 @@ pub fn diagnose(
             equivalent: Vec::new(),
         });
     }
-    let (answer_path, answer) = shaders::reference(input.model);
+    let (answer_path, answer) = shaders::model_answer(input.model);
     let settled = candidates.iter().any(|c| is_sure(c.distance));
     // The scenes' frame hashes name the cached renders: computed once, not per candidate.
     let frame_hashes: Vec<String> = match input.cache {

@@ -11,11 +11,11 @@ use scene::ShadingModel;
 use serde::{Deserialize, Serialize};
 
 use super::hint::{diagnose, HintInput};
-use super::judge::judge;
 use super::rubric::Rubric;
 use super::scenes::{load_scenes, References, SceneSource};
-use crate::outcome::{Hint, Problem, SceneImages, SceneResult, Skipped, Text};
-use crate::{tolerance_for, Lang};
+use super::view::scene_result;
+use crate::Lang;
+use outcome::{Hint, Problem, SceneImages, SceneResult, Skipped, Text};
 
 /// Everything a worker needs to grade one read submission.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -151,7 +151,7 @@ pub fn run(job: &Job, emit: &mut dyn FnMut(Event)) {
         },
     };
     let source = translated.as_ref().map_or(job.source.as_str(), |t| t.wgsl.as_str());
-    let validated = match super::check::check(&job.file, source, job.lang) {
+    let validated = match intake::check(&job.file, source, job.lang) {
         Ok(v) => v,
         Err(problems) if translated.is_some() => {
             // The translation follows the contract by construction; a problem here is the grader's.
@@ -204,7 +204,7 @@ fn render_and_judge(
     let gpu = gpu::Gpu::open(&adapter).map_err(|e| e.to_string())?;
     trace("device open", t0);
     emit(Event::Adapter { name: gpu.adapter().to_string() });
-    let tolerance = tolerance_for(gpu.format());
+    let tolerance = judge::tolerance_for(gpu.format());
     let models: Vec<ShadingModel> = match expect {
         Some(m) => vec![m],
         None => ShadingModel::ALL.to_vec(),
@@ -218,10 +218,9 @@ fn render_and_judge(
         let render = gpu.render_validated(&s.frame, validated, None).map_err(|e| e.to_string())?;
         let mut results = Vec::new();
         for (k, &m) in models.iter().enumerate() {
-            let expected = references.get(&scenes, index, m)?;
+            let expected = references.expected(&scenes, index, m)?;
             let points = job.rubric.points(&s.name, m);
-            let mut result =
-                judge(&s.name, &s.description, &s.frame, m, expected, &render.image, &tolerance, points, job.lang)?;
+            let mut result = scene_result(s, expected, &render.image, render.format, points, job.lang)?;
             result.seconds = started.elapsed().as_secs_f64();
             per_model[k].push(result.clone());
             results.push(result);
@@ -289,7 +288,7 @@ fn render_and_judge(
 /// The GLSL event of `translated`: its language, notes, and the scenes its interface cannot draw,
 /// which are taken out of `scenes`.
 fn glsl_event(translated: &glsl::Translated, scenes: &mut Vec<super::scenes::GradeScene>, lang: crate::Lang) -> Event {
-    use crate::message::Message;
+    use outcome::message::Message;
     let total = scenes.len();
     let mut skipped = Vec::new();
     scenes.retain(|s| match translated.profile.expresses(&s.frame) {

@@ -7,32 +7,39 @@
 mod assemble;
 pub mod batch;
 mod cache;
-mod check;
 mod conditioning;
 mod distance;
 mod hint;
 mod job;
-mod judge;
-mod read;
 mod read_glsl;
 mod rubric;
 pub mod sandbox;
 mod scenes;
 mod terms;
+mod view;
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+pub use ::judge::conditioning;
 pub use assemble::{assemble, Ending, Header};
-pub use check::check;
-pub use conditioning::conditioning;
+pub use intake::check;
+pub use intake::{from_bytes, read_submission, DEFAULT_MAX_BYTES};
 pub use job::{Event, Job};
-pub use read::{from_bytes, read_submission, Submission, DEFAULT_MAX_BYTES};
 pub use rubric::Rubric;
 pub use sandbox::{Limits, WORKER_COMMAND};
 pub use scenes::{load_scenes, GradeScene, SceneSource};
 
 use crate::{Graded, Lang};
+
+/// A submission that was read: its path as given (diagnostics use it) and its WGSL text, or a GLSL ES
+/// submission's two stages (then `source` is empty).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Submission {
+    pub file: String,
+    pub source: String,
+    pub glsl: Option<glsl::Sources>,
+}
 
 /// Where the stages after the read run.
 #[derive(Clone, Debug, PartialEq)]
@@ -106,7 +113,9 @@ pub fn grade_file(path: &Path, student: &str, options: &GradeOptions) -> Graded 
             glsl: Some(sources),
         })
     } else {
-        read_submission(path, options.max_bytes, model, options.lang).map_err(|p| vec![*p])
+        read_submission(path, options.max_bytes, model, options.lang)
+            .map(|read| Submission { file: read.file, source: read.source, glsl: None })
+            .map_err(|p| vec![*p])
     };
     let submission = match read {
         Ok(s) => s,

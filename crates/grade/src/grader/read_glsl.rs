@@ -6,11 +6,11 @@ use std::path::Path;
 
 use glsl::pair::Kind;
 
-use crate::message::Message;
-use crate::outcome::{Location, Problem, Stage, Text};
 use crate::Lang;
+use outcome::message::Message;
+use outcome::{Location, Problem, Stage, Text};
 
-use super::read::read_submission;
+use intake::read_submission;
 
 /// Whether `path` names a GLSL ES submission (by its name: `.html`, `.vert`, `.fs`, …).
 pub fn is_glsl(path: &Path) -> bool {
@@ -68,7 +68,7 @@ pub fn read_glsl(path: &Path, max_bytes: u64, model: &str, lang: Lang) -> Result
                 return Err(vec![problem(&p, lang)]);
             }
             let (this, that) = (read(path)?, read(&other)?);
-            let as_stage = |stage, s: super::read::Submission| glsl::StageSource::file(stage, &s.file, s.source);
+            let as_stage = |stage, s: intake::SourceFile| glsl::StageSource::file(stage, &s.file, s.source);
             let (this, that) = (as_stage(stage, this), as_stage(other_stage, that));
             Ok(match stage {
                 glsl::Stage::Vertex => glsl::Sources { vertex: this, fragment: that },

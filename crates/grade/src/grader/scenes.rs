@@ -4,7 +4,7 @@
 use std::collections::HashMap;
 use std::path::PathBuf;
 
-use reference::{Options, Render};
+use reference::Render;
 use scene::{Frame, ShadingModel};
 use serde::{Deserialize, Serialize};
 
@@ -45,11 +45,12 @@ pub fn load_scenes(source: &SceneSource) -> Result<Vec<GradeScene>, String> {
         .collect()
 }
 
-/// Reference renders by (scene index, model), rendered on first use — or read from a batch's cache,
-/// so a class renders each reference once.
+/// What each scene must look like, by (scene index, model): the judge's expected images, the reference
+/// rendered on first use — or read from a batch's cache, so a class renders each reference once — and
+/// the contract's other readings on first need.
 #[derive(Default)]
 pub struct References {
-    renders: HashMap<(usize, ShadingModel), Render>,
+    renders: HashMap<(usize, ShadingModel), judge::Expected>,
     cache: Option<std::path::PathBuf>,
 }
 
@@ -59,8 +60,18 @@ impl References {
         References { renders: HashMap::new(), cache: dir }
     }
 
-    /// The reference render of scene `index` of `scenes` with `model`.
+    /// The reference render of scene `index` of `scenes` with `model` (the project's reading).
     pub fn get(&mut self, scenes: &[GradeScene], index: usize, model: ShadingModel) -> Result<&Render, String> {
+        Ok(&self.expected(scenes, index, model)?.reference)
+    }
+
+    /// What scene `index` of `scenes` must look like with `model`.
+    pub fn expected(
+        &mut self,
+        scenes: &[GradeScene],
+        index: usize,
+        model: ShadingModel,
+    ) -> Result<&judge::Expected, String> {
         match self.renders.entry((index, model)) {
             std::collections::hash_map::Entry::Occupied(e) => Ok(e.into_mut()),
             std::collections::hash_map::Entry::Vacant(e) => {
@@ -70,15 +81,16 @@ impl References {
                     let version = format!("reference v{}", reference::VERSION);
                     super::cache::path(dir, &version, "", &s.frame.content_hash(), &name)
                 });
+                let options = reference::Options::new(model);
                 if let Some(render) = cached.as_deref().and_then(super::cache::load_render) {
-                    return Ok(e.insert(render));
+                    return Ok(e.insert(judge::Expected::new(render, options)));
                 }
-                let render = reference::render(&s.frame, &Options::new(model))
+                let expected = judge::Expected::render(&s.frame, options)
                     .map_err(|err| format!("{}: the CPU reference could not render it: {err}", s.name))?;
                 if let Some(path) = &cached {
-                    super::cache::store_render(path, &render);
+                    super::cache::store_render(path, &expected.reference);
                 }
-                Ok(e.insert(render))
+                Ok(e.insert(expected))
             }
         }
     }

@@ -1,0 +1,88 @@
+//! The conformance plan: which cases run through which shaders on which adapters. `shadecheck conform`
+//! and the conformance test run the same [`Plan`], so `cargo test` checks exactly what the command does.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Duration;
+
+use golden::Case;
+use gpu::{AdapterDescription, Gpu};
+
+use crate::{conform, unopened, Expected, GradeError, Perceptual, Report, ShaderPair};
+
+/// A conformance run, as data.
+#[derive(Clone, Debug)]
+pub struct Plan {
+    /// The cases (scene × model) to render.
+    pub cases: Vec<Case>,
+    /// The goldens each render is also held to (`None`: the CPU reference only).
+    pub golden: Option<PathBuf>,
+    /// The WGSL pair judged on every case.
+    pub shaders: ShaderPair,
+    /// The GLSL ES pairs judged beside it, each on the cases its interface can draw.
+    pub glsl: Vec<(glsl::Profile, ShaderPair)>,
+    /// Where failures leave their images (`None`: none written).
+    pub artifacts: Option<PathBuf>,
+    pub perceptual: Perceptual,
+    /// How long one draw may take before its case is an error (set on each adapter's shared device for
+    /// the process; the default is the device's own, `gpu::DRAW_TIMEOUT`).
+    pub draw_timeout: Duration,
+}
+
+impl Plan {
+    /// The project's own answers over `cases`: the WGSL pair and the GLSL ES answers of both interfaces,
+    /// held to the goldens in `golden`, FLIP for failures only, no images, the devices' default draw limit.
+    pub fn project(cases: Vec<Case>, golden: Option<PathBuf>) -> Result<Self, String> {
+        let glsl = [glsl::Profile::Book, glsl::Profile::Lights]
+            .into_iter()
+            .map(|p| Ok((p, ShaderPair::glsl(p)?)))
+            .collect::<Result<_, String>>()?;
+        Ok(Plan {
+            cases,
+            golden,
+            shaders: ShaderPair::project(),
+            glsl,
+            artifacts: None,
+            perceptual: Perceptual::OnFailure,
+            draw_timeout: gpu::DRAW_TIMEOUT,
+        })
+    }
+
+    /// How many rows [`Plan::run`] gives per adapter: every case through the WGSL pair, and through each
+    /// GLSL pair whose interface can draw it.
+    pub fn rows_per_adapter(&self) -> usize {
+        self.cases.iter().map(|c| 1 + self.glsl.iter().filter(|(p, _)| p.expresses(&c.frame).is_ok()).count()).sum()
+    }
+
+    /// Runs the plan on `adapters`: each adapter's device opened once (one that cannot be opened still
+    /// gets an error row per case), then one case at a time on every adapter, so peak memory is one
+    /// scene's renders whatever the catalog. Errors only when a case's reference cannot be rendered or
+    /// its golden read.
+    pub fn run(&self, adapters: &[AdapterDescription]) -> Result<Report, GradeError> {
+        let devices: Vec<(String, Result<Arc<Gpu>, String>)> = adapters
+            .iter()
+            .map(|a| {
+                let device = Gpu::open(a).map_err(|e| e.to_string());
+                if let Ok(g) = &device {
+                    g.set_draw_timeout(self.draw_timeout);
+                }
+                (a.to_string(), device)
+            })
+            .collect();
+        let mut report = Report::default();
+        for case in &self.cases {
+            let expected = Expected::prepare(vec![case.clone()], self.golden.as_deref())?;
+            let through = std::iter::once(&self.shaders)
+                .chain(self.glsl.iter().filter(|(p, _)| p.expresses(&case.frame).is_ok()).map(|(_, s)| s));
+            for pair in through {
+                for (adapter, device) in &devices {
+                    report.results.extend(match device {
+                        Ok(g) => conform(&expected, g, pair, self.artifacts.as_deref(), self.perceptual),
+                        Err(e) => unopened(&expected, adapter, e),
+                    });
+                }
+            }
+        }
+        Ok(report)
+    }
+}

@@ -1,0 +1,30 @@
+//! Whether a failing scene is ill-conditioned for f32 (`reference::conditioning`), asked once per frame
+//! and tolerance per process.
+
+use std::collections::HashMap;
+use std::sync::{Mutex, OnceLock};
+
+use reference::Conditioning;
+use scene::Frame;
+
+/// At most this many estimates are kept: a catalog's scenes on two adapters, many times over.
+const KEPT: usize = 512;
+
+/// `reference::conditioning(frame, max_abs)`, computed once per process for each frame (by content
+/// hash) and tolerance: it costs a pass over the frame (tens of milliseconds at 256²), and a batch or a
+/// conformance run asks it of the same scenes for every failing submission or mistake.
+pub fn conditioning(frame: &Frame, max_abs: f32) -> Conditioning {
+    static KNOWN: OnceLock<Mutex<HashMap<(String, u32), Conditioning>>> = OnceLock::new();
+    let known = KNOWN.get_or_init(Mutex::default);
+    let key = (frame.content_hash(), max_abs.to_bits());
+    if let Some(c) = known.lock().unwrap_or_else(|p| p.into_inner()).get(&key) {
+        return c.clone();
+    }
+    let c = reference::conditioning(frame, max_abs);
+    let mut known = known.lock().unwrap_or_else(|p| p.into_inner());
+    if known.len() >= KEPT {
+        known.clear();
+    }
+    known.insert(key, c.clone());
+    c
+}

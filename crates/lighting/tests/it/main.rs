@@ -1,0 +1,6 @@
+//! The lighting crate's integration tests, one module per subject
+//! (one test binary for the crate: each binary links the whole dependency tree once, so one is
+//! built and linked instead of one per file).
+
+mod double_double;
+mod properties;

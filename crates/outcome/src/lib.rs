@@ -1,0 +1,20 @@
+//! What judging produces, as plain serializable data, and every text a student reads: the conformance
+//! run's rows ([`CaseResult`], [`Verdict`], [`Report`]), a graded submission ([`Graded`] and its
+//! [`SceneResult`]s), the process exit codes ([`Exit`]), and [`Message`]s (a Fluent identifier and its
+//! arguments) with their translations (`locales/<lang>/*.ftl`, rendered by [`Localizer`]).
+//!
+//! GPU-free by design: reports, course-platform formats and other processes read these types without
+//! linking wgpu, naga or glslang (a test of the workspace's dependency graph checks it).
+
+mod exit;
+mod graded;
+pub mod message;
+mod verdict;
+
+pub use exit::Exit;
+pub use graded::{
+    Diagnosis, Graded, Hint, IllConditioned, Location, NonFinite, Problem, SceneImages, SceneResult, SceneStatus,
+    Skipped, Stage, Status, Text, SCHEMA_VERSION,
+};
+pub use message::{sci, Arg, Lang, Localizer, Message};
+pub use verdict::{CaseResult, Report, Verdict};

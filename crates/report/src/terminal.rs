@@ -1,0 +1,68 @@
+//! The text `shadecheck grade` prints on a terminal: problems with their source lines, one line per
+//! scene, the verdict and the hint, every word in the report's language.
+
+use outcome::{Graded, Localizer, Message};
+
+/// The terminal text of `g`: problems with their source lines (a caret under the column), one line per
+/// scene with its status and message, ill-conditioning notes, skipped scenes, the verdict, the hint and
+/// where the images are — every word in `g.lang`.
+pub fn terminal(g: &Graded) -> String {
+    let l = Localizer::get(g.lang);
+    let mut out = String::new();
+    for p in &g.problems {
+        out += &format!("{}\n", p.message.text);
+        if let Some(at) = &p.location {
+            out += &format!("    {}\n    {}^\n", at.source_line, " ".repeat(at.column.saturating_sub(1) as usize));
+        }
+    }
+    if let Some(a) = &g.adapter {
+        let model = g.judged_model.as_deref().unwrap_or("?");
+        let line =
+            Message::new("term-graded-as").arg("file", g.file.as_str()).arg("model", model).arg("adapter", a.as_str());
+        out += &format!("{}\n", l.render(&line));
+    }
+    if let Some(language) = &g.language {
+        out += &format!("  {}\n", language.text);
+    }
+    for n in &g.notes {
+        out += &format!("{}\n", n.message.text);
+    }
+    let status = |s: &outcome::SceneResult| l.render(&Message::new("term-scene-status").arg("status", s.status.code()));
+    let width = g
+        .scenes
+        .iter()
+        .map(|s| &s.scene)
+        .chain(g.skipped.iter().map(|s| &s.scene))
+        .map(|s| s.chars().count())
+        .max()
+        .unwrap_or(0);
+    let status_width = g.scenes.iter().map(|s| status(s).chars().count()).max().unwrap_or(0);
+    for s in &g.scenes {
+        out += &format!("  {:<width$}  {:<status_width$}  {}\n", s.scene, status(s), s.message.text);
+        if let Some(ill) = &s.ill_conditioned {
+            let indent = " ".repeat(width + status_width + 6);
+            out += &format!("{indent}{}\n", ill.note.text);
+            for cause in &ill.causes {
+                out += &format!("{indent}  - {}\n", cause.text);
+            }
+        }
+    }
+    let skipped = l.render(&Message::new("term-skipped"));
+    for s in &g.skipped {
+        out += &format!("  {:<width$}  {:<status_width$}  {}\n", s.scene, skipped, s.reason.text);
+    }
+    let verdict = l.render(&Message::new("term-status").arg("status", g.status.code()));
+    out += &format!("{verdict}: {}\n", g.summary.text);
+    if let Some(h) = &g.hint {
+        let word = l.render(&Message::new("term-hint"));
+        let indent = " ".repeat(word.chars().count() + 2);
+        out += &format!("{word}: {}\n{indent}{}\n", h.name.text, h.advice.text);
+    }
+    let images: Vec<&std::path::Path> =
+        g.scenes.iter().filter_map(|s| s.images.as_ref()).filter_map(|i| i.diff.parent()).collect();
+    if let Some(dir) = images.first() {
+        out += &format!("{}\n", l.render(&Message::new("term-images").arg("dir", dir.display().to_string())));
+    }
+    out += &format!("({:.2} s)\n", g.seconds);
+    out
+}

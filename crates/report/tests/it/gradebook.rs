@@ -1,0 +1,129 @@
+//! A whole class: the gradebook files, the class page's links, and the merge of shards.
+
+use crate::common;
+
+use common::*;
+use outcome::Graded;
+
+fn class() -> Vec<Graded> {
+    vec![
+        passing("ann"),
+        failing_with_hint("Zoë Müller", None),
+        rejected("cy"),
+        tool_error("=cmd|' /C calc'!A0"),
+        passing("ANN"),
+    ]
+}
+
+#[test]
+fn the_gradebook_has_a_row_a_report_and_a_link_per_student() {
+    let dir = scratch("gradebook");
+    let graded = class();
+    let book = report::write_gradebook(&graded, &dir).unwrap();
+    assert_eq!(book.index, dir.join("index.html"));
+    assert_eq!(book.reports.len(), 5);
+    assert_eq!(book.reports[1], dir.join("students/Zoë Müller/index.html"));
+    assert_eq!(book.reports[4], dir.join("students/ANN-2/index.html"), "folders differ even ignoring case");
+    assert!(book.reports.iter().all(|p| p.is_file() && p.starts_with(&dir)));
+
+    let csv = std::fs::read_to_string(&book.csv).unwrap();
+    let lines: Vec<&str> = csv.split("\r\n").collect();
+    assert_eq!(lines[0], "student,file,status,score,max_score,passed_scenes,total_scenes,hint,seconds,report");
+    assert_eq!(lines[1], "ann,submissions/ann/phong.wgsl,passed,3,3,3,3,,0.412,students/ann/index.html");
+    assert_eq!(lines[2], "Zoë Müller,submissions/Zoë Müller/phong.wgsl,failed,1,2,1,2,normal-by-modelview,0.870,students/Zoë Müller/index.html");
+    assert_eq!(lines[3], "cy,submissions/cy/phong.wgsl,rejected,0,3,0,0,,0.020,students/cy/index.html");
+    assert!(
+        lines[4].starts_with("'=cmd|' /C calc'!A0,submissions/=cmd|' /C calc'!A0/phong.wgsl,tool-error,"),
+        "a formula stays text: {}",
+        lines[4]
+    );
+    assert_eq!(lines.len(), 7, "five rows and the final line end");
+
+    let json: Vec<Graded> = serde_json::from_str(&std::fs::read_to_string(&book.json).unwrap()).unwrap();
+    assert_eq!(json, graded, "the JSON gradebook is the graded submissions exactly");
+
+    let index = std::fs::read_to_string(&book.index).unwrap();
+    assert!(index.contains("<a href=\"students/Zo\u{eb}%20M\u{fc}ller/index.html\">Zoë Müller</a>"), "{index}");
+    assert!(index.contains("<a href=\"students/ANN-2/index.html\">ANN</a>"));
+    assert!(index.contains("<a href=\"gradebook.csv\">"));
+    assert!(index.contains("<dt>Submissions</dt><dd>5</dd>") && index.contains("<dt>passed</dt><dd>2</dd>"));
+    assert!(index.contains("<dt>Mean score</dt><dd>1.4 / 3</dd>"));
+    // Every link resolves to a file that was written.
+    for href in index.split("href=\"").skip(1).map(|s| &s[..s.find('"').unwrap()]) {
+        let path = percent_decode(href);
+        assert!(dir.join(&path).is_file(), "{href} links nowhere");
+    }
+    // Writing again into the same folder is fine: it is ours.
+    report::write_gradebook(&graded, &dir).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+fn percent_decode(s: &str) -> String {
+    let bytes = s.as_bytes();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%' {
+            out.push(u8::from_str_radix(&s[i + 1..i + 3], 16).unwrap());
+            i += 3;
+        } else {
+            out.push(bytes[i]);
+            i += 1;
+        }
+    }
+    String::from_utf8(out).unwrap()
+}
+
+#[test]
+fn hostile_names_stay_inside_the_folder() {
+    let dir = scratch("gradebook-hostile");
+    let mut graded = vec![passing("../../escape"), passing("/etc/passwd"), passing(".."), passing(""), hostile()];
+    graded[0].file = "../../escape.wgsl".into();
+    let book = report::write_gradebook(&graded, &dir).unwrap();
+    for report in &book.reports {
+        assert!(report.is_file());
+        let relative = report.strip_prefix(&dir).unwrap();
+        assert_eq!(relative.components().count(), 3, "{relative:?}: students/<name>/index.html");
+    }
+    let names: Vec<String> =
+        book.reports.iter().map(|p| p.parent().unwrap().file_name().unwrap().to_string_lossy().into_owned()).collect();
+    assert_eq!(names[..4], ["_._escape", "_etc_passwd", "unnamed", "unnamed-2"]);
+    let entries = std::fs::read_dir(&dir).unwrap().count();
+    assert_eq!(entries, 5, "index.html, gradebook.csv, gradebook.json, students/ and the marker");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn shards_merge_into_one_sorted_gradebook_one_entry_per_student() {
+    let dir = scratch("merge");
+    let first = vec![passing("cy"), failing_with_hint("ann", None)];
+    let mut again = passing("ann");
+    again.score = 2.5;
+    let second = vec![passing("bo"), again.clone()];
+    report::write_gradebook(&first, &dir.join("shard-0")).unwrap();
+    report::write_gradebook(&second, &dir.join("shard-1")).unwrap();
+    let merged = report::merge_gradebooks(&[dir.join("shard-0"), dir.join("shard-1").join("gradebook.json")]).unwrap();
+    let students: Vec<&str> = merged.iter().map(|g| g.student.as_str()).collect();
+    assert_eq!(students, ["ann", "bo", "cy"]);
+    assert_eq!(merged[0], again, "the later shard's entry wins");
+    let book = report::write_gradebook(&merged, &dir.join("all")).unwrap();
+    assert_eq!(report::read_gradebook(&book.json).unwrap(), merged);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn merging_refuses_what_is_not_a_gradebook_of_this_schema() {
+    let dir = scratch("merge-bad");
+    let missing = report::merge_gradebooks(&[dir.join("nope")]).unwrap_err().to_string();
+    assert!(missing.contains("nope"), "{missing}");
+    std::fs::write(dir.join("junk.json"), b"{\"not\": \"an array\"}").unwrap();
+    let junk = report::merge_gradebooks(&[dir.join("junk.json")]).unwrap_err().to_string();
+    assert!(junk.contains("junk.json") && junk.contains("not a shadecheck gradebook"), "{junk}");
+    let mut future = serde_json::to_value(vec![passing("ann")]).unwrap();
+    future[0]["schema"] = serde_json::json!(99);
+    std::fs::write(dir.join("future.json"), future.to_string()).unwrap();
+    let schema = report::merge_gradebooks(&[dir.join("future.json")]).unwrap_err().to_string();
+    assert!(schema.contains("schema 99") && schema.contains("ann"), "{schema}");
+    assert_eq!(report::merge_gradebooks(&[]).unwrap(), Vec::<Graded>::new());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

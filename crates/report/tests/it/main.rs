@@ -1,0 +1,9 @@
+//! The report crate's integration tests, one module per subject
+//! (one test binary for the crate: each binary links the whole dependency tree once, so one is
+//! built and linked instead of one per file).
+
+mod browser;
+mod common;
+mod gradebook;
+mod html;
+mod platforms;

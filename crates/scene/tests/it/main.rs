@@ -1,0 +1,11 @@
+//! The scene crate's integration tests, one module per subject
+//! (one test binary for the crate: each binary links the whole dependency tree once, so one is
+//! built and linked instead of one per file).
+
+mod builtin;
+mod catalog;
+mod errors;
+mod frame;
+mod hostile;
+mod no_panic;
+mod obj;

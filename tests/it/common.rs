@@ -1,0 +1,44 @@
+//! What the root tests share: the repository, the binary, and the adapters (the skip rule is
+//! `testkit::present`'s).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// The repository's root.
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// `path` inside the repository, as a string for an argument list.
+pub fn repo(path: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(path).display().to_string()
+}
+
+/// The `shadecheck` binary under test, with `LC_ALL=C` (the assertions read English).
+pub fn command() -> Command {
+    let mut command = Command::new(env!("CARGO_BIN_EXE_shadecheck"));
+    command.env("LC_ALL", "C");
+    command
+}
+
+/// `shadecheck ARGS…` run to completion.
+pub fn shadecheck(args: &[&str]) -> Output {
+    command().args(args).output().expect("the binary runs")
+}
+
+/// stdout then stderr.
+pub fn text(o: &Output) -> String {
+    format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr))
+}
+
+/// The adapters to test on, or `None` when there is none (after `testkit::present`'s line, or its
+/// panic under `SHADECHECK_REQUIRE_GPU=1`).
+pub fn adapters() -> Option<Vec<gpu::AdapterDescription>> {
+    let list = gpu::adapters();
+    testkit::present(testkit::Need::Gpu, !list.is_empty(), "no wgpu adapter found").then_some(list)
+}
+
+/// Whether there is an adapter to run the GPU part of a test on (see [`adapters`]).
+pub fn have_gpu() -> bool {
+    adapters().is_some()
+}
