@@ -78,7 +78,7 @@ fn gpu_vs_cpu(c: &mut Criterion) {
 }
 
 /// Time against error: the reference's shading in f64 (the oracle) and in f32 (what a GPU computes),
-/// for the scene where f32 errs most (`tests/stability.rs` prints that error).
+/// for the scene where f32 errs most (`tests/it/stability.rs` prints that error).
 fn precision(c: &mut Criterion) {
     let mut group = c.benchmark_group("precision");
     group.sample_size(20).warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_secs(1));

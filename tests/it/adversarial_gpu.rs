@@ -100,7 +100,7 @@ fn scenes() -> Vec<Params> {
 
 #[test]
 fn the_reference_tests_use_the_f32_target_tolerance() {
-    // crates/reference/tests/adversarial.rs checks its conditioning predictions against this value
+    // crates/reference/tests/it/adversarial.rs checks its conditioning predictions against this value
     // under its own name (the reference cannot depend on grade).
     assert_eq!(grade::F32_TARGET_MAX_ABS, 1e-4);
 }

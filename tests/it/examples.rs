@@ -2,7 +2,7 @@
 //! with one known mistake made (so every catalog mistake has one), the other model handed in, and
 //! correct answers in other styles. `expected.toml` says what grading each must give; this test
 //! grades them all and holds the grader to it — every mistake rejected *and* named, no hint for a
-//! correct one. `UPDATE_EXAMPLES=1 cargo test --test examples` rewrites the mistake files after the
+//! correct one. `UPDATE_EXAMPLES=1 cargo test --test it examples::` rewrites the mistake files after the
 //! model answers or the catalog of mistakes changed.
 
 use std::collections::BTreeMap;
@@ -38,7 +38,7 @@ fn generated() -> Vec<(String, String, String)> {
             let (_, answer) = shaders::model_answer(model);
             let source = m.apply(answer).expect("the mistake applies to its model answer");
             let header = format!(
-                "// Example submission with one known mistake: {} (see crates/grade/locales/en/mistakes.ftl).\n",
+                "// Example submission with one known mistake: {} (see crates/outcome/locales/en/mistakes.ftl).\n",
                 m.id
             );
             (m.id.to_string(), format!("{}.wgsl", model.name()), header + &source)
@@ -85,7 +85,7 @@ fn every_mistake_has_a_current_example_and_an_expectation() {
         let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
         assert!(
             on_disk == contents,
-            "{} is not current: run UPDATE_EXAMPLES=1 cargo test --test examples",
+            "{} is not current: run UPDATE_EXAMPLES=1 cargo test --test it examples::",
             path.display()
         );
         let e = expected.get(&folder).unwrap_or_else(|| panic!("expected.toml has no [{folder}]"));

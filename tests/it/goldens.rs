@@ -1,7 +1,7 @@
 //! The committed goldens are current and the reference reproduces every one bit for bit; staleness is
 //! detected and named; blessing rewrites only what changed and never writes under CI.
 //!
-//! `UPDATE_GOLDEN=1 cargo test --test goldens` re-blesses (unless `CI` is set).
+//! `UPDATE_GOLDEN=1 cargo test --test it goldens::` re-blesses (unless `CI` is set).
 
 use std::path::{Path, PathBuf};
 

@@ -174,7 +174,7 @@ fn course_platform_formats_are_printed_on_stdout() {
 
 /// A sphere 3000 of its radii from the eye (a narrow field of view fills the image with it) under a
 /// positional light 1/100 of a radius above it: rounding p to f32 moves the point relative to the light,
-/// so a correct shader legitimately misses the f32-target tolerance. From `tests/adversarial_gpu.rs`'s
+/// so a correct shader legitimately misses the f32-target tolerance. From `tests/it/adversarial_gpu.rs`'s
 /// sweep (its case 320), where every adapter fails it and `reference::conditioning` flags it.
 const ILL_CONDITIONED_SCENE: &str = r#"format = 1
 name = "far-sphere-near-light"

@@ -3,6 +3,7 @@
 //! built and linked instead of one per file).
 
 mod adversarial_gpu;
+mod architecture;
 mod catalog_traps;
 mod cli;
 mod common;

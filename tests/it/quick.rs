@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 /// Every known mistake lists a quick scene among the scenes that expose it (`exposed_by`), and
-/// `tests/conformance.rs::a_wrong_shader_is_rejected` renders every mistake, in every model it applies
+/// `tests/it/conformance.rs::a_wrong_shader_is_rejected` renders every mistake, in every model it applies
 /// to, on every `exposed_by` scene and adapter and holds each to a margin of 10× the widest tolerance —
 /// so each is caught on the quick scenes without rendering anything twice here.
 #[test]

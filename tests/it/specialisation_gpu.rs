@@ -3,7 +3,7 @@
 //! mesh) against the same shaders with every skip turned off. Coverage must be identical — the same
 //! pixels written — and the colours within the adapter's tolerance: the skipped terms are exactly zero
 //! or one, but the driver's compiler may contract what remains differently. Both renders are also held
-//! to the reference by `conform` (`tests/conformance.rs`).
+//! to the reference by `conform` (`tests/it/conformance.rs`).
 //!
 //! Without an adapter the test prints that it was skipped and passes, unless `SHADECHECK_REQUIRE_GPU=1`.
 

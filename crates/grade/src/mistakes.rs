@@ -58,7 +58,7 @@ const BOTH: &[ShadingModel] = &[ShadingModel::Gouraud, ShadingModel::Phong];
 /// Every known mistake. Edits inside `fn shade` (the same text in both model answers) apply to BOTH
 /// models; `exposed_by` lists scenes on which the mistaken shader's max error against the CPU reference
 /// is at least 10× the widest tolerance (the GL one, 1e-3) on every adapter, as
-/// `tests/conformance.rs::a_wrong_shader_is_rejected` measures and asserts — among them every scene of
+/// `tests/it/conformance.rs::a_wrong_shader_is_rejected` measures and asserts — among them every scene of
 /// the quick subset (`docs/quick-scenes.txt`) that catches it, so that under `grade --quick` the hint
 /// can still rule a candidate out when one of them passes. The mutation matrix in docs/benchmarks.md
 /// (`shadecheck measure`) shows every scene's margin.

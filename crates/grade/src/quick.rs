@@ -1,7 +1,7 @@
 //! The scenes `shadecheck grade --quick` grades on: the smallest subset of the built-in catalog on which
 //! every known mistake is still caught with a margin of at least 10× the widest tolerance, on every
 //! adapter. `shadecheck measure` computes it from the mutation matrix and writes `docs/quick-scenes.txt`
-//! (see docs/benchmarks.md), which is compiled in here; `tests/quick.rs` renders every mistake on these
+//! (see docs/benchmarks.md), which is compiled in here; `tests/it/quick.rs` renders every mistake on these
 //! scenes alone and checks that each is still caught.
 
 /// `docs/quick-scenes.txt` as `shadecheck measure` wrote it.

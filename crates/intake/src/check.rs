@@ -69,18 +69,6 @@ fn stage_name(stage: shaders::Stage) -> &'static str {
     }
 }
 
-/// The text of `text` between the first `start` and the `end` after it.
-fn between<'a>(text: &'a str, start: &str, end: &str) -> Option<&'a str> {
-    let from = text.find(start)? + start.len();
-    text[from..].find(end).map(|len| &text[from..from + len])
-}
-
-/// The lecture's words for a contract field, as the problem's `Display` gives them in `( )` right after
-/// `start` (the shaders crate keeps the contract's comments to itself); `none` when it has none.
-fn meaning(display: &str, start: &str, end: &str) -> String {
-    between(display, start, end).and_then(|m| m.strip_prefix(" (")?.strip_suffix(')')).unwrap_or("none").to_string()
-}
-
 /// `interface-{id}`: the problem's fields as arguments, with `file` and `problem` (the id). An absent
 /// field is `none` (a Fluent selector), a stage is [`stage_name`].
 fn interface_message(file: &str, p: &shaders::InterfaceProblem) -> Message {
@@ -89,7 +77,8 @@ fn interface_message(file: &str, p: &shaders::InterfaceProblem) -> Message {
     let uniform = |message: Message, group: &u32, binding: &u32, block: &str| {
         message.arg("group", group.to_string()).arg("binding", binding.to_string()).arg("block", block)
     };
-    let display = p.to_string();
+    // The lecture's words for the field, from the contract's comments: `none` (a Fluent selector) when it has none.
+    let meaning = p.meaning().unwrap_or("none");
     match p {
         P::MissingEntryPoint { name, stage } => message.arg("name", name.as_str()).arg("stage", stage_name(*stage)),
         P::WrongStage { name, expected, found } => {
@@ -122,10 +111,6 @@ fn interface_message(file: &str, p: &shaders::InterfaceProblem) -> Message {
             .arg("vertex", vertex.as_deref().unwrap_or("none")),
         P::WrongColourOutput { found } => message.arg("found", found.as_deref().unwrap_or("none")),
         P::WrongMemberName { group, binding, block, offset, expected, found, found_belongs_at } => {
-            let meaning = match found_belongs_at {
-                Some(_) => meaning(&display, &format!("the contract puts `{expected}`"), " there and `"),
-                None => meaning(&display, &format!("must be called `{expected}`"), &format!(", not `{found}`")),
-            };
             uniform(message, group, binding, block)
                 .arg("offset", offset.to_string())
                 .arg("expected", expected.as_str())
@@ -138,10 +123,10 @@ fn interface_message(file: &str, p: &shaders::InterfaceProblem) -> Message {
                 .arg("member", member.as_str())
                 .arg("expected", expected.as_str())
                 .arg("found", found.as_str())
-                .arg("meaning", meaning(&display, &format!("), `{member}`"), &format!(" must be `{expected}`")))
+                .arg("meaning", meaning)
         }
         P::UniformNotBound { group, binding, block, name, kind } => {
-            let variable = between(&display, "var<uniform> ", &format!(": {block}`")).unwrap_or(name);
+            let variable = p.contract_variable().unwrap_or(name);
             uniform(message, group, binding, block)
                 .arg("block-lowercase", block.to_lowercase())
                 .arg("name", name.as_str())

@@ -20,8 +20,8 @@ pub(crate) fn section(w: &mut String, report: &Report) {
          shaders (pipeline constants and pipeline state) specialise from it; a student's shader is never \
          specialised, since the skips assume a shader that follows the contract. Equivalence is tested: \
          bit-identical images, masks and alternatives on the CPU, over the catalog in both precisions and over \
-         generated scenes (`crates/reference/tests/specialisation.rs`), and the same pixels within tolerance on \
-         every adapter (`tests/specialisation_gpu.rs`). K = M₃ rounds to the inverse's f32s up to the sign of \
+         generated scenes (`crates/reference/tests/it/specialisation.rs`), and the same pixels within tolerance on \
+         every adapter (`tests/it/specialisation_gpu.rs`). K = M₃ rounds to the inverse's f32s up to the sign of \
          zero entries, and 1 ulp apart in 1 of 2000 random rigid frames; no catalog render changes.\n"
     );
     let _ = writeln!(

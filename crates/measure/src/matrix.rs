@@ -7,7 +7,7 @@ use crate::sweep::Coordinates;
 
 /// A mistake counts as caught on a scene when its max error is at least this many times the widest
 /// tolerance: the promise `grade::mistakes::Mistake::exposed_by` makes (and
-/// `tests/conformance.rs::a_wrong_shader_is_rejected` checks).
+/// `tests/it/conformance.rs::a_wrong_shader_is_rejected` checks).
 pub const MIN_MARGIN: f32 = 10.0;
 
 /// A caught mistake must be caught on at least this many scenes.

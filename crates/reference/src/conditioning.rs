@@ -24,7 +24,7 @@
 //! the arithmetic. The colour error is the worst sample's sum; the position error is the largest δp of a
 //! vertex in pixels (the projection's scale at the vertex).
 //!
-//! Measured on lavapipe and llvmpipe (`tests/adversarial_gpu.rs`) the actual error stays below ~1.2×
+//! Measured on lavapipe and llvmpipe (`tests/it/adversarial_gpu.rs`) the actual error stays below ~1.2×
 //! the estimate; a frame is ill-conditioned when the colour estimate reaches 1/[`CONDITIONING_SAFETY`]
 //! of the tolerance, or the position estimate half the coverage margin.
 //!
@@ -47,7 +47,7 @@ pub const COVERAGE_MARGIN_PIXELS: f64 = COVERAGE_MARGIN_SUBPIXELS as f64 / SUBPI
 
 /// The colour estimate flags a frame once it reaches 1/`CONDITIONING_SAFETY` of the tolerance: it counts
 /// one typical rounding per quantity, and the worst of many pixels can run above that. Measured
-/// (`tests/adversarial_gpu.rs`, 32×32, lavapipe): where the position's rounding dominates, the worst
+/// (`tests/it/adversarial_gpu.rs`, 32×32, lavapipe): where the position's rounding dominates, the worst
 /// actual error is 0.5–0.8× the estimate (e.g. 9.6e-5 against 1.37e-4, 8.3e-3 against 1.29e-2); at
 /// shininess 2000 it is ~0.2×. The catalog's largest estimate, 9.4e-6 (high-shininess, n = 200), stays
 /// 2.6× below the flag at the f32 tolerance.

@@ -1,7 +1,7 @@
 //! The built-in catalog, compiled into the binary: every file of the repository's `scenes/` directory
 //! (scenes and the OBJ meshes they name), so that a self-contained `shadecheck` needs no checkout.
 //!
-//! A test (tests/builtin.rs) fails when a file in `scenes/` is missing here, so a new scene cannot be
+//! A test (tests/it/builtin.rs) fails when a file in `scenes/` is missing here, so a new scene cannot be
 //! forgotten; add it to [`BUILTIN_FILES`] in file-name order.
 
 use std::path::PathBuf;

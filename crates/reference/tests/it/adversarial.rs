@@ -25,7 +25,7 @@ use proptest::test_runner::{Config, FileFailurePersistence, RngSeed, TestCaseErr
 use scene::{ErrorKind, Frame, MeshSource, ModelTransform, Scene, ShadingModel};
 use shadecheck_reference::{conditioning, render, Cause, Options, Precision, RenderError};
 
-/// `grade::F32_TARGET_MAX_ABS` (this crate cannot depend on grade; `tests/adversarial_gpu.rs` at the
+/// `grade::F32_TARGET_MAX_ABS` (this crate cannot depend on grade; `tests/it/adversarial_gpu.rs` at the
 /// workspace root checks that the two agree).
 const F32_TARGET_MAX_ABS: f32 = 1e-4;
 

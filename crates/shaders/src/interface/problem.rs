@@ -76,6 +76,34 @@ impl InterfaceProblem {
     }
 }
 
+impl InterfaceProblem {
+    /// The lecture's words for the contract field the problem is about, as the contract's comment gives
+    /// them (e.g. "C_l of the diffuse term" for `lights[0].diffuse`): for a misnamed field, the field
+    /// the contract has there; for a mistyped one, that field. `None` for other problems and for a
+    /// field the contract says nothing about.
+    pub fn meaning(&self) -> Option<&'static str> {
+        match self {
+            InterfaceProblem::WrongMemberName { binding, expected, .. } => contract().meaning(*binding, expected),
+            InterfaceProblem::WrongMemberType { binding, member, .. } => contract().meaning(*binding, member),
+            _ => None,
+        }
+    }
+
+    /// The name the contract gives the uniform variable at the problem's binding (`material`,
+    /// `lighting`, `transforms`), for a problem about a contract uniform.
+    pub fn contract_variable(&self) -> Option<&'static str> {
+        match self {
+            InterfaceProblem::UniformNotBound { binding, .. }
+            | InterfaceProblem::MissingUniform { binding, .. }
+            | InterfaceProblem::NotUniform { binding, .. }
+            | InterfaceProblem::WrongLayout { binding, .. }
+            | InterfaceProblem::WrongMemberName { binding, .. }
+            | InterfaceProblem::WrongMemberType { binding, .. } => contract().variables.get(binding).map(String::as_str),
+            _ => None,
+        }
+    }
+}
+
 /// ` (the lecture's words)` for a field of the contract block at `binding`, or nothing.
 fn meaning(binding: u32, path: &str) -> String {
     contract().meaning(binding, path).map(|m| format!(" ({m})")).unwrap_or_default()
