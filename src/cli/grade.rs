@@ -128,7 +128,7 @@ fn options(args: &GradeArgs) -> Result<GradeOptions> {
     };
     let limits = Limits { wall: Duration::from_secs_f64(args.timeout), memory_bytes: args.memory_mb << 20 };
     Ok(GradeOptions {
-        expect: args.expect.map(|m| scene::ShadingModel::from(m).name().to_string()),
+        expect: args.expect.map(Into::into),
         scenes: args.scenes.clone().map_or(SceneSource::Builtin, SceneSource::Dir),
         only_scenes: if args.quick { grade::quick::scenes() } else { args.only.clone() },
         adapter: args.adapter.clone(),
@@ -241,7 +241,7 @@ fn grade_class(args: GradeArgs) -> Result<Exit> {
     let jobs = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(2, |n| n.get()) + 1);
     let images = out.join("images");
     let images_for = |e: &grader::batch::Entry| {
-        let model = e.expect.clone().unwrap_or_else(|| "any".into());
+        let model = e.expect.map_or("any", |m| m.name());
         Some(images.join(report::sanitise_name(&format!("{}-{model}", e.student))))
     };
     let bar = progress_bar(entries.len());

@@ -25,7 +25,19 @@ const EDGES: &[(&str, &[&str])] = &[
     ("judge", &["compare", "framebuffer", "outcome", "reference", "scene"]),
     (
         "grade",
-        &["compare", "framebuffer", "glsl", "golden", "gpu", "intake", "judge", "outcome", "reference", "scene", "shaders"],
+        &[
+            "compare",
+            "framebuffer",
+            "glsl",
+            "golden",
+            "gpu",
+            "intake",
+            "judge",
+            "outcome",
+            "reference",
+            "scene",
+            "shaders",
+        ],
     ),
     ("report", &["framebuffer", "outcome"]),
     ("measure", &["compare", "framebuffer", "gpu", "grade", "judge", "reference", "scene", "shaders"]),
@@ -34,8 +46,19 @@ const EDGES: &[(&str, &[&str])] = &[
 
 /// The crates whose dependency trees must hold neither wgpu nor glslang: everything below the GPU and
 /// the GLSL front end, the judge, the plain results, the front stages the fuzz target runs, reports.
-const GPU_FREE: &[&str] =
-    &["lighting", "scene", "framebuffer", "reference", "compare", "golden", "outcome", "intake", "judge", "report", "testkit"];
+const GPU_FREE: &[&str] = &[
+    "lighting",
+    "scene",
+    "framebuffer",
+    "reference",
+    "compare",
+    "golden",
+    "outcome",
+    "intake",
+    "judge",
+    "report",
+    "testkit",
+];
 
 struct Graph {
     /// Package id → name.
@@ -62,7 +85,8 @@ fn graph() -> Graph {
         .iter()
         .map(|p| (p["id"].as_str().unwrap().to_string(), p["name"].as_str().unwrap().to_string()))
         .collect();
-    let workspace = m["workspace_members"].as_array().unwrap().iter().map(|v| v.as_str().unwrap().to_string()).collect();
+    let workspace =
+        m["workspace_members"].as_array().unwrap().iter().map(|v| v.as_str().unwrap().to_string()).collect();
     let deps = m["resolve"]["nodes"]
         .as_array()
         .unwrap()
@@ -84,7 +108,11 @@ fn graph() -> Graph {
 impl Graph {
     fn id(&self, short: &str) -> &str {
         let name = format!("shadecheck-{short}");
-        self.names.iter().find(|(id, n)| **n == name && self.workspace.contains(*id)).map(|(id, _)| id.as_str()).unwrap_or_else(|| panic!("no workspace crate {name}"))
+        self.names
+            .iter()
+            .find(|(id, n)| **n == name && self.workspace.contains(*id))
+            .map(|(id, _)| id.as_str())
+            .unwrap_or_else(|| panic!("no workspace crate {name}"))
     }
 
     /// Every package `id` depends on, directly or not, by name.

@@ -154,7 +154,7 @@ fn grade_one(folder: &str, e: &Expectation, model: ShadingModel) -> Option<Strin
         .map(|k| k.exposed_by.iter().take(2).map(|s| s.to_string()).collect())
         .unwrap_or_default();
     let options = GradeOptions {
-        expect: Some(model.name().to_string()),
+        expect: Some(model),
         only_scenes,
         // The verdicts and hints are what this test checks; writing every failing scene's images would
         // cost more than grading.

@@ -124,12 +124,14 @@ impl Lang {
                 ("en/mistakes.ftl", include_str!("../locales/en/mistakes.ftl")),
                 ("en/glsl.ftl", include_str!("../locales/en/glsl.ftl")),
                 ("en/conditioning.ftl", include_str!("../locales/en/conditioning.ftl")),
+                ("en/report.ftl", include_str!("../locales/en/report.ftl")),
             ],
             Lang::PtBr => &[
                 ("pt-BR/grade.ftl", include_str!("../locales/pt-BR/grade.ftl")),
                 ("pt-BR/mistakes.ftl", include_str!("../locales/pt-BR/mistakes.ftl")),
                 ("pt-BR/glsl.ftl", include_str!("../locales/pt-BR/glsl.ftl")),
                 ("pt-BR/conditioning.ftl", include_str!("../locales/pt-BR/conditioning.ftl")),
+                ("pt-BR/report.ftl", include_str!("../locales/pt-BR/report.ftl")),
             ],
         }
     }

@@ -29,7 +29,7 @@ pub(crate) fn class_page(graded: &[Graded], links: &[String]) -> String {
     out.push_str("<dl class=\"facts\">\n");
     let _ = writeln!(out, "<dt>{}</dt><dd>{}</dd>", l.submissions, graded.len());
     for status in [Status::Passed, Status::Failed, Status::Rejected, Status::ToolError] {
-        let _ = writeln!(out, "<dt>{}</dt><dd>{}</dd>", escape(status_word(status, lang)), count(status));
+        let _ = writeln!(out, "<dt>{}</dt><dd>{}</dd>", escape(&status_word(status, lang)), count(status));
     }
     let _ = writeln!(out, "<dt>{}</dt><dd>{} / {}</dd>", l.mean_score, points_text(mean), points_text(max));
     let _ = writeln!(

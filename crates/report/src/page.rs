@@ -57,7 +57,7 @@ pub(crate) fn status_class(status: Status) -> &'static str {
 
 /// A scene's verdict badge.
 pub(crate) fn scene_badge(status: SceneStatus, lang: Lang) -> String {
-    format!("<span class=\"badge {}\">{}</span>", scene_class(status), escape(scene_status_word(status, lang)))
+    format!("<span class=\"badge {}\">{}</span>", scene_class(status), escape(&scene_status_word(status, lang)))
 }
 
 /// A submission's status badge; `large` for the page's heading.
@@ -66,6 +66,6 @@ pub(crate) fn status_badge(status: Status, lang: Lang, large: bool) -> String {
         "<span class=\"badge {}{}\">{}</span>",
         status_class(status),
         if large { " large" } else { "" },
-        escape(status_word(status, lang))
+        escape(&status_word(status, lang))
     )
 }

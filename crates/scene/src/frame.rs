@@ -2,7 +2,8 @@
 //! CPU reference and the GPU renderer start from bit-identical inputs.
 
 /// Which shading model renders a scene (the lecture's "método de sombreamento").
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum ShadingModel {
     /// Lighting per vertex, the colour interpolated across the triangle ("sombreamento de Goraud").
     Gouraud,

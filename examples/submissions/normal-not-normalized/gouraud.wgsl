@@ -1,4 +1,4 @@
-// Example submission with one known mistake: normal-not-normalized (see crates/grade/locales/en/mistakes.ftl).
+// Example submission with one known mistake: normal-not-normalized (see crates/outcome/locales/en/mistakes.ftl).
 // Sombreamento de Gouraud: the project's reference shader and a model answer.
 // The colour equation is evaluated once per VERTEX (in the vertex shader) and the resulting colour is
 // passed to the fragment shader as a varying, which the rasterizer interpolates across the triangle.

@@ -1,4 +1,4 @@
-// Example submission with one known mistake: shininess-halved (see crates/grade/locales/en/mistakes.ftl).
+// Example submission with one known mistake: shininess-halved (see crates/outcome/locales/en/mistakes.ftl).
 // Sombreamento de Phong: the project's reference shader and a model answer.
 // The vertex shader passes the eye-space position and normal as varyings; the rasterizer interpolates
 // them, and the colour equation is evaluated once per FRAGMENT with the renormalized normal.

@@ -23,7 +23,7 @@ pub enum Ending {
 pub struct Header {
     pub student: String,
     pub file: String,
-    pub expect: Option<String>,
+    pub expect: Option<scene::ShadingModel>,
     pub lang: Lang,
     /// The points the catalog is worth, for a submission rejected before any scene was planned.
     pub max_score: f64,
@@ -37,8 +37,8 @@ pub fn assemble(header: &Header, events: &[Event], ending: &Ending, seconds: f64
         tool_version: env!("CARGO_PKG_VERSION").to_string(),
         student: header.student.clone(),
         file: header.file.clone(),
-        expected_model: header.expect.clone(),
-        judged_model: header.expect.clone(),
+        expected_model: header.expect.map(|m| m.name().to_string()),
+        judged_model: header.expect.map(|m| m.name().to_string()),
         status: Status::Passed,
         stage: Stage::Validate,
         problems: Vec::new(),
@@ -99,7 +99,10 @@ pub fn assemble(header: &Header, events: &[Event], ending: &Ending, seconds: f64
     if !judged {
         // Not every scene finished: take the finished ones as the model asked for (or the first tried),
         // the one in progress as timed out (or failed with the worker), the rest as not run.
-        let model = header.expect.clone().or_else(|| done.first().and_then(|r| r.first()).map(|r| r.model.clone()));
+        let model = header
+            .expect
+            .map(|m| m.name().to_string())
+            .or_else(|| done.first().and_then(|r| r.first()).map(|r| r.model.clone()));
         graded.judged_model = model.clone();
         for results in &done {
             if let Some(r) = results.iter().find(|r| Some(&r.model) == model.as_ref()).or(results.first()) {

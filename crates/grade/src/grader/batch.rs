@@ -8,6 +8,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
 
+use scene::ShadingModel;
+
 use outcome::message::Message;
 use outcome::{Graded, Problem, Stage, Text};
 
@@ -22,7 +24,7 @@ pub struct Entry {
     pub student: String,
     pub path: PathBuf,
     /// The model the file name implies (`phong.wgsl` in a student's folder), else the batch's.
-    pub expect: Option<String>,
+    pub expect: Option<ShadingModel>,
     /// Why the entry cannot be graded at all (a link out of the folder, a folder with no shader), if so.
     pub refused: Option<Message>,
 }
@@ -53,17 +55,17 @@ impl std::str::FromStr for Shard {
 
 /// The files in a student's folder that name their model: WGSL, a GLSL pair (by its vertex file; the
 /// fragment file beside it) or an HTML page.
-const MODEL_FILES: [(&str, &str); 10] = [
-    ("gouraud.wgsl", "gouraud"),
-    ("phong.wgsl", "phong"),
-    ("gouraud.vert", "gouraud"),
-    ("phong.vert", "phong"),
-    ("gouraud.vs", "gouraud"),
-    ("phong.vs", "phong"),
-    ("gouraud.vert.glsl", "gouraud"),
-    ("phong.vert.glsl", "phong"),
-    ("gouraud.html", "gouraud"),
-    ("phong.html", "phong"),
+const MODEL_FILES: [(&str, ShadingModel); 10] = [
+    ("gouraud.wgsl", ShadingModel::Gouraud),
+    ("phong.wgsl", ShadingModel::Phong),
+    ("gouraud.vert", ShadingModel::Gouraud),
+    ("phong.vert", ShadingModel::Phong),
+    ("gouraud.vs", ShadingModel::Gouraud),
+    ("phong.vs", ShadingModel::Phong),
+    ("gouraud.vert.glsl", ShadingModel::Gouraud),
+    ("phong.vert.glsl", ShadingModel::Phong),
+    ("gouraud.html", ShadingModel::Gouraud),
+    ("phong.html", ShadingModel::Phong),
 ];
 
 /// Whether a file in the class folder or a student's folder is a submission of its own: a `.wgsl`
@@ -119,12 +121,7 @@ pub fn discover(dir: &Path) -> Result<Vec<Entry>, String> {
                 if std::fs::symlink_metadata(&p).is_ok() {
                     found = true;
                     if inside(dir, &p) {
-                        entries.push(Entry {
-                            student: name.clone(),
-                            path: p,
-                            expect: Some(model.into()),
-                            refused: None,
-                        });
+                        entries.push(Entry { student: name.clone(), path: p, expect: Some(model), refused: None });
                     } else {
                         entries.push(refused(name.clone(), p, "batch-outside"));
                     }
@@ -198,12 +195,12 @@ pub fn grade_all(
 
 fn grade_entry(entry: &Entry, options: &GradeOptions, images: Option<PathBuf>) -> Graded {
     let started = Instant::now();
-    let expect = entry.expect.clone().or_else(|| options.expect.clone());
+    let expect = entry.expect.or(options.expect);
     if let Some(message) = &entry.refused {
         let header = Header {
             student: entry.student.clone(),
             file: entry.path.display().to_string(),
-            expect: expect.clone(),
+            expect,
             lang: options.lang,
             max_score: super::max_score(&GradeOptions { expect, ..options.clone() }),
         };
@@ -257,7 +254,9 @@ mod tests {
         let found = discover(&dir).unwrap();
         let summary: Vec<(String, Option<String>, Option<String>)> = found
             .iter()
-            .map(|e| (e.student.clone(), e.expect.clone(), e.refused.as_ref().map(|m| m.id.clone())))
+            .map(|e| {
+                (e.student.clone(), e.expect.map(|m| m.name().to_string()), e.refused.as_ref().map(|m| m.id.clone()))
+            })
             .collect();
         assert_eq!(
             summary,
@@ -298,7 +297,7 @@ mod tests {
             .iter()
             .map(|e| {
                 let file = e.path.strip_prefix(&dir).unwrap().display().to_string();
-                (e.student.clone(), file, e.expect.clone())
+                (e.student.clone(), file, e.expect.map(|m| m.name().to_string()))
             })
             .collect();
         let own = |s: &str, f: &str, e: Option<&str>| (s.to_string(), f.to_string(), e.map(String::from));

@@ -27,7 +27,7 @@ pub struct Job {
     #[serde(default)]
     pub glsl: Option<glsl::Sources>,
     /// The model asked for; `None`: judge as whichever the images match.
-    pub expect: Option<String>,
+    pub expect: Option<ShadingModel>,
     pub scenes: SceneSource,
     /// Only scenes whose name is listed (all when empty).
     pub only_scenes: Vec<String>,
@@ -102,11 +102,6 @@ pub enum Event {
 
 /// How a worker that found no adapter begins its message.
 pub(crate) const NO_ADAPTER: &str = "no GPU adapter found";
-
-/// The model named `name`.
-fn model(name: &str) -> Option<ShadingModel> {
-    ShadingModel::from_name(name)
-}
 
 /// Picks the adapter: the first whose name contains `wanted`, else the first Vulkan one, else the first.
 fn pick_adapter(wanted: Option<&str>) -> Result<gpu::AdapterDescription, String> {
@@ -186,7 +181,7 @@ fn render_and_judge(
     emit: &mut dyn FnMut(Event),
 ) -> Result<(), String> {
     let t0 = Instant::now();
-    let expect = job.expect.as_deref().map(|m| model(m).ok_or_else(|| format!("unknown model `{m}`"))).transpose()?;
+    let expect = job.expect;
     let mut scenes = load_scenes(&job.scenes)?;
     if !job.only_scenes.is_empty() {
         scenes.retain(|s| job.only_scenes.contains(&s.name));

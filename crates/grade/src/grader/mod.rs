@@ -54,8 +54,8 @@ pub enum Isolation {
 /// How to grade.
 #[derive(Clone, Debug)]
 pub struct GradeOptions {
-    /// `gouraud` or `phong`; `None`: judge as the model the images match.
-    pub expect: Option<String>,
+    /// The shading model the submission must implement; `None`: judge as the model the images match.
+    pub expect: Option<scene::ShadingModel>,
     pub scenes: SceneSource,
     pub only_scenes: Vec<String>,
     pub adapter: Option<String>,
@@ -101,11 +101,11 @@ pub fn grade_file(path: &Path, student: &str, options: &GradeOptions) -> Graded 
     let header = Header {
         student: student.to_string(),
         file: path.display().to_string(),
-        expect: options.expect.clone(),
+        expect: options.expect,
         lang: options.lang,
         max_score: max_score(options),
     };
-    let model = options.expect.as_deref().unwrap_or("phong");
+    let model = options.expect.unwrap_or(scene::ShadingModel::Phong).name();
     let read = if read_glsl::is_glsl(path) {
         read_glsl::read_glsl(path, options.max_bytes, model, options.lang).map(|sources| Submission {
             file: path.display().to_string(),
@@ -130,8 +130,7 @@ pub fn grade_file(path: &Path, student: &str, options: &GradeOptions) -> Graded 
 /// The points the catalog is worth under `options`' rubric (as the model asked for, else Phong),
 /// counted from the scene file names alone.
 pub fn max_score(options: &GradeOptions) -> f64 {
-    let model =
-        options.expect.as_deref().and_then(scene::ShadingModel::from_name).unwrap_or(scene::ShadingModel::Phong);
+    let model = options.expect.unwrap_or(scene::ShadingModel::Phong);
     let names: Vec<String> = match &options.scenes {
         SceneSource::Builtin => scene::BUILTIN_FILES
             .iter()
@@ -159,7 +158,7 @@ pub fn grade_source(header: &Header, submission: Submission, options: &GradeOpti
         file: submission.file,
         source: submission.source,
         glsl: submission.glsl,
-        expect: options.expect.clone(),
+        expect: options.expect,
         scenes: options.scenes.clone(),
         only_scenes: options.only_scenes.clone(),
         adapter: options.adapter.clone(),
@@ -206,11 +205,8 @@ fn vulkan_installed() -> bool {
 pub fn check_shader(path: impl AsRef<Path>, model: scene::ShadingModel) -> Graded {
     let path = path.as_ref();
     let student = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-    let options = GradeOptions {
-        expect: Some(model.name().to_string()),
-        isolation: Isolation::InProcess,
-        ..GradeOptions::new(PathBuf::new())
-    };
+    let options =
+        GradeOptions { expect: Some(model), isolation: Isolation::InProcess, ..GradeOptions::new(PathBuf::new()) };
     grade_file(path, &student, &options)
 }
 

@@ -98,7 +98,9 @@ impl InterfaceProblem {
             | InterfaceProblem::NotUniform { binding, .. }
             | InterfaceProblem::WrongLayout { binding, .. }
             | InterfaceProblem::WrongMemberName { binding, .. }
-            | InterfaceProblem::WrongMemberType { binding, .. } => contract().variables.get(binding).map(String::as_str),
+            | InterfaceProblem::WrongMemberType { binding, .. } => {
+                contract().variables.get(binding).map(String::as_str)
+            }
             _ => None,
         }
     }
