@@ -245,3 +245,35 @@ fn a_failure_on_an_ill_conditioned_scene_says_it_may_be_rounding() {
     let run = shadecheck(&[&args[..6], &["--lang", "pt-BR"]].concat());
     assert!(text(&run).contains("mal condicionada"), "{}", text(&run));
 }
+
+/// The tool's own failures exit 3, never 2 (which says the submission was rejected) — whichever command
+/// and however it fails: an unknown language, an unwritable `--json`, a mistyped option, no adapter.
+#[test]
+fn the_tools_own_failures_exit_3_and_a_rejection_2() {
+    let dir = scratch("tool-failures");
+    let shader = repo("examples/submissions/correct-phong/phong.wgsl");
+    let lang = shadecheck(&["grade", &shader, "--lang", "xx"]);
+    assert_eq!(lang.status.code(), Some(3), "{}", text(&lang));
+    assert!(text(&lang).contains("--lang xx: no translation"), "{}", text(&lang));
+    // Under a regular file: no folder can be made there, whoever runs the test (root ignores modes).
+    std::fs::write(dir.join("a-file"), "").unwrap();
+    let json = dir.join("a-file").join("r.json");
+    let unwritable = shadecheck(&["grade", &shader, "--json", json.to_str().unwrap()]);
+    assert_eq!(unwritable.status.code(), Some(3), "{}", text(&unwritable));
+    assert!(!json.exists());
+    let usage = shadecheck(&["grade", &shader, "--no-such-option"]);
+    assert_eq!(usage.status.code(), Some(3), "{}", text(&usage));
+    let help = shadecheck(&["grade", "--help"]);
+    assert_eq!(help.status.code(), Some(0), "{}", text(&help));
+    // No adapter matches: `adapters` and `conform` cannot do their job.
+    for args in [&["adapters"][..], &["conform"][..]] {
+        let none = crate::common::command().args(args).env("WGPU_ADAPTER_NAME", "no-such-adapter").output().unwrap();
+        assert_eq!(none.status.code(), Some(3), "{args:?}: {}", text(&none));
+    }
+    // And a rejected submission is 2.
+    let empty = dir.join("empty.wgsl");
+    std::fs::write(&empty, "").unwrap();
+    let rejected = shadecheck(&["grade", empty.to_str().unwrap(), "--expect", "phong"]);
+    assert_eq!(rejected.status.code(), Some(2), "{}", text(&rejected));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -33,7 +33,7 @@ pub use skips::{SkipMeasure, SkipSide};
 pub use sweep::{run, Arithmetic, Config, Sweep};
 pub use timing::{time_grade, GradeTiming, Submission};
 
-/// The file names [`write`] writes into its folder.
+/// The file names [`write()`] writes into its folder.
 pub const MARKDOWN: &str = "benchmarks.md";
 pub const PLOT: &str = "time-vs-error.png";
 pub const MATRIX_JSON: &str = "mutation-matrix.json";

@@ -70,7 +70,7 @@ pub struct Score {
     pub weakest_row: String,
 }
 
-/// Margins per row label (`mistake (model)`), over scenes: the input of [`score`] and of the quick subset.
+/// Margins per row label (`mistake (model)`), over scenes: the input of [`Margins::score`] and of the quick subset.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Margins {
     pub scenes: Vec<String>,
