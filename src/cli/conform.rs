@@ -45,7 +45,7 @@ pub(crate) fn conform(args: ConformArgs) -> Result<Exit> {
     .collect();
     let mut plan = Plan::project(cases, golden).map_err(anyhow::Error::msg)?;
     plan.artifacts = Some(artifacts.to_path_buf());
-    plan.perceptual = if flip { grade::Perceptual::Always } else { grade::Perceptual::OnFailure };
+    plan.perceptual = if flip { grade::FlipPolicy::Always } else { grade::FlipPolicy::OnFailure };
     plan.draw_timeout = std::time::Duration::from_secs_f64(timeout);
     // The project's GLSL ES model answers run beside the WGSL ones, not when shaders were given.
     if gouraud.is_some() || phong.is_some() {

@@ -6,7 +6,7 @@ use grade::Exit;
 use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
-use measure::{Arithmetic, Config, Report, Submission};
+use measure::{Config, Measurement, Precision, Submission};
 
 #[derive(clap::Args)]
 pub(crate) struct MeasureArgs {
@@ -60,7 +60,7 @@ pub(crate) fn measure(args: MeasureArgs) -> Result<Exit> {
     if config.tessellations.iter().any(|t| !(t.is_finite() && *t > 0.0)) {
         bail!("--tessellations must be positive factors, not {:?}", config.tessellations);
     }
-    config.precisions = Arithmetic::ALL.to_vec();
+    config.precisions = Precision::ALL.to_vec();
     if !args.out.is_dir() {
         bail!("--out {}: not a folder", args.out.display());
     }
@@ -92,7 +92,7 @@ pub(crate) fn measure(args: MeasureArgs) -> Result<Exit> {
             sweep
         }
     };
-    let mut report = Report::new(command, sweep);
+    let mut report = Measurement::new(command, sweep);
     if args.skip_runs > 0 {
         let adapters = gpu::adapters();
         let gpus = adapters.iter().map(gpu::Gpu::open).collect::<Result<Vec<_>, _>>()?;

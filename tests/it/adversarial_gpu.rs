@@ -10,7 +10,7 @@
 
 use std::path::{Path, PathBuf};
 
-use grade::{conform, Expected, Perceptual, ShaderPair};
+use grade::{conform, Expected, FlipPolicy, ShaderPair};
 use scene::{MeshSource, Scene, ShadingModel};
 
 use crate::common::{adapters, root};
@@ -129,7 +129,7 @@ fn adversarial_scenes_conform_or_are_flagged_ill_conditioned_on_every_adapter() 
     for adapter in &adapters {
         let gpu = gpu::Gpu::open(adapter).unwrap_or_else(|e| panic!("{adapter}: cannot open: {e}"));
         let tolerance = grade::tolerance_for(gpu.format());
-        let results = conform(&expected, &gpu, &ShaderPair::project(), Some(&artifacts), Perceptual::Never);
+        let results = conform(&expected, &gpu, &ShaderPair::project(), Some(&artifacts), FlipPolicy::Never);
         for (e, r) in expected.iter().zip(&results) {
             let c = reference::conditioning(&e.case.frame, tolerance.max_abs);
             let error = r.reference.as_ref().map_or(f32::NAN, |c| c.max_error());

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use std::sync::OnceLock;
 
 use grade::plan::Plan;
-use grade::{conform, Expected, Perceptual, ShaderPair, Verdict};
+use grade::{conform, Expected, FlipPolicy, ShaderPair, Verdict};
 use scene::ShadingModel;
 
 use crate::common::{adapters, root};
@@ -159,7 +159,7 @@ fn a_wrong_shader_is_rejected() {
                 for (g, gpu) in gpus.iter().enumerate() {
                     let adapter = gpu.adapter().to_string();
                     // Verdicts and margins only: no failure images for the hundreds of failing cases.
-                    let result = conform(std::slice::from_ref(&one), gpu, &pair, None, Perceptual::Never).remove(0);
+                    let result = conform(std::slice::from_ref(&one), gpu, &pair, None, FlipPolicy::Never).remove(0);
                     // A NaN or infinite pixel is infinitely wrong (max_error covers finite pixels only).
                     let (error, non_finite, own) = match &result.reference {
                         Some(c) if c.non_finite > 0 => (f32::INFINITY, c.non_finite, c.tolerance.max_abs),
@@ -250,7 +250,7 @@ fn the_other_phong_readings_are_accepted() {
         pair.specialise = false;
         for adapter in &adapters {
             let gpu = gpu::Gpu::open(adapter).unwrap();
-            let results = conform(&phong, &gpu, &pair, Some(&artifacts().join("readings")), Perceptual::OnFailure);
+            let results = conform(&phong, &gpu, &pair, Some(&artifacts().join("readings")), FlipPolicy::OnFailure);
             for r in &results {
                 assert!(r.verdict.passed(), "{adapter}: {} with the {reading} reading: {:?}", r.scene, r.verdict);
             }

@@ -110,7 +110,7 @@ impl ShaderPair {
 
 /// When to compute the perceptual (FLIP) score of a case.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Perceptual {
+pub enum FlipPolicy {
     /// Only for cases that fail: the score and heat map help a reader judge how visible the error is.
     OnFailure,
     /// For every case (reports, the time-vs-error study).
@@ -135,7 +135,7 @@ pub fn conform(
     gpu: &Gpu,
     shaders: &ShaderPair,
     artifacts_dir: Option<&Path>,
-    perceptual: Perceptual,
+    perceptual: FlipPolicy,
 ) -> Vec<CaseResult> {
     let adapter = gpu.adapter().to_string();
     let dir: Option<PathBuf> = artifacts_dir.map(|d| d.join(slug(&adapter)));
@@ -171,7 +171,7 @@ fn judge(
     shaders: &ShaderPair,
     adapter: &str,
     dir: Option<&Path>,
-    perceptual: Perceptual,
+    perceptual: FlipPolicy,
 ) -> CaseResult {
     let (path, source) = shaders.for_model(e.case.model);
     let mut result = CaseResult {
@@ -245,7 +245,7 @@ fn judge(
             None => {}
         }
     }
-    if perceptual == Perceptual::Always || (perceptual == Perceptual::OnFailure && !result.verdict.passed()) {
+    if perceptual == FlipPolicy::Always || (perceptual == FlipPolicy::OnFailure && !result.verdict.passed()) {
         if let Ok(flip) = compare::perceptual(&expected.image, &render.image, &expected.mask) {
             result.perceptual = Some(flip.score);
             if let Some(dir) = dir.filter(|_| !result.verdict.passed()) {

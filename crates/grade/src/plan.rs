@@ -8,7 +8,7 @@ use std::time::Duration;
 use golden::Case;
 use gpu::{AdapterDescription, Gpu};
 
-use crate::{conform, unopened, Expected, GradeError, Perceptual, Report, ShaderPair};
+use crate::{conform, unopened, ConformanceReport, Expected, FlipPolicy, GradeError, ShaderPair};
 
 /// A conformance run, as data.
 #[derive(Clone, Debug)]
@@ -23,7 +23,7 @@ pub struct Plan {
     pub glsl: Vec<(glsl::Profile, ShaderPair)>,
     /// Where failures leave their images (`None`: none written).
     pub artifacts: Option<PathBuf>,
-    pub perceptual: Perceptual,
+    pub perceptual: FlipPolicy,
     /// How long one draw may take before its case is an error (set on each adapter's shared device for
     /// the process; the default is the device's own, `gpu::DRAW_TIMEOUT`).
     pub draw_timeout: Duration,
@@ -43,7 +43,7 @@ impl Plan {
             shaders: ShaderPair::project(),
             glsl,
             artifacts: None,
-            perceptual: Perceptual::OnFailure,
+            perceptual: FlipPolicy::OnFailure,
             draw_timeout: gpu::DRAW_TIMEOUT,
         })
     }
@@ -58,7 +58,7 @@ impl Plan {
     /// gets an error row per case), then one case at a time on every adapter, so peak memory is one
     /// scene's renders whatever the catalog. Errors only when a case's reference cannot be rendered or
     /// its golden read.
-    pub fn run(&self, adapters: &[AdapterDescription]) -> Result<Report, GradeError> {
+    pub fn run(&self, adapters: &[AdapterDescription]) -> Result<ConformanceReport, GradeError> {
         let devices: Vec<(String, Result<Arc<Gpu>, String>)> = adapters
             .iter()
             .map(|a| {
@@ -69,7 +69,7 @@ impl Plan {
                 (a.to_string(), device)
             })
             .collect();
-        let mut report = Report::default();
+        let mut report = ConformanceReport::default();
         for case in &self.cases {
             let expected = Expected::prepare(vec![case.clone()], self.golden.as_deref())?;
             let through = std::iter::once(&self.shaders)

@@ -4,8 +4,9 @@
 use serde::{Deserialize, Serialize};
 
 use crate::matrix::{margin, Margins, Score, MIN_MARGIN, MIN_SCENES};
-use crate::sweep::{Arithmetic, Coordinates, Sweep};
+use crate::sweep::{Coordinates, Sweep};
 use crate::variant::CATALOG_TESSELLATION;
+use reference::Precision;
 
 /// One point of the curve: an image size, tessellation and reference arithmetic, over both models and
 /// every adapter.
@@ -13,7 +14,7 @@ use crate::variant::CATALOG_TESSELLATION;
 pub struct CurvePoint {
     pub side: u32,
     pub tessellation: f64,
-    pub precision: Arithmetic,
+    pub precision: Precision,
     /// Seconds to grade one submission over the catalog, the mean over models and adapters.
     pub seconds: f64,
     /// The largest noise floor over models and adapters, as a fraction of that adapter's tolerance.
@@ -52,12 +53,12 @@ impl CurvePoint {
     }
 }
 
-fn same_point(at: &Coordinates, side: u32, milli: u32, precision: Arithmetic) -> bool {
+fn same_point(at: &Coordinates, side: u32, milli: u32, precision: Precision) -> bool {
     at.side == side && at.tessellation_milli == milli && at.precision == precision
 }
 
 /// The margins at (side, tessellation, precision) on each adapter, both models together.
-pub fn margins_per_adapter(sweep: &Sweep, side: u32, milli: u32, precision: Arithmetic) -> Vec<(String, Margins)> {
+pub fn margins_per_adapter(sweep: &Sweep, side: u32, milli: u32, precision: Precision) -> Vec<(String, Margins)> {
     sweep
         .adapters
         .iter()
@@ -73,13 +74,13 @@ pub fn margins_per_adapter(sweep: &Sweep, side: u32, milli: u32, precision: Arit
 }
 
 /// The margins every adapter keeps at (side, tessellation, precision).
-pub fn margins(sweep: &Sweep, side: u32, milli: u32, precision: Arithmetic) -> Margins {
+pub fn margins(sweep: &Sweep, side: u32, milli: u32, precision: Precision) -> Margins {
     let per: Vec<Margins> = margins_per_adapter(sweep, side, milli, precision).into_iter().map(|(_, m)| m).collect();
     Margins::min_of(&per)
 }
 
 /// The smallest [`CurvePoint::evidence`] at (side, tessellation, precision) and its row.
-fn weakest_evidence(sweep: &Sweep, side: u32, milli: u32, precision: Arithmetic) -> (u64, String) {
+fn weakest_evidence(sweep: &Sweep, side: u32, milli: u32, precision: Precision) -> (u64, String) {
     let mut weakest = (u64::MAX, String::new());
     for m in sweep.matrices.iter().filter(|m| same_point(&m.at, side, milli, precision)) {
         for row in &m.rows {
@@ -136,7 +137,7 @@ pub fn curve(sweep: &Sweep) -> Vec<CurvePoint> {
         }
     }
     let mut flags = vec![false; out.len()];
-    for precision in Arithmetic::ALL {
+    for precision in Precision::ALL {
         let idx: Vec<usize> = (0..out.len()).filter(|&i| out[i].precision == precision).collect();
         let xy: Vec<(f64, f64)> = idx.iter().map(|&i| (out[i].seconds, f64::from(out[i].score.weakest))).collect();
         for (k, front) in pareto(&xy, true).into_iter().enumerate() {
@@ -185,7 +186,7 @@ pub fn pareto(points: &[(f64, f64)], larger_is_better: bool) -> Vec<bool> {
 pub fn chosen_defaults(curve: &[CurvePoint]) -> Option<&CurvePoint> {
     curve
         .iter()
-        .filter(|p| p.precision == Arithmetic::F64 && p.catches_all())
+        .filter(|p| p.precision == Precision::F64 && p.catches_all())
         .min_by(|a, b| a.seconds.total_cmp(&b.seconds))
 }
 
@@ -194,7 +195,7 @@ pub fn chosen_defaults(curve: &[CurvePoint]) -> Option<&CurvePoint> {
 pub fn chosen_visible_defaults(curve: &[CurvePoint]) -> Option<&CurvePoint> {
     curve
         .iter()
-        .filter(|p| p.precision == Arithmetic::F64 && p.catches_all_visibly())
+        .filter(|p| p.precision == Precision::F64 && p.catches_all_visibly())
         .min_by(|a, b| a.seconds.total_cmp(&b.seconds))
 }
 
@@ -247,7 +248,7 @@ pub fn exposures(margins: &Margins) -> Vec<Exposure> {
 }
 
 /// The smallest set of scenes on which every row is caught (margin ≥ [`MIN_MARGIN`] on at least one of
-/// them; [`crate::Report::new`] passes one row per mistake, the minimum over its models), found exactly: every subset of 1, 2, … scenes is tried in turn, and among the smallest that
+/// them; [`crate::Measurement::new`] passes one row per mistake, the minimum over its models), found exactly: every subset of 1, 2, … scenes is tried in turn, and among the smallest that
 /// cover, the one whose weakest row has the largest best margin wins (ties: the first in catalog
 /// order). `None` if some row is caught on no scene at all, or there are no rows.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

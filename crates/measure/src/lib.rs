@@ -29,8 +29,9 @@ pub use error::MeasureError;
 pub use machine::Machine;
 pub use markdown::markdown;
 pub use matrix::{Matrix, MIN_MARGIN, MIN_SCENES};
+pub use reference::Precision;
 pub use skips::{SkipMeasure, SkipSide};
-pub use sweep::{run, Arithmetic, Config, Sweep};
+pub use sweep::{run, Config, Sweep};
 pub use timing::{time_grade, GradeTiming, Submission};
 
 /// The file names [`write()`] writes into its folder.
@@ -41,7 +42,7 @@ pub const QUICK_LIST: &str = "quick-scenes.txt";
 
 /// A measurement and what follows from it: plain data.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Report {
+pub struct Measurement {
     /// The command that made it, as the docs quote it.
     pub command: String,
     pub sweep: Sweep,
@@ -57,14 +58,14 @@ pub struct Report {
     pub skip_repeats: usize,
 }
 
-impl Report {
+impl Measurement {
     /// The curve, the chosen defaults and the quick subset of `sweep`; `timings` and `skips` are added
-    /// later ([`Report::timings`] needs the quick list in the binary; [`skips::measure`] times anew).
-    pub fn new(command: String, sweep: Sweep) -> Report {
+    /// later ([`Measurement::timings`] needs the quick list in the binary; [`skips::measure`] times anew).
+    pub fn new(command: String, sweep: Sweep) -> Measurement {
         let curve = analysis::curve(&sweep);
         let (side, milli) = analysis::catalog_point(&sweep);
-        let quick = quick_subset(&analysis::margins(&sweep, side, milli, Arithmetic::F64).by_mistake());
-        Report { command, sweep, curve, quick, timings: Vec::new(), skips: Vec::new(), skip_repeats: 0 }
+        let quick = quick_subset(&analysis::margins(&sweep, side, milli, Precision::F64).by_mistake());
+        Measurement { command, sweep, curve, quick, timings: Vec::new(), skips: Vec::new(), skip_repeats: 0 }
     }
 
     /// The defaults the curve chooses ([`chosen_defaults`]).
@@ -94,7 +95,7 @@ impl Report {
 /// Writes [`MARKDOWN`], [`PLOT`], [`MATRIX_JSON`] and (when there is a subset) [`QUICK_LIST`] into
 /// `dir`, each atomically; `font`: a TrueType font for the plot's text (none: a plot without text).
 /// Returns the paths written.
-pub fn write(report: &Report, dir: &Path, font: Option<Vec<u8>>) -> Result<Vec<PathBuf>, MeasureError> {
+pub fn write(report: &Measurement, dir: &Path, font: Option<Vec<u8>>) -> Result<Vec<PathBuf>, MeasureError> {
     let text = match font {
         Some(ttf) => plot::register_font(ttf).is_ok(),
         None => false,

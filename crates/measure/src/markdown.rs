@@ -1,11 +1,11 @@
-//! `docs/benchmarks.md`, written from a [`Report`] only: every figure in it is one the run measured.
+//! `docs/benchmarks.md`, written from a [`Measurement`] only: every figure in it is one the run measured.
 
 use std::fmt::Write;
 
 use crate::analysis::{catalog_point, exposures, margins, margins_per_adapter};
 use crate::matrix::{MIN_MARGIN, MIN_SCENES};
-use crate::sweep::Arithmetic;
-use crate::Report;
+use crate::Measurement;
+use reference::Precision;
 
 /// A margin for a table: `∞` for a NaN image, no decimals from 10 on.
 fn m(v: f32) -> String {
@@ -29,7 +29,7 @@ fn factor(f: f64) -> String {
 }
 
 /// The Markdown of `report`; `plot`: the PNG's file name beside it.
-pub fn markdown(report: &Report, plot: &str) -> String {
+pub fn markdown(report: &Measurement, plot: &str) -> String {
     let s = &report.sweep;
     let mut out = String::new();
     let w = &mut out;
@@ -163,7 +163,7 @@ pub fn markdown(report: &Report, plot: &str) -> String {
                     )
                 }
             );
-            let f64_points: Vec<_> = report.curve.iter().filter(|p| p.precision == Arithmetic::F64).collect();
+            let f64_points: Vec<_> = report.curve.iter().filter(|p| p.precision == Precision::F64).collect();
             let (lo, hi) = f64_points
                 .iter()
                 .fold((f32::INFINITY, 0.0f32), |(lo, hi), p| (lo.min(p.score.weakest), hi.max(p.score.weakest)));
@@ -182,7 +182,7 @@ pub fn markdown(report: &Report, plot: &str) -> String {
             }
             let visible = crate::chosen_visible_defaults(&report.curve);
             let catalog = report.curve.iter().find(|p| {
-                p.precision == Arithmetic::F64
+                p.precision == Precision::F64
                     && p.side == catalog_side
                     && (p.tessellation * 1000.0).round() as u32 == catalog_milli
             });
@@ -224,7 +224,7 @@ pub fn markdown(report: &Report, plot: &str) -> String {
             let smaller: Vec<String> = report
                 .curve
                 .iter()
-                .filter(|p| p.precision == Arithmetic::F64 && p.seconds < c.seconds)
+                .filter(|p| p.precision == Precision::F64 && p.seconds < c.seconds)
                 .map(|p| {
                     format!(
                         "{}² × {}: {}/{} caught (weakest {}, {})",
@@ -305,8 +305,8 @@ pub fn markdown(report: &Report, plot: &str) -> String {
          `exposed_by` lists the scenes the catalog promises expose it (≥ {MIN_MARGIN}× on every adapter).\n",
         s.widest_tolerance
     );
-    let per = margins_per_adapter(s, catalog_side, catalog_milli, Arithmetic::F64);
-    let all = margins(s, catalog_side, catalog_milli, Arithmetic::F64);
+    let per = margins_per_adapter(s, catalog_side, catalog_milli, Precision::F64);
+    let all = margins(s, catalog_side, catalog_milli, Precision::F64);
     let exposed = exposures(&all);
     let header: Vec<String> = (0..per.len()).map(|i| format!("`exposed_by` margins on [{i}]")).collect();
     let _ = writeln!(

@@ -3,10 +3,10 @@
 
 use std::fmt::Write;
 
-use crate::Report;
+use crate::Measurement;
 
 /// Appends the section to `w` (nothing when the report has no skip timings).
-pub(crate) fn section(w: &mut String, report: &Report) {
+pub(crate) fn section(w: &mut String, report: &Measurement) {
     if report.skips.is_empty() {
         return;
     }

@@ -9,8 +9,8 @@ use plotters::prelude::*;
 
 use crate::analysis::{CurvePoint, MIN_EVIDENCE};
 use crate::matrix::MIN_MARGIN;
-use crate::sweep::Arithmetic;
 use crate::MeasureError;
+use reference::Precision;
 
 /// The plot's size in pixels.
 pub const SIZE: (u32, u32) = (2100, 620);
@@ -201,7 +201,7 @@ fn panel(
             let mut sizes: Vec<u32> = curve.iter().map(|c| c.side).collect();
             sizes.sort_unstable();
             sizes.dedup();
-            for precision in Arithmetic::ALL {
+            for precision in Precision::ALL {
                 // The Pareto front of this arithmetic, by time.
                 let mine: Vec<&CurvePoint> = curve.iter().filter(|c| c.precision == precision).collect();
                 let xy: Vec<(f64, f64)> = mine.iter().map(|c| (c.seconds, (p.y)(c))).collect();
@@ -210,8 +210,8 @@ fn panel(
                     mine.into_iter().zip(flags).filter(|(_, f)| *f).map(|(c, _)| c).collect();
                 front.sort_by(|a, b| a.seconds.total_cmp(&b.seconds));
                 let style = match precision {
-                    Arithmetic::F64 => RGBColor(0xcc, 0x22, 0x22).stroke_width(2),
-                    Arithmetic::F32 => RGBColor(0x88, 0x88, 0x88).stroke_width(1),
+                    Precision::F64 => RGBColor(0xcc, 0x22, 0x22).stroke_width(2),
+                    Precision::F32 => RGBColor(0x88, 0x88, 0x88).stroke_width(1),
                 };
                 let series = chart
                     .draw_series(LineSeries::new(front.iter().map(|c| (ms(c), clamp((p.y)(c)))), style))
@@ -227,21 +227,21 @@ fn panel(
             }
             for (i, side) in sizes.iter().enumerate() {
                 let c = colour(i);
-                for precision in Arithmetic::ALL {
+                for precision in Precision::ALL {
                     let points: Vec<(f64, f64)> = curve
                         .iter()
                         .filter(|q| q.side == *side && q.precision == precision)
                         .map(|q| (ms(q), clamp((p.y)(q))))
                         .collect();
                     let series = match precision {
-                        Arithmetic::F64 => chart
+                        Precision::F64 => chart
                             .draw_series(points.iter().map(|&xy| Circle::new(xy, 5, c.filled())))
                             .map_err(plot_error)?,
-                        Arithmetic::F32 => chart
+                        Precision::F32 => chart
                             .draw_series(points.iter().map(|&xy| TriangleMarker::new(xy, 5, c.stroke_width(2))))
                             .map_err(plot_error)?,
                     };
-                    if text && precision == Arithmetic::F64 {
+                    if text && precision == Precision::F64 {
                         series.label(format!("{side}²")).legend(move |(x, y)| Circle::new((x + 8, y), 5, c.filled()));
                     }
                 }

@@ -16,35 +16,6 @@ use crate::matrix::{Matrix, Row, MIN_MARGIN};
 use crate::variant::{frame_at, CATALOG_TESSELLATION};
 use crate::MeasureError;
 
-/// The arithmetic of the CPU reference the renders are held to.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Arithmetic {
-    /// f64 shading: the reference the grader uses.
-    F64,
-    /// f32 shading, as a GPU computes.
-    F32,
-}
-
-impl Arithmetic {
-    pub const ALL: [Arithmetic; 2] = [Arithmetic::F64, Arithmetic::F32];
-
-    /// `f64` or `f32`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Arithmetic::F64 => "f64",
-            Arithmetic::F32 => "f32",
-        }
-    }
-
-    fn precision(self) -> Precision {
-        match self {
-            Arithmetic::F64 => Precision::F64,
-            Arithmetic::F32 => Precision::F32,
-        }
-    }
-}
-
 /// What to sweep.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Config {
@@ -53,7 +24,7 @@ pub struct Config {
     /// Factors on the catalog's tessellation (1 = as written; see [`crate::variant::tessellated`]).
     pub tessellations: Vec<f64>,
     /// The reference arithmetics to compare with.
-    pub precisions: Vec<Arithmetic>,
+    pub precisions: Vec<Precision>,
     /// Timed runs of each render and comparison of the project's shader; the median counts.
     pub repeats: usize,
     /// Only these catalog scenes (`None`: all).
@@ -69,7 +40,7 @@ impl Config {
         Config {
             sizes: vec![32, 64, 128, 256, 512],
             tessellations: vec![0.5, 1.0, 2.0],
-            precisions: Arithmetic::ALL.to_vec(),
+            precisions: Precision::ALL.to_vec(),
             repeats: 3,
             scenes: None,
             mistakes: None,
@@ -116,7 +87,7 @@ pub struct Coordinates {
     /// The tessellation factor in thousandths (kept integral so coordinates compare exactly).
     pub tessellation_milli: u32,
     pub model: String,
-    pub precision: Arithmetic,
+    pub precision: Precision,
     pub adapter: String,
 }
 
@@ -187,11 +158,11 @@ struct References {
 fn references(
     frame: &Frame,
     model: ShadingModel,
-    a: Arithmetic,
+    a: Precision,
     repeats: usize,
     what: &str,
 ) -> Result<References, MeasureError> {
-    let options = Options { precision: a.precision(), ..Options::new(model) };
+    let options = Options { precision: a, ..Options::new(model) };
     let error = |source| MeasureError::Reference { what: what.to_string(), source };
     let (first, seconds) = timed(repeats, || reference::render(frame, &options)).map_err(error)?;
     Ok(References { expected: judge::Expected::new(first, options), seconds })
@@ -272,7 +243,7 @@ pub fn run(config: &Config, gpus: &[Arc<Gpu>], progress: &dyn Fn(&str)) -> Resul
                 let specialisation = Some(frame.specialisation());
                 for model in ShadingModel::ALL {
                     let what = format!("{name} {} at {side}² × {factor}", model.name());
-                    let refs: Vec<(Arithmetic, References)> = config
+                    let refs: Vec<(Precision, References)> = config
                         .precisions
                         .iter()
                         .map(|&a| Ok((a, references(&frame, model, a, config.repeats, &what)?)))

@@ -2,7 +2,7 @@
 //! the matrix, the curve, the quick subset and the written report hold what the renders say. Without
 //! an adapter it prints one line and passes, unless `SHADECHECK_REQUIRE_GPU=1`.
 
-use measure::{Arithmetic, Config, Report};
+use measure::{Config, Measurement, Precision};
 
 #[test]
 fn a_tiny_sweep_measures_catches_and_writes() {
@@ -14,7 +14,7 @@ fn a_tiny_sweep_measures_catches_and_writes() {
     let config = Config {
         sizes: vec![32, 48],
         tessellations: vec![1.0],
-        precisions: Arithmetic::ALL.to_vec(),
+        precisions: Precision::ALL.to_vec(),
         repeats: 1,
         scenes: Some(vec!["ambient-only".into(), "non-uniform-scale".into()]),
         mistakes: Some(vec!["normal-by-modelview".into(), "ambient-missing".into()]),
@@ -41,7 +41,7 @@ fn a_tiny_sweep_measures_catches_and_writes() {
         let ambient = row("ambient-missing");
         assert!(ambient.iter().all(|&v| v >= 10.0), "{:?}: {ambient:?}", m.at);
     }
-    let report = Report::new("test".into(), sweep);
+    let report = Measurement::new("test".into(), sweep);
     // Four rows (two mistakes × two models); normal-by-modelview is caught on one of the two scenes only,
     // so no point catches everything twice.
     for c in &report.curve {

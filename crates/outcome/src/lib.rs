@@ -1,5 +1,5 @@
 //! What judging produces, as plain serializable data, and every text a student reads: the conformance
-//! run's rows ([`CaseResult`], [`Verdict`], [`Report`]), a graded submission ([`Graded`] and its
+//! run's rows ([`CaseResult`], [`Verdict`], [`ConformanceReport`]), a graded submission ([`Graded`] and its
 //! [`SceneResult`]s), the process exit codes ([`Exit`]), and [`Message`]s (a Fluent identifier and its
 //! arguments) with their translations (`locales/<lang>/*.ftl`, rendered by [`Localizer`]).
 //!
@@ -17,4 +17,4 @@ pub use graded::{
     Skipped, Stage, Status, Text, SCHEMA_VERSION,
 };
 pub use message::{sci, Arg, Lang, Localizer, Message};
-pub use verdict::{CaseResult, Report, Verdict};
+pub use verdict::{CaseResult, ConformanceReport, Verdict};

@@ -54,7 +54,7 @@ pub struct CaseResult {
     pub golden: Option<Comparison>,
     pub verdict: Verdict,
     /// NVIDIA FLIP of the GPU render against the reference (mean, 99th percentile), computed for
-    /// failures and on request (`grade::Perceptual`): at ~0.25 s per 256² image it would dominate
+    /// failures and on request (`grade::FlipPolicy`): at ~0.25 s per 256² image it would dominate
     /// a conformance run of cases that pass.
     pub perceptual: Option<PerceptualScore>,
     /// Expected/actual/diff images written on failure.
@@ -70,7 +70,7 @@ pub struct CaseResult {
 
 /// Every case of a run.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Report {
+pub struct ConformanceReport {
     pub results: Vec<CaseResult>,
 }
 
@@ -85,7 +85,7 @@ fn shader_label(path: &str) -> String {
     }
 }
 
-impl Report {
+impl ConformanceReport {
     /// True when every case passed (and there was at least one).
     pub fn passed(&self) -> bool {
         !self.results.is_empty() && self.results.iter().all(|r| r.verdict.passed())
@@ -208,12 +208,13 @@ mod tests {
 
     #[test]
     fn a_report_survives_json_unchanged() {
-        let report =
-            Report { results: vec![result(Verdict::Pass), result(Verdict::Fail { reason: "over tolerance".into() })] };
+        let report = ConformanceReport {
+            results: vec![result(Verdict::Pass), result(Verdict::Fail { reason: "over tolerance".into() })],
+        };
         let text = serde_json::to_string(&report).unwrap();
-        assert_eq!(serde_json::from_str::<Report>(&text).unwrap(), report);
+        assert_eq!(serde_json::from_str::<ConformanceReport>(&text).unwrap(), report);
         assert!(!report.passed());
-        assert!(!Report::default().passed(), "an empty run proves nothing and does not pass");
+        assert!(!ConformanceReport::default().passed(), "an empty run proves nothing and does not pass");
     }
 
     #[test]
@@ -223,7 +224,7 @@ mod tests {
             r.reference = None;
             r
         };
-        let report = Report { results: vec![error(), error(), error()] };
+        let report = ConformanceReport { results: vec![error(), error(), error()] };
         let table = report.table();
         assert_eq!(table.matches("expected global item").count(), 1, "{table}");
         assert!(table.contains("3 cases (directional-one phong on vulkan/llvmpipe …)"), "{table}");
@@ -243,7 +244,7 @@ mod tests {
         assert_eq!((comparison.over_tolerance, comparison.exempt_differing), (0, 1));
         let mut r = result(Verdict::Fail { reason: format!("against the CPU reference: {comparison}") });
         r.reference = Some(comparison);
-        let table = Report { results: vec![r] }.table();
+        let table = ConformanceReport { results: vec![r] }.table();
         assert!(table.contains("ex.diff"), "{table}");
         let row = table.lines().find(|l| l.starts_with("directional-one")).unwrap();
         let cells: Vec<&str> = row.split_whitespace().collect();
@@ -253,7 +254,7 @@ mod tests {
 
     #[test]
     fn the_table_names_the_adapter_and_explains_failures() {
-        let report = Report { results: vec![result(Verdict::Fail { reason: "blue off by 0.05".into() })] };
+        let report = ConformanceReport { results: vec![result(Verdict::Fail { reason: "blue off by 0.05".into() })] };
         let table = report.table();
         assert!(table.contains("vulkan/llvmpipe") && table.contains("FAIL") && table.contains("5.00e-2"), "{table}");
         assert!(table.contains("blue off by 0.05") && table.contains("0 of 1 cases passed"), "{table}");

@@ -48,13 +48,27 @@ pub fn readings(model: ShadingModel) -> &'static [PhongNormal] {
 /// The arithmetic of the shading stage: `lighting` instantiated with glam's `DVec3` (f64) or `Vec3`
 /// (f32), per-vertex values and interpolation included. Rasterization (vertex positions, coverage,
 /// depth, barycentrics) is always f64, so both precisions pick the same pixels.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, PartialOrd, Ord, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Precision {
     /// f64: the reference.
     #[default]
     F64,
     /// f32, like a GPU's shader arithmetic (without its fused multiply-adds): for the time-vs-error study.
     F32,
+}
+
+impl Precision {
+    /// Both, the reference's first.
+    pub const ALL: [Precision; 2] = [Precision::F64, Precision::F32];
+
+    /// `f64` or `f32`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Precision::F64 => "f64",
+            Precision::F32 => "f32",
+        }
+    }
 }
 
 /// The options of [`crate::render`]. [`Options::new`] gives the defaults.
