@@ -11,6 +11,11 @@ use super::render::{models, read_shader};
 use super::{filter_note, ConformArgs};
 
 pub(crate) fn conform(args: ConformArgs) -> Result<Exit> {
+    // At most a day: beyond it the seconds are no longer a time (Duration would overflow).
+    let timeout = args.timeout;
+    if !(timeout.is_finite() && timeout > 0.0 && timeout <= 86_400.0) {
+        anyhow::bail!("--timeout must be a number of seconds above 0 and at most 86400, not {timeout}");
+    }
     let adapters = gpu::adapters();
     if adapters.is_empty() {
         anyhow::bail!("no GPU adapter found{}: nothing to conform", filter_note());
@@ -22,9 +27,6 @@ pub(crate) fn conform(args: ConformArgs) -> Result<Exit> {
         println!("no golden/ folder here and no --golden: renders are held to the CPU reference only");
     }
     let artifacts = artifacts.as_path();
-    if !(timeout.is_finite() && timeout > 0.0) {
-        anyhow::bail!("--timeout must be a positive number of seconds, not {timeout}");
-    }
     // Found before the run, not after it: an unwritable --json, an artifacts folder that is not ours.
     if let Some(path) = json.as_deref() {
         framebuffer::check_writable(path)?;

@@ -117,9 +117,34 @@ fn lang(asked: Option<&str>) -> Result<Lang> {
     Ok(Lang::from_env())
 }
 
+/// The longest `--timeout` accepted: a day. Far beyond any submission, and small enough to be a time.
+const MAX_TIMEOUT_S: f64 = 86_400.0;
+/// The `--memory-mb` range: below 1 GiB the GPU driver itself cannot start in the worker (a crash that
+/// would be blamed on the shader); above 16 TiB the byte count no longer means anything.
+const MEMORY_MB: std::ops::RangeInclusive<u64> = 1024..=(1 << 24);
+/// The `--max-bytes` range: a shader is a few KB; naga is never given more than
+/// `shaders::MAX_SOURCE_BYTES` anyway, and a larger read limit only costs memory.
+const MAX_BYTES: std::ops::RangeInclusive<u64> = 1..=(64 << 20);
+
 fn options(args: &GradeArgs) -> Result<GradeOptions> {
-    if !(args.timeout.is_finite() && args.timeout > 0.0) {
-        bail!("--timeout must be a positive number of seconds, not {}", args.timeout);
+    // Every number is held to its range here, before anything runs: an instructor's slip is the tool's
+    // failure (exit 3) with the option and the range, never a panic, a wrapped value or a student's fault.
+    if !(args.timeout.is_finite() && args.timeout > 0.0 && args.timeout <= MAX_TIMEOUT_S) {
+        bail!("--timeout must be a number of seconds above 0 and at most {MAX_TIMEOUT_S}, not {}", args.timeout);
+    }
+    if !MEMORY_MB.contains(&args.memory_mb) {
+        bail!("--memory-mb must be between {} and {} MiB, not {}", MEMORY_MB.start(), MEMORY_MB.end(), args.memory_mb);
+    }
+    if !MAX_BYTES.contains(&args.max_bytes) {
+        bail!(
+            "--max-bytes must be between {} and {} bytes, not {}",
+            MAX_BYTES.start(),
+            MAX_BYTES.end(),
+            args.max_bytes
+        );
+    }
+    if args.jobs == Some(0) {
+        bail!("--jobs must be at least 1");
     }
     let exe = std::env::current_exe()?;
     let rubric = match &args.rubric {
@@ -127,7 +152,7 @@ fn options(args: &GradeArgs) -> Result<GradeOptions> {
         None => Rubric::default(),
     };
     let limits = Limits { wall: Duration::from_secs_f64(args.timeout), memory_bytes: args.memory_mb << 20 };
-    Ok(GradeOptions {
+    let options = GradeOptions {
         expect: args.expect.map(Into::into),
         scenes: args.scenes.clone().map_or(SceneSource::Builtin, SceneSource::Dir),
         only_scenes: if args.quick { grade::quick::scenes() } else { args.only.clone() },
@@ -141,19 +166,30 @@ fn options(args: &GradeArgs) -> Result<GradeOptions> {
         lang: lang(args.lang.as_deref())?,
         max_bytes: args.max_bytes,
         isolation: if args.in_process { Isolation::InProcess } else { Isolation::Worker { exe, limits } },
-    })
+    };
+    options.check().map_err(anyhow::Error::msg)?;
+    Ok(options)
 }
 
 pub(crate) fn grade(args: GradeArgs) -> Result<Exit> {
-    if let Some(json) = &args.json {
-        framebuffer::check_writable(json)?;
+    // Every output checked before any work: writable, and neither an input nor another output.
+    let outputs: Vec<(&str, &std::path::Path)> = [("--json", args.json.as_deref()), ("--out", args.out.as_deref())]
+        .into_iter()
+        .filter_map(|(o, p)| Some((o, p?)))
+        .collect();
+    let mut inputs = vec![args.path.as_path()];
+    inputs.extend(args.rubric.as_deref());
+    framebuffer::check_outputs(&inputs, &outputs)?;
+    for (_, path) in &outputs {
+        framebuffer::check_writable(path)?;
     }
     if args.path.is_dir() {
         return grade_class(args);
     }
     let mut options = options(&args)?;
+    // Held until the report is written: a second run into the folder is refused, not interleaved.
+    let _held = args.report.as_deref().map(report::lock_report_dir).transpose()?;
     if let Some(dir) = &args.report {
-        report::claim_report_dir(dir)?;
         options.images = Some(dir.join("images"));
         options.all_images = true;
     }
@@ -231,7 +267,9 @@ fn grade_class(args: GradeArgs) -> Result<Exit> {
     // A class's pages show the images of each student's worst failures; every scene's numbers.
     let out = args.report.clone().unwrap_or_else(|| PathBuf::from("grades"));
     let options = GradeOptions { max_images: Some(CLASS_IMAGES), cache: Some(out.join(".cache")), ..options(&args)? };
-    report::claim_report_dir(&out)?;
+    // Held for the whole run (grading, then the gradebook): a second run into the folder is refused
+    // at once, instead of seeing this one's half-written files or overwriting its gradebook.
+    let _held = report::lock_report_dir(&out)?;
     let entries = grader::batch::shard(grader::batch::discover(&args.path).map_err(anyhow::Error::msg)?, args.shard);
     if entries.is_empty() {
         bail!("{}: no submission found (a .wgsl file or a folder per student)", args.path.display());
@@ -239,11 +277,12 @@ fn grade_class(args: GradeArgs) -> Result<Exit> {
     // One more worker than cores: each spends part of its time starting up and waiting on readbacks
     // (`cargo bench --bench grade` on 2 cores, a class of 50: 16.0 s with 2 jobs, 14.2 s with 3).
     let jobs = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(2, |n| n.get()) + 1);
+    // One identity per submission for every file it owns: its images under `images/<id>`, its page
+    // under `students/<id>` (`write_gradebook` names the pages with the same function, over the same
+    // students in the same order), so two names that sanitise alike never share a folder.
     let images = out.join("images");
-    let images_for = |e: &grader::batch::Entry| {
-        let model = e.expect.map_or("any", |m| m.name());
-        Some(images.join(report::sanitise_name(&format!("{}-{model}", e.student))))
-    };
+    let ids = report::unique_names(&entries.iter().map(|e| e.student.clone()).collect::<Vec<_>>());
+    let images_for = |k: usize, _: &grader::batch::Entry| Some(images.join(&ids[k]));
     let bar = progress_bar(entries.len());
     let progress = |done: usize, total: usize, g: &Graded| match &bar {
         Some(bar) => {
@@ -294,10 +333,11 @@ fn progress_bar(total: usize) -> Option<indicatif::ProgressBar> {
 
 /// `merge`: joins the gradebooks of shards into one.
 pub(crate) fn merge(out: &std::path::Path, shards: &[PathBuf]) -> Result<Exit> {
+    let _held = report::lock_report_dir(out)?;
     let graded = report::merge_gradebooks(shards)?;
     let book = report::write_gradebook(&graded, out)?;
     println!(
-        "{} submissions from {} shards; wrote {} and {}",
+        "{} rows from {} shards; wrote {} and {}",
         graded.len(),
         shards.len(),
         book.csv.display(),

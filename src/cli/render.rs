@@ -22,9 +22,12 @@ pub(crate) fn render_one(
     shader: Option<&Path>,
     out: &Path,
 ) -> Result<Exit> {
-    let frame = Scene::load(scene_path)?.frame()?;
-    // A path that cannot be written is found before the render, not after it.
+    // A path that cannot be written, or names an input, is found before anything is read or rendered.
+    let mut inputs = vec![scene_path];
+    inputs.extend(shader);
+    framebuffer::check_outputs(&inputs, &[("--out", out)])?;
     framebuffer::check_writable(out)?;
+    let frame = Scene::load(scene_path)?.frame()?;
     let started = Instant::now();
     let image = if on_gpu {
         let gpu = first_gpu()?;

@@ -37,6 +37,8 @@ fn every_kept_hostile_shader_is_rejected_with_its_place() {
         ("latin1.wgsl", ":2:11:", "not UTF-8"),
         ("loop-forever.wgsl", ":101:5:", "this loop never ends"),
         ("material-const.wgsl", ":", "declared as a `const`"),
+        // Valid WGSL that the contract allows, but no pipeline could be built from it: the student's.
+        ("override-without-value.wgsl", ":40:1:", "`override MAX_LIGHTS` has no value"),
         ("shininess-u32.wgsl", ":", "must be `f32`, not `u32`"),
     ];
     for (name, at, phrase) in cases {

@@ -14,6 +14,7 @@ mod golden_repair;
 mod goldens;
 mod grade_cli;
 mod hostile;
+mod integrity;
 mod output_paths;
 mod quick;
 mod specialisation_gpu;

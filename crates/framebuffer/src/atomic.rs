@@ -63,6 +63,30 @@ pub fn check_writable(path: &Path) -> Result<(), IoError> {
     Ok(())
 }
 
+/// Refuses a run whose outputs would replace one of its inputs or one another (`grade x.wgsl --json
+/// x.wgsl`, `--out a --json a`): `outputs` are (option, path), `inputs` the files the run reads. Paths
+/// are compared as the files they name (folders resolved, so `./x` and `x` are one), before anything runs.
+pub fn check_outputs(inputs: &[&Path], outputs: &[(&str, &Path)]) -> Result<(), IoError> {
+    let key = |p: &Path| -> std::path::PathBuf {
+        let dir = parent(p).unwrap_or(Path::new("."));
+        let dir = std::fs::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf());
+        dir.join(p.file_name().unwrap_or_default())
+    };
+    for (k, (option, out)) in outputs.iter().enumerate() {
+        if let Some(input) = inputs.iter().find(|i| key(i) == key(out)) {
+            return Err(IoError::OutputIsInput { option: option.to_string(), path: input.to_path_buf() });
+        }
+        if let Some((other, _)) = outputs[..k].iter().find(|(_, o)| key(o) == key(out)) {
+            return Err(IoError::OutputTwice {
+                first: other.to_string(),
+                second: option.to_string(),
+                path: out.to_path_buf(),
+            });
+        }
+    }
+    Ok(())
+}
+
 /// `path`'s folder, or `None` for a bare file name (the working directory).
 fn parent(path: &Path) -> Option<&Path> {
     path.parent().filter(|d| !d.as_os_str().is_empty())
@@ -124,6 +148,23 @@ pub(crate) fn scratch(name: &str) -> std::path::PathBuf {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_output_may_not_replace_an_input_or_another_output() {
+        let dir = scratch("outputs");
+        let input = dir.join("x.wgsl");
+        std::fs::write(&input, b"fn f() {}").unwrap();
+        let same = dir.join(".").join("x.wgsl");
+        let err = check_outputs(&[&input], &[("--json", &same)]).unwrap_err();
+        assert!(matches!(err, IoError::OutputIsInput { .. }) && err.to_string().starts_with("--json "), "{err}");
+        let (a, b) = (dir.join("a.json"), dir.join("sub/../a.json"));
+        std::fs::create_dir_all(dir.join("sub")).unwrap();
+        let err = check_outputs(&[&input], &[("--out", &a), ("--json", &b)]).unwrap_err();
+        assert!(err.to_string().contains("--out and --json both name"), "{err}");
+        check_outputs(&[&input], &[("--out", &a), ("--json", &dir.join("b.json"))]).unwrap();
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
     use std::path::PathBuf;
 
     fn names(dir: &Path) -> Vec<String> {

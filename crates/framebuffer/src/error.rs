@@ -35,6 +35,15 @@ pub enum IoError {
              (or delete this one if it is an old shadecheck folder)"
     )]
     ForeignDir { dir: PathBuf, marker: String },
+    /// An output path that names one of the run's inputs.
+    #[error("{option} {path} would replace the input {path}: name another file")]
+    OutputIsInput { option: String, path: PathBuf },
+    /// Two outputs of one run that name the same file.
+    #[error("{first} and {second} both name {path}: one would replace the other; name two files")]
+    OutputTwice { first: String, second: String, path: PathBuf },
+    /// An output folder another run holds ([`crate::claim_dir_locked`]).
+    #[error("{dir} is being written by another shadecheck run: wait for it to finish, or choose another folder")]
+    Busy { dir: PathBuf },
     /// An output folder that is a file or something else.
     #[error("{path} is not a folder; name a new or empty folder instead")]
     NotAFolder { path: PathBuf },

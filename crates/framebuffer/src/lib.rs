@@ -19,11 +19,11 @@ mod owned_dir;
 mod png;
 mod temporary;
 
-pub use crate::atomic::{check_writable, write_atomic};
+pub use crate::atomic::{check_outputs, check_writable, write_atomic};
 pub use crate::error::IoError;
 pub use crate::format::TargetFormat;
 pub use crate::image::Image;
 pub use crate::mask::{Exemption, Mask};
-pub use crate::owned_dir::claim_dir;
+pub use crate::owned_dir::{claim_dir, claim_dir_locked, DirLock};
 pub use crate::png::{encode_rgba16_png, read_mask_png, read_rgba16_png, write_mask_png, write_rgba16_png};
 pub use crate::temporary::{stale_temporaries, Temporary};

@@ -34,6 +34,48 @@ pub fn claim_dir(dir: &Path, marker: &str, note: &str) -> Result<(), IoError> {
     write_atomic(&marker_path, note.as_bytes())
 }
 
+/// An output folder held for one run: while it lives, no other run can claim the folder with
+/// [`claim_dir_locked`] (an advisory `flock` on the folder itself, released by the kernel when the
+/// process ends however it ends, so a killed run never leaves the folder locked).
+#[derive(Debug)]
+pub struct DirLock {
+    _folder: std::fs::File,
+}
+
+/// [`claim_dir`] for a whole run: locks `dir` first (creating it if missing), then claims it, so a
+/// second run into the same folder is told plainly that another holds it ([`IoError::Busy`]) instead of
+/// finding the first one's half-written files and calling the folder foreign. Keep the lock for as long
+/// as the run writes there.
+pub fn claim_dir_locked(dir: &Path, marker: &str, note: &str) -> Result<DirLock, IoError> {
+    match std::fs::metadata(dir) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            std::fs::create_dir_all(dir).map_err(|e| IoError::write(dir, e))?;
+        }
+        Err(e) => return Err(IoError::write(dir, e)),
+        Ok(m) if !m.is_dir() => return Err(IoError::NotAFolder { path: dir.to_path_buf() }),
+        Ok(_) => {}
+    }
+    let folder = std::fs::File::open(dir).map_err(|source| IoError::Io { path: dir.to_path_buf(), source })?;
+    lock(&folder).map_err(|e| match e.kind() {
+        std::io::ErrorKind::WouldBlock => IoError::Busy { dir: dir.to_path_buf() },
+        _ => IoError::Io { path: dir.to_path_buf(), source: e },
+    })?;
+    claim_dir(dir, marker, note)?;
+    Ok(DirLock { _folder: folder })
+}
+
+/// An exclusive, non-blocking advisory lock on `file` (a folder opened for reading).
+fn lock(file: &std::fs::File) -> std::io::Result<()> {
+    use std::os::fd::AsRawFd;
+    // SAFETY: flock takes a file descriptor this `File` owns for the call's duration; no memory is shared.
+    let status = unsafe { libc::flock(file.as_raw_fd(), libc::LOCK_EX | libc::LOCK_NB) };
+    if status == 0 {
+        Ok(())
+    } else {
+        Err(std::io::Error::last_os_error())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -54,6 +96,21 @@ mod tests {
         std::fs::create_dir(&empty).unwrap();
         claim_dir(&empty, MARK, "note").unwrap();
         assert!(empty.join(MARK).is_file());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_locked_folder_is_busy_for_a_second_run_even_beside_the_first_runs_temporaries() {
+        let dir = scratch("locked");
+        let out = dir.join("report");
+        let first = claim_dir_locked(&out, MARK, "note").unwrap();
+        // What the first run is in the middle of writing: a second run must not call it foreign.
+        std::fs::write(out.join(format!("{MARK}.4242.tmp")), b"half").unwrap();
+        let busy = claim_dir_locked(&out, MARK, "note").unwrap_err();
+        assert!(matches!(busy, IoError::Busy { .. }), "{busy:?}");
+        assert!(busy.to_string().contains("another shadecheck run"), "{busy}");
+        drop(first);
+        claim_dir_locked(&out, MARK, "note").expect("free again once the first run is over");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 

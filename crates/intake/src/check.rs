@@ -56,6 +56,7 @@ fn lint_message(file: &str, p: &shaders::LintProblem) -> Message {
         P::PrivateMemoryTooLarge { variable, bytes, limit, .. } => {
             message.arg("variable", variable.as_str()).arg("bytes", bytes.to_string()).arg("limit", limit.to_string())
         }
+        P::OverrideWithoutValue { name, .. } => message.arg("name", name.as_str()),
     }
 }
 

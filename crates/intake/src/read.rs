@@ -37,7 +37,7 @@ pub fn read_submission(path: &Path, max_bytes: u64, model: &str, lang: Lang) -> 
     }
     let mut bytes = Vec::new();
     std::fs::File::open(path)
-        .and_then(|f| f.take(max_bytes + 1).read_to_end(&mut bytes))
+        .and_then(|f| f.take(max_bytes.saturating_add(1)).read_to_end(&mut bytes))
         .map_err(|e| reject(Message::new("read-not-found").arg("file", file.as_str()).arg("reason", e.to_string())))?;
     if bytes.len() as u64 > max_bytes {
         // It grew while we read it.

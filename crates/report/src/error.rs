@@ -47,6 +47,26 @@ pub enum ReportError {
         /// … and the one this build reads ([`outcome::SCHEMA_VERSION`]).
         expected: u32,
     },
+    /// The same row (student, model, file) in two shards, or twice in one: a merge would drop one grade.
+    #[error(
+        "{student} ({model}, {file}) is graded in both {first} and {second}: a merge keeps every row once, \
+         so it cannot choose; grade each submission in one shard only (re-run the shard that is stale)",
+        first = .first.display(),
+        second = .second.display(),
+        model = if .model.is_empty() { "any model" } else { .model.as_str() }
+    )]
+    DuplicateRow {
+        /// The student.
+        student: String,
+        /// The model the row was graded for (empty: judged as the model its images matched).
+        model: String,
+        /// The submission's file.
+        file: String,
+        /// The first gradebook that holds the row …
+        first: PathBuf,
+        /// … and the second.
+        second: PathBuf,
+    },
     /// Serializing the gradebook failed (not expected for well-formed data).
     #[error("cannot serialize the gradebook: {0}")]
     Serialize(#[source] serde_json::Error),

@@ -92,15 +92,32 @@ pub fn read_gradebook(path: &Path) -> Result<Vec<Graded>, ReportError> {
     serde_json::from_str(&text).map_err(|source| ReportError::Parse { path: file, source })
 }
 
-/// Joins the gradebooks of shards (each path a `gradebook.json` or a folder holding one): one entry per
-/// student, sorted by student name. A student in several shards keeps the entry of the last path given
-/// (a shard re-run after the first supersedes it).
+/// What identifies a row of a gradebook: the student, the model the submission was graded for (a
+/// student's folder may hold `phong.wgsl` and `gouraud.wgsl`, two rows) and the file.
+fn row_key(g: &Graded) -> (String, String, String) {
+    (g.student.clone(), g.expected_model.clone().unwrap_or_default(), g.file.clone())
+}
+
+/// Joins the gradebooks of shards (each path a `gradebook.json` or a folder holding one): every row of
+/// every shard, sorted by student, model and file. A row is the (student, model, file) it grades; one
+/// that appears twice — in two shards, or twice in one — is refused with [`ReportError::DuplicateRow`]
+/// naming both places, since keeping either would silently drop a grade (re-grade the shard instead).
 pub fn merge_gradebooks(paths: &[PathBuf]) -> Result<Vec<Graded>, ReportError> {
-    let mut by_student: BTreeMap<String, Graded> = BTreeMap::new();
+    let mut rows: BTreeMap<(String, String, String), (Graded, PathBuf)> = BTreeMap::new();
     for path in paths {
         for graded in read_gradebook(path)? {
-            by_student.insert(graded.student.clone(), graded);
+            let key = row_key(&graded);
+            if let Some((_, first)) = rows.get(&key) {
+                return Err(ReportError::DuplicateRow {
+                    student: key.0,
+                    model: key.1,
+                    file: key.2,
+                    first: first.clone(),
+                    second: path.clone(),
+                });
+            }
+            rows.insert(key, (graded, path.clone()));
         }
     }
-    Ok(by_student.into_values().collect())
+    Ok(rows.into_values().map(|(g, _)| g).collect())
 }

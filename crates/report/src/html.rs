@@ -37,6 +37,13 @@ pub fn claim_report_dir(dir: &Path) -> Result<(), ReportError> {
     Ok(framebuffer::claim_dir(dir, REPORT_MARKER, note)?)
 }
 
+/// [`claim_report_dir`] for a whole run, holding the folder until the lock is dropped: a second run
+/// into it is refused with a message saying another run holds it.
+pub fn lock_report_dir(dir: &Path) -> Result<framebuffer::DirLock, ReportError> {
+    let note = "shadecheck writes grading reports (index.html, gradebooks) here and may overwrite them.\n";
+    Ok(framebuffer::claim_dir_locked(dir, REPORT_MARKER, note)?)
+}
+
 /// Writes the report of `graded` to `dir/index.html` (atomically, in a folder claimed by
 /// [`claim_report_dir`]) and returns that path. Images that cannot be read are shown as such, with the
 /// reason; they do not stop the report.

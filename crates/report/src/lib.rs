@@ -48,7 +48,7 @@ pub use crate::gradebook::{
     STUDENTS_DIR,
 };
 pub use crate::gradescope::gradescope;
-pub use crate::html::{claim_report_dir, html_report, write_html_report, REPORT_MARKER, REPORT_PAGE};
+pub use crate::html::{claim_report_dir, html_report, lock_report_dir, write_html_report, REPORT_MARKER, REPORT_PAGE};
 pub use crate::junit::junit;
 pub use crate::names::{sanitise_name, unique_names, EMPTY_NAME, MAX_NAME_BYTES};
 pub use crate::prairielearn::{prairielearn, IMAGE_BUDGET as PRAIRIELEARN_IMAGE_BUDGET};

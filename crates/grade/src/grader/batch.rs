@@ -167,12 +167,13 @@ pub fn shard(entries: Vec<Entry>, shard: Option<Shard>) -> Vec<Entry> {
 }
 
 /// Grades `entries` with up to `jobs` at a time; `progress(done, total, graded)` after each. Results are
-/// in the order of `entries`. `images_for(entry)` names the folder each submission's images go to.
+/// in the order of `entries`. `images_for(k, entry)` names the folder the images of `entries[k]` go to:
+/// one of its own, since two submissions sharing one would show each other's renders.
 pub fn grade_all(
     entries: &[Entry],
     options: &GradeOptions,
     jobs: usize,
-    images_for: &(dyn Fn(&Entry) -> Option<PathBuf> + Sync),
+    images_for: &(dyn Fn(usize, &Entry) -> Option<PathBuf> + Sync),
     progress: &(dyn Fn(usize, usize, &Graded) + Sync),
 ) -> Vec<Graded> {
     let next = AtomicUsize::new(0);
@@ -183,7 +184,7 @@ pub fn grade_all(
             scope.spawn(|| loop {
                 let k = next.fetch_add(1, Ordering::SeqCst);
                 let Some(entry) = entries.get(k) else { break };
-                let graded = grade_entry(entry, options, images_for(entry));
+                let graded = grade_entry(entry, options, images_for(k, entry));
                 let n = done.fetch_add(1, Ordering::SeqCst) + 1;
                 progress(n, entries.len(), &graded);
                 results.lock().unwrap_or_else(|p| p.into_inner())[k] = Some(graded);

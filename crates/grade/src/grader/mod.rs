@@ -127,11 +127,9 @@ pub fn grade_file(path: &Path, student: &str, options: &GradeOptions) -> Graded 
     grade_source(&header, submission, options, started)
 }
 
-/// The points the catalog is worth under `options`' rubric (as the model asked for, else Phong),
-/// counted from the scene file names alone.
-pub fn max_score(options: &GradeOptions) -> f64 {
-    let model = options.expect.unwrap_or(scene::ShadingModel::Phong);
-    let names: Vec<String> = match &options.scenes {
+/// The scene names of `source`, from the file names alone (nothing is loaded).
+pub fn catalog_names(source: &SceneSource) -> Vec<String> {
+    let mut names: Vec<String> = match source {
         SceneSource::Builtin => scene::BUILTIN_FILES
             .iter()
             .filter_map(|(path, _)| path.strip_prefix("scenes/")?.strip_suffix(".toml").map(String::from))
@@ -145,6 +143,39 @@ pub fn max_score(options: &GradeOptions) -> f64 {
             })
             .unwrap_or_default(),
     };
+    names.sort();
+    names
+}
+
+impl GradeOptions {
+    /// The instructor's choices held to the catalog before anything is graded: every `only_scenes`
+    /// name and every scene the rubric names must be a scene of it. `Err` says which, and the
+    /// catalog's names — the tool's failure (an instructor's typo), never a student's.
+    pub fn check(&self) -> Result<(), String> {
+        let names = catalog_names(&self.scenes);
+        let list = || names.join(", ");
+        let unknown: Vec<&String> = self.only_scenes.iter().filter(|s| !names.contains(s)).collect();
+        if !unknown.is_empty() {
+            let unknown: Vec<&str> = unknown.iter().map(|s| s.as_str()).collect();
+            return Err(format!("--scene {}: not in the catalog; its scenes are {}", unknown.join(", "), list()));
+        }
+        let unknown = self.rubric.unknown_scenes(&names);
+        if !unknown.is_empty() {
+            return Err(format!(
+                "the rubric names {}, not in the catalog; its scenes are {}",
+                unknown.join(", "),
+                list()
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The points the catalog is worth under `options`' rubric (as the model asked for, else Phong),
+/// counted from the scene file names alone.
+pub fn max_score(options: &GradeOptions) -> f64 {
+    let model = options.expect.unwrap_or(scene::ShadingModel::Phong);
+    let names = catalog_names(&options.scenes);
     names
         .iter()
         .filter(|n| options.only_scenes.is_empty() || options.only_scenes.contains(n))

@@ -29,6 +29,13 @@ pub struct Rubric {
     pub phong: BTreeMap<String, f64>,
 }
 
+/// The most points one scene may be worth: far above any course's scale, and small enough that a
+/// catalog's sum stays finite and exact in every report (a rubric of 1e308 summed to infinity).
+pub const MAX_POINTS: f64 = 1e6;
+
+/// The largest rubric file read: a rubric is a few lines; this keeps `/dev/zero` from costing memory.
+const MAX_RUBRIC_BYTES: u64 = 1 << 20;
+
 fn one() -> f64 {
     1.0
 }
@@ -49,8 +56,16 @@ impl Rubric {
         per_model.get(scene).or_else(|| self.scenes.get(scene)).copied().unwrap_or(self.default)
     }
 
-    /// Reads a rubric; errors name the file, the line and what is wrong.
+    /// Reads a rubric; errors name the file, the line and what is wrong. Only a regular file of at most
+    /// 1 MiB is read (a FIFO would block the grader, a device fill its memory).
     pub fn load(path: &Path) -> Result<Rubric, String> {
+        let meta = std::fs::metadata(path).map_err(|e| format!("{}: cannot read the rubric: {e}", path.display()))?;
+        if !meta.is_file() || meta.len() > MAX_RUBRIC_BYTES {
+            return Err(format!(
+                "{}: a rubric must be a regular file of at most {MAX_RUBRIC_BYTES} bytes (see docs/GRADING.md)",
+                path.display()
+            ));
+        }
         let text =
             std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read the rubric: {e}", path.display()))?;
         let rubric: Rubric = toml::from_str(&text).map_err(|e| {
@@ -63,10 +78,21 @@ impl Rubric {
             .chain(rubric.scenes.values().copied())
             .chain(rubric.gouraud.values().copied())
             .chain(rubric.phong.values().copied());
-        if let Some(bad) = all.into_iter().find(|p| !p.is_finite() || *p < 0.0) {
-            return Err(format!("{}: points must be finite and ≥ 0, found {bad}", path.display()));
+        if let Some(bad) = all.into_iter().find(|p| !(0.0..=MAX_POINTS).contains(p)) {
+            let bad = if bad.abs() < MAX_POINTS { bad.to_string() } else { format!("{bad:e}") };
+            return Err(format!("{}: points must be between 0 and {MAX_POINTS:e}, found {bad}", path.display()));
         }
         Ok(rubric)
+    }
+
+    /// The scenes the rubric names that are not in `catalog` (a typo would otherwise be ignored
+    /// silently, and the scene graded at the default).
+    pub fn unknown_scenes(&self, catalog: &[String]) -> Vec<String> {
+        let named = self.scenes.keys().chain(self.gouraud.keys()).chain(self.phong.keys());
+        let mut unknown: Vec<String> = named.filter(|n| !catalog.contains(n)).cloned().collect();
+        unknown.sort();
+        unknown.dedup();
+        unknown
     }
 }
 
@@ -92,6 +118,11 @@ mod tests {
         let e = Rubric::load(&path).unwrap_err();
         assert!(e.contains("r.toml:3:"), "{e}");
         std::fs::write(&path, "default = -1\n").unwrap();
-        assert!(Rubric::load(&path).unwrap_err().contains("≥ 0"));
+        assert!(Rubric::load(&path).unwrap_err().contains("between 0 and 1e6, found -1"));
+        std::fs::write(&path, "default = 1e308\n").unwrap();
+        assert!(Rubric::load(&path).unwrap_err().contains("found 1e308"));
+        let catalog = ["cube".to_string(), "torus".to_string()];
+        let r: Rubric = toml::from_str("[scenes]\ncube = 2\n[phong]\ntorsu = 3\n").unwrap();
+        assert_eq!(r.unknown_scenes(&catalog), ["torsu"]);
     }
 }

@@ -75,7 +75,8 @@ pub fn run_sandboxed(job: &Job, exe: &PathBuf, limits: &Limits) -> (Vec<Event>, 
         command.env("XDG_RUNTIME_DIR", dir);
     }
     let memory = limits.memory_bytes;
-    // SAFETY: only async-signal-safe calls (setrlimit) between fork and exec.
+    let cpu_seconds = cpu_limit(limits.wall);
+    // SAFETY: only async-signal-safe calls (setrlimit, prctl) between fork and exec.
     unsafe {
         use std::os::unix::process::CommandExt;
         command.pre_exec(move || {
@@ -83,6 +84,14 @@ pub fn run_sandboxed(job: &Job, exe: &PathBuf, limits: &Limits) -> (Vec<Event>, 
             libc::setrlimit(libc::RLIMIT_AS, &limit);
             let none = libc::rlimit { rlim_cur: 0, rlim_max: 0 };
             libc::setrlimit(libc::RLIMIT_CORE, &none);
+            // The worker's own bound, should the parent not be there to enforce the wall clock: SIGXCPU
+            // (then SIGKILL at the hard limit) once its threads used more CPU than any run within the
+            // limit can.
+            let cpu = libc::rlimit { rlim_cur: cpu_seconds, rlim_max: cpu_seconds + 5 };
+            libc::setrlimit(libc::RLIMIT_CPU, &cpu);
+            // Dies with the parent however the parent ends (SIGINT, SIGTERM, kill -9): never an orphan
+            // under PID 1 running a student's shader without a limit.
+            libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL as libc::c_ulong);
             Ok(())
         });
     }
@@ -146,6 +155,15 @@ pub fn run_sandboxed(job: &Job, exe: &PathBuf, limits: &Limits) -> (Vec<Event>, 
     let last_words = errors.join().unwrap_or_default();
     let ending = ending.unwrap_or_else(|| Ending::Died { what: died(status.ok(), &last_words) });
     (events, ending)
+}
+
+/// The CPU seconds a worker may use under a wall-clock limit of `wall`: every core busy for the whole
+/// limit, once more, plus 10 s for start-up. The parent's wall clock always stops a worker first; this
+/// bounds one whose parent is gone.
+fn cpu_limit(wall: Duration) -> libc::rlim_t {
+    let cores = std::thread::available_parallelism().map_or(2, |n| n.get()) as f64;
+    let seconds = wall.as_secs_f64() * (cores + 1.0) + 10.0;
+    seconds.ceil().min(1e12) as libc::rlim_t
 }
 
 /// Why a worker stopped without finishing, in words.

@@ -18,6 +18,7 @@ validate-too-large = { $file }: { $bytes } bytes of WGSL is more than this grade
 # an absent field is `none`, a stage is vertex, fragment, compute or other.
 lint-loop-never-ends = { $file }:{ $line }:{ $column }: this loop never ends: nothing in it leaves the loop (no `break`, `break if`, `return` or `discard` can be reached), so on a GPU `{ $function }` would never finish; give the loop a condition that becomes false
 lint-function-memory-too-large = { $file }:{ $line }:{ $column }: the variables of `{ $function }` take { $bytes } bytes for every vertex or pixel (`{ $variable }` is the largest), but a shader may use at most { $limit }; make the array smaller
+lint-override-without-value = { $file }:{ $line }:{ $column }: `override { $name }` has no value, and the renderer sets none, so the shader could not run; give it one (`override { $name }: u32 = 4u;`) or make it a `const`
 lint-private-memory-too-large = { $file }:{ $line }:{ $column }: the `var<private>` variables take { $bytes } bytes for every vertex or pixel (`{ $variable }` is the largest), but a shader may use at most { $limit }; make the array smaller
 interface-missing-entry-point = { $file }: the { $stage ->
     [vertex] vertex shader

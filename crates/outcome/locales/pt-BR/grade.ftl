@@ -19,6 +19,7 @@ validate-too-large = { $file }: { $bytes } bytes de WGSL é mais do que este cor
 # argumentos: um campo ausente é `none`, um estágio é vertex, fragment, compute ou other.
 lint-loop-never-ends = { $file }:{ $line }:{ $column }: este laço nunca termina: nada nele sai do laço (nenhum `break`, `break if`, `return` ou `discard` pode ser alcançado), então numa GPU `{ $function }` nunca terminaria; dê ao laço uma condição que se torne falsa
 lint-function-memory-too-large = { $file }:{ $line }:{ $column }: as variáveis de `{ $function }` ocupam { $bytes } bytes para cada vértice ou pixel (`{ $variable }` é a maior), mas um shader pode usar no máximo { $limit }; diminua o array
+lint-override-without-value = { $file }:{ $line }:{ $column }: `override { $name }` não tem valor, e o renderizador não define nenhum, então o shader não poderia rodar; dê um valor a ele (`override { $name }: u32 = 4u;`) ou torne-o um `const`
 lint-private-memory-too-large = { $file }:{ $line }:{ $column }: as variáveis `var<private>` ocupam { $bytes } bytes para cada vértice ou pixel (`{ $variable }` é a maior), mas um shader pode usar no máximo { $limit }; diminua o array
 interface-missing-entry-point = { $file }: o { $stage ->
     [vertex] vertex shader

@@ -93,21 +93,50 @@ fn hostile_names_stay_inside_the_folder() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// `student`'s submission `file`, graded for `model`.
+fn row(mut g: Graded, model: &str, file: &str) -> Graded {
+    g.expected_model = Some(model.to_string());
+    g.file = file.to_string();
+    g
+}
+
 #[test]
-fn shards_merge_into_one_sorted_gradebook_one_entry_per_student() {
+fn shards_merge_into_one_sorted_gradebook_keeping_every_row() {
     let dir = scratch("merge");
-    let first = vec![passing("cy"), failing_with_hint("ann", None)];
-    let mut again = passing("ann");
-    again.score = 2.5;
-    let second = vec![passing("bo"), again.clone()];
+    // Ann's folder holds phong.wgsl and gouraud.wgsl: two rows, in two shards (as `--shard` slices them).
+    let first =
+        vec![row(passing("cy"), "phong", "class/cy.wgsl"), row(passing("ann"), "phong", "class/ann/phong.wgsl")];
+    let gouraud = row(failing_with_hint("ann", None), "gouraud", "class/ann/gouraud.wgsl");
+    let second = vec![row(passing("bo"), "phong", "class/bo.wgsl"), gouraud.clone()];
     report::write_gradebook(&first, &dir.join("shard-0")).unwrap();
     report::write_gradebook(&second, &dir.join("shard-1")).unwrap();
     let merged = report::merge_gradebooks(&[dir.join("shard-0"), dir.join("shard-1").join("gradebook.json")]).unwrap();
-    let students: Vec<&str> = merged.iter().map(|g| g.student.as_str()).collect();
-    assert_eq!(students, ["ann", "bo", "cy"]);
-    assert_eq!(merged[0], again, "the later shard's entry wins");
+    let rows: Vec<(&str, Option<&str>)> =
+        merged.iter().map(|g| (g.student.as_str(), g.expected_model.as_deref())).collect();
+    assert_eq!(rows, [("ann", Some("gouraud")), ("ann", Some("phong")), ("bo", Some("phong")), ("cy", Some("phong"))]);
+    assert_eq!(merged[0], gouraud);
     let book = report::write_gradebook(&merged, &dir.join("all")).unwrap();
     assert_eq!(report::read_gradebook(&book.json).unwrap(), merged);
+    assert_eq!(book.reports.len(), 4, "one page per row");
+    // One student's folder merged alone keeps both its rows (it used to become one).
+    let alone = report::merge_gradebooks(&[dir.join("all")]).unwrap();
+    assert_eq!(alone.len(), 4);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_row_in_two_shards_is_refused_naming_both() {
+    let dir = scratch("merge-twice");
+    let ann = row(passing("ann"), "phong", "class/ann.wgsl");
+    let mut again = ann.clone();
+    again.score = 1.0;
+    report::write_gradebook(&[ann], &dir.join("shard-0")).unwrap();
+    report::write_gradebook(&[again], &dir.join("shard-1")).unwrap();
+    let error = report::merge_gradebooks(&[dir.join("shard-0"), dir.join("shard-1")]).unwrap_err().to_string();
+    assert!(error.contains("ann (phong, class/ann.wgsl)"), "{error}");
+    assert!(error.contains("shard-0") && error.contains("shard-1") && error.contains("re-run"), "{error}");
+    // The same shard given twice is the same mistake.
+    assert!(report::merge_gradebooks(&[dir.join("shard-0"), dir.join("shard-0")]).is_err());
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

@@ -24,6 +24,9 @@ pub enum LintProblem {
     /// The module's `var<private>` variables take more than [`PRIVATE_MEMORY_BUDGET`] bytes for every
     /// vertex or pixel. `location` is the largest one.
     PrivateMemoryTooLarge { location: Location, variable: String, bytes: u64, limit: u64 },
+    /// An `override` declared without a value: the renderer sets no pipeline constants for a
+    /// submission, so its pipeline could not be built. `location` is the declaration.
+    OverrideWithoutValue { location: Location, name: String },
 }
 
 impl LintProblem {
@@ -33,6 +36,7 @@ impl LintProblem {
             LintProblem::LoopNeverEnds { .. } => "loop-never-ends",
             LintProblem::FunctionMemoryTooLarge { .. } => "function-memory-too-large",
             LintProblem::PrivateMemoryTooLarge { .. } => "private-memory-too-large",
+            LintProblem::OverrideWithoutValue { .. } => "override-without-value",
         }
     }
 
@@ -41,7 +45,8 @@ impl LintProblem {
         match self {
             LintProblem::LoopNeverEnds { location, .. }
             | LintProblem::FunctionMemoryTooLarge { location, .. }
-            | LintProblem::PrivateMemoryTooLarge { location, .. } => location,
+            | LintProblem::PrivateMemoryTooLarge { location, .. }
+            | LintProblem::OverrideWithoutValue { location, .. } => location,
         }
     }
 }
@@ -65,6 +70,11 @@ impl std::fmt::Display for LintProblem {
                 f,
                 "{location}: the `var<private>` variables take {bytes} bytes for every vertex or pixel \
                  (`{variable}` is the largest), but a shader may use at most {limit}; make the array smaller"
+            ),
+            LintProblem::OverrideWithoutValue { location, name } => write!(
+                f,
+                "{location}: `override {name}` has no value, and the renderer sets none, so the shader could \
+                 not run; give it one (`override {name}: u32 = 4u;`) or make it a `const`"
             ),
         }
     }
@@ -105,6 +115,12 @@ pub fn lint(validated: &Validated) -> Vec<LintProblem> {
             bytes: over.bytes,
             limit: PRIVATE_MEMORY_BUDGET,
         });
+    }
+    for (handle, o) in module.overrides.iter() {
+        if o.init.is_none() {
+            let name = o.name.clone().unwrap_or_else(|| "?".into());
+            problems.push(LintProblem::OverrideWithoutValue { location: at(module.overrides.get_span(handle)), name });
+        }
     }
     problems.sort_by_key(|p| (p.location().line, p.location().column));
     problems

@@ -127,3 +127,13 @@ fn memory_is_summed_per_function_and_over_private_globals() {
     assert_eq!(p[0].id(), "private-memory-too-large");
     println!("{}", p[0]);
 }
+
+#[test]
+fn an_override_without_a_value_is_reported_at_its_declaration() {
+    let source = "override N: u32;\noverride M: u32 = 2u;\n@fragment\nfn fs_main() -> @location(0) vec4<f32> {\n    return vec4<f32>(f32(N + M));\n}\n";
+    let p = problems(source);
+    assert_eq!(p.len(), 1, "{p:#?}");
+    assert!(matches!(&p[0], LintProblem::OverrideWithoutValue { name, .. } if name == "N"), "{p:#?}");
+    assert_eq!((p[0].location().line, p[0].location().column), (1, 1));
+    assert!(p[0].to_string().contains("`override N` has no value"), "{}", p[0]);
+}

@@ -1,0 +1,194 @@
+//! Grading integrity: no grade lost, mixed up or given to the wrong student.
+
+use std::path::{Path, PathBuf};
+
+use crate::common::{have_gpu, shadecheck, text};
+
+fn scratch(name: &str) -> PathBuf {
+    testkit::scratch(&format!("integrity-{name}"))
+}
+
+/// The Phong model answer with a constant colour `rgb` in place of its lighting: every scene fails, and
+/// the submission's image says whose it is.
+fn constant(rgb: [f32; 3]) -> String {
+    let lit = "    return vec4<f32>(shade(in.eye_position, normalize(in.normal)), 1.0);  // lighting per fragment";
+    assert!(shaders::PHONG_WGSL.contains(lit), "shaders/phong.wgsl changed: update this test");
+    let [r, g, b] = rgb;
+    shaders::PHONG_WGSL.replace(lit, &format!("    return vec4<f32>({r:.1}, {g:.1}, {b:.1}, 1.0);"))
+}
+
+/// The colour most of the covered pixels of a 16-bit PNG have: `[r, g, b]` rounded to 0 or 1.
+fn dominant(png: &Path) -> [u16; 3] {
+    let (_, _, pixels) = framebuffer::read_rgba16_png(png).unwrap_or_else(|e| panic!("{e}"));
+    let covered: Vec<&[u16; 4]> = pixels.iter().filter(|p| p[3] > 0).collect();
+    assert!(!covered.is_empty(), "{} draws nothing", png.display());
+    let channel = |c: usize| u16::from(covered.iter().filter(|p| p[c] > 32768).count() * 2 > covered.len());
+    [channel(0), channel(1), channel(2)]
+}
+
+/// Names that sanitise alike (`a?b`, `a*b`), and a student file beside a student folder of the same
+/// name: each submission's page and images are its own, never another's.
+#[test]
+fn students_whose_names_collide_each_get_their_own_renders() {
+    if !have_gpu() {
+        return;
+    }
+    let dir = scratch("names");
+    let class = dir.join("class");
+    std::fs::create_dir_all(class.join("ana")).unwrap();
+    let (red, green, blue) = ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]);
+    std::fs::write(class.join("a?b.wgsl"), constant(red)).unwrap();
+    std::fs::write(class.join("a*b.wgsl"), constant(green)).unwrap();
+    std::fs::write(class.join("ana.wgsl"), constant(blue)).unwrap();
+    std::fs::write(class.join("ana").join("phong.wgsl"), constant(red)).unwrap();
+    let out = dir.join("out");
+    let run = shadecheck(&[
+        "grade",
+        class.to_str().unwrap(),
+        "--expect",
+        "phong",
+        "--scene",
+        "directional-one",
+        "--report",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(run.status.code(), Some(0), "{}", text(&run));
+    let graded = report::read_gradebook(&out).unwrap();
+    assert_eq!(graded.len(), 4, "one row per submission");
+    let mut folders = std::collections::BTreeSet::new();
+    for g in &graded {
+        let wanted = match (g.student.as_str(), g.file.ends_with("phong.wgsl")) {
+            ("a?b", _) | ("ana", true) => [1, 0, 0],
+            ("a*b", _) => [0, 1, 0],
+            ("ana", false) => [0, 0, 1],
+            (other, _) => panic!("unexpected student {other}"),
+        };
+        let images = g.scenes[0].images.as_ref().unwrap_or_else(|| panic!("{}: no images", g.file));
+        assert!(folders.insert(images.submission.parent().unwrap().to_path_buf()), "{}: a shared folder", g.file);
+        assert_eq!(dominant(&images.submission), wanted, "{} shows another submission's render", g.file);
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The processes whose parent is `pid`.
+fn children(pid: u32) -> Vec<u32> {
+    let Ok(dir) = std::fs::read_dir("/proc") else { return Vec::new() };
+    dir.flatten()
+        .filter_map(|e| e.file_name().to_str()?.parse::<u32>().ok())
+        .filter(|child| {
+            // /proc/PID/stat: `pid (comm) state ppid …`; comm may hold spaces, so read after the last ')'.
+            let stat = std::fs::read_to_string(format!("/proc/{child}/stat")).unwrap_or_default();
+            let after = stat.rsplit_once(')').map_or("", |(_, rest)| rest);
+            after.split_whitespace().nth(1).and_then(|p| p.parse::<u32>().ok()) == Some(pid)
+        })
+        .collect()
+}
+
+/// Killing the grader (kill -9: no handler runs) takes its worker with it: a student's shader never
+/// runs on without a limit under PID 1.
+#[test]
+fn a_worker_dies_with_its_parent() {
+    if !have_gpu() {
+        return;
+    }
+    let dir = scratch("orphan");
+    let slow = dir.join("slow.wgsl");
+    let lit = "    return vec4<f32>(shade(in.eye_position, normalize(in.normal)), 1.0);  // lighting per fragment";
+    let spin = "    var c = in.eye_position.x;\n    for (var i = 0u; i < 1000000000u; i++) { c = sin(c) + 1e-7; }\n    return vec4<f32>(c, 0.0, 0.0, 1.0);";
+    std::fs::write(&slow, shaders::PHONG_WGSL.replace(lit, spin)).unwrap();
+    let mut parent = crate::common::command()
+        .args(["grade", slow.to_str().unwrap(), "--expect", "phong", "--timeout", "600"])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    // Wait for the worker to start (it is the grader's only child).
+    let mut worker = None;
+    for _ in 0..600 {
+        if let Some(&w) = children(parent.id()).first() {
+            worker = Some(w);
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let worker = worker.expect("the grader started a worker");
+    parent.kill().unwrap();
+    parent.wait().unwrap();
+    // The kernel sends the worker SIGKILL as its parent dies; give a loaded machine time to reap it.
+    let gone = (0..400).any(|_| {
+        let stat = std::fs::read_to_string(format!("/proc/{worker}/stat")).unwrap_or_default();
+        let state = stat.rsplit_once(')').and_then(|(_, rest)| rest.split_whitespace().next().map(String::from));
+        let dead = matches!(state.as_deref(), None | Some("Z") | Some("X"));
+        if !dead {
+            std::thread::sleep(std::time::Duration::from_millis(50));
+        }
+        dead
+    });
+    assert!(gone, "worker {worker} outlived its parent");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// An output that names an input, or another output, is refused before anything runs (exit 3), and
+/// the input is left as it was.
+#[test]
+fn an_output_never_replaces_an_input() {
+    let dir = scratch("outputs");
+    let shader = dir.join("x.wgsl");
+    std::fs::write(&shader, shaders::PHONG_WGSL).unwrap();
+    let x = shader.to_str().unwrap();
+    for args in [
+        vec!["grade", x, "--json", x],
+        vec!["grade", x, "--format", "junit", "--out", x],
+        vec!["grade", x, "--format", "junit", "--out", "same.json", "--json", "./same.json"],
+    ] {
+        let run = crate::common::command().args(&args).current_dir(&dir).output().unwrap();
+        assert_eq!(run.status.code(), Some(3), "{args:?}: {}", text(&run));
+        assert!(text(&run).contains("would replace") || text(&run).contains("both name"), "{}", text(&run));
+    }
+    let scene = dir.join("s.toml");
+    std::fs::copy(crate::common::root().join("scenes/ambient-only.toml"), &scene).unwrap();
+    let run = shadecheck(&["render", scene.to_str().unwrap(), "--out", scene.to_str().unwrap()]);
+    assert_eq!(run.status.code(), Some(3), "{}", text(&run));
+    assert_eq!(std::fs::read_to_string(&shader).unwrap(), shaders::PHONG_WGSL);
+    assert_eq!(
+        std::fs::read(&scene).unwrap(),
+        std::fs::read(crate::common::root().join("scenes/ambient-only.toml")).unwrap()
+    );
+    assert!(!dir.join("same.json").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Every numeric option and the instructor's names are held to their ranges before anything runs:
+/// the tool's failure (exit 3) naming the option, never a panic, a wrapped number or a student's fault.
+#[test]
+fn options_out_of_range_are_the_instructors_and_said_so() {
+    let dir = scratch("options");
+    let shader = crate::common::repo("examples/submissions/correct-phong/phong.wgsl");
+    let rubric = dir.join("rubric.toml");
+    std::fs::write(&rubric, "[scenes]\nnon-uniform-scal = 3\n").unwrap();
+    let huge = dir.join("huge.toml");
+    std::fs::write(&huge, "default = 1e308\n").unwrap();
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["--timeout", "1e19"], "--timeout must be"),
+        (vec!["--timeout", "0"], "--timeout must be"),
+        (vec!["--max-bytes", "18446744073709551615"], "--max-bytes must be"),
+        (vec!["--memory-mb", "17592186044416"], "--memory-mb must be"),
+        (vec!["--memory-mb", "64"], "--memory-mb must be"),
+        (vec!["--jobs", "0"], "--jobs must be"),
+        (vec!["--scene", "nope"], "--scene nope: not in the catalog"),
+        (vec!["--rubric", rubric.to_str().unwrap()], "the rubric names non-uniform-scal"),
+        (vec!["--rubric", huge.to_str().unwrap()], "points must be between"),
+        (vec!["--rubric", "/dev/zero"], "a rubric must be a regular file"),
+    ];
+    for (extra, said) in cases {
+        let mut args = vec!["grade", shader.as_str(), "--expect", "phong"];
+        args.extend(&extra);
+        let run = shadecheck(&args);
+        assert_eq!(run.status.code(), Some(3), "{extra:?}: {}", text(&run));
+        assert!(text(&run).contains(said), "{extra:?}: {}", text(&run));
+    }
+    let conform = shadecheck(&["conform", "--timeout", "1e300"]);
+    assert_eq!(conform.status.code(), Some(3), "{}", text(&conform));
+    assert!(text(&conform).contains("--timeout must be"), "{}", text(&conform));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
