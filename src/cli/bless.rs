@@ -5,7 +5,7 @@ use std::path::Path;
 
 use anyhow::Result;
 
-pub(crate) fn bless(scenes: &Path, golden_dir: &Path, check_only: bool) -> Result<Exit> {
+pub(crate) fn bless(scenes: &Path, golden_dir: &Path, check_only: bool, prune: bool) -> Result<Exit> {
     let cases = golden::catalog_cases(scenes)?;
     let policy = if check_only { golden::Policy::CheckOnly } else { golden::Policy::for_bless() };
     if policy == golden::Policy::CheckOnly {
@@ -24,7 +24,7 @@ pub(crate) fn bless(scenes: &Path, golden_dir: &Path, check_only: bool) -> Resul
         println!("{current} of {} goldens current{others}", cases.len());
         return Ok(if problems.is_empty() { Exit::Passed } else { Exit::Failed });
     }
-    let report = golden::bless(golden_dir, &cases, policy)?;
+    let report = golden::bless(golden_dir, &cases, policy, prune)?;
     for path in &report.removed_temporaries {
         println!("removed {} (left by an interrupted bless)", path.display());
     }
@@ -46,6 +46,20 @@ pub(crate) fn bless(scenes: &Path, golden_dir: &Path, check_only: bool) -> Resul
     }
     for stem in &report.removed {
         println!("removed orphan {stem}");
+    }
+    for stem in &report.dropped_entries {
+        println!(
+            "dropped the manifest entry {stem:?}: not a file name inside {} (no file touched)",
+            golden_dir.display()
+        );
+    }
+    if !report.kept_orphans.is_empty() {
+        println!(
+            "kept {} golden(s) of scenes not in {} ({}); `bless --prune` removes them",
+            report.kept_orphans.len(),
+            scenes.display(),
+            report.kept_orphans.join(", ")
+        );
     }
     println!(
         "{} written, {} unchanged, {} removed in {}",

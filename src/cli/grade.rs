@@ -287,9 +287,18 @@ fn grade_class(args: GradeArgs) -> Result<Exit> {
     let progress = |done: usize, total: usize, g: &Graded| match &bar {
         Some(bar) => {
             bar.set_position(done as u64);
-            bar.set_message(format!("{} {}", g.student, g.status.code()));
+            bar.set_message(report::printable(&format!("{} {}", g.student, g.status.code())));
         }
-        None => println!("[{done}/{total}] {} ({}): {} — {}", g.student, g.file, g.status.code(), g.summary.text),
+        None => println!(
+            "{}",
+            report::printable(&format!(
+                "[{done}/{total}] {} ({}): {} — {}",
+                g.student,
+                g.file,
+                g.status.code(),
+                g.summary.text
+            ))
+        ),
     };
     let graded = grader::batch::grade_all(&entries, &options, jobs, &images_for, &progress);
     // The mistakes' renders are only worth keeping for one batch (they are ~1 MB each).

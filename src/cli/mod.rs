@@ -109,6 +109,9 @@ enum Command {
         /// Only report what is not current; write nothing (implied when CI is set).
         #[arg(long)]
         check: bool,
+        /// Also remove the goldens of scenes not in --scenes (without it they are listed and kept).
+        #[arg(long)]
+        prune: bool,
     },
     /// Run the project's shaders (or --gouraud/--phong) over the catalog on every adapter and judge them.
     Conform(ConformArgs),
@@ -155,7 +158,7 @@ pub fn run(args: Args) -> Result<Exit> {
                 render::render_one(&scene, model.map_or(ShadingModel::Phong, Into::into), gpu, shader.as_deref(), &out)
             }
         }
-        Command::Bless { scenes, golden, check } => bless::bless(&scenes, &golden, check),
+        Command::Bless { scenes, golden, check, prune } => bless::bless(&scenes, &golden, check, prune),
         Command::Conform(args) => conform::conform(args),
         Command::Grade(args) => grade::grade(args),
         Command::Measure(args) => measure::measure(args),

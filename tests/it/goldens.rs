@@ -16,7 +16,7 @@ fn every_golden_is_current_and_reproduced_bit_for_bit() {
     let dir = root().join("golden");
     match Policy::from_env() {
         Policy::Write => {
-            let report = bless(&dir, &cases, Policy::Write).unwrap();
+            let report = bless(&dir, &cases, Policy::Write, true).unwrap();
             for (stem, why) in &report.written {
                 println!("blessed {stem} ({why:?})");
             }
@@ -54,13 +54,13 @@ fn files(dir: &Path) -> Vec<String> {
 fn bless_rewrites_only_what_changed_and_a_changed_scene_is_named() {
     let (scenes, goldens) = scratch("bless");
     let cases = catalog_cases(&scenes).unwrap();
-    let first = bless(&goldens, &cases, Policy::Write).unwrap();
+    let first = bless(&goldens, &cases, Policy::Write, true).unwrap();
     assert_eq!(first.written.len(), 4);
     assert!(first.written.iter().all(|(_, why)| *why == Status::Missing));
     assert_eq!(files(&goldens).len(), 4 * 2 + 1, "{:?}", files(&goldens));
     assert!(check(&goldens, &cases).unwrap().is_empty());
 
-    let again = bless(&goldens, &cases, Policy::Write).unwrap();
+    let again = bless(&goldens, &cases, Policy::Write, true).unwrap();
     assert!(again.written.is_empty(), "{:?}", again.written);
     assert_eq!(again.unchanged.len(), 4);
 
@@ -82,7 +82,7 @@ fn bless_rewrites_only_what_changed_and_a_changed_scene_is_named() {
         "{message}"
     );
 
-    let third = bless(&goldens, &cases, Policy::Write).unwrap();
+    let third = bless(&goldens, &cases, Policy::Write, true).unwrap();
     let written: Vec<&str> = third.written.iter().map(|(s, _)| s.as_str()).collect();
     assert_eq!(written, ["directional-one.gouraud", "directional-one.phong"]);
     let _ = std::fs::remove_dir_all(goldens.parent().unwrap());
@@ -92,7 +92,7 @@ fn bless_rewrites_only_what_changed_and_a_changed_scene_is_named() {
 fn check_only_never_writes_and_fails_on_a_missing_golden() {
     let (scenes, goldens) = scratch("ci");
     let cases = catalog_cases(&scenes).unwrap();
-    let err = bless(&goldens, &cases, Policy::CheckOnly).unwrap_err().to_string();
+    let err = bless(&goldens, &cases, Policy::CheckOnly, true).unwrap_err().to_string();
     assert!(err.contains("is missing") && err.contains("bless"), "{err}");
     assert!(files(&goldens).is_empty(), "CheckOnly wrote {:?}", files(&goldens));
     let _ = std::fs::remove_dir_all(goldens.parent().unwrap());
@@ -102,7 +102,7 @@ fn check_only_never_writes_and_fails_on_a_missing_golden() {
 fn an_edited_golden_png_is_caught_bit_for_bit() {
     let (scenes, goldens) = scratch("edit");
     let cases = catalog_cases(&scenes).unwrap();
-    bless(&goldens, &cases, Policy::Write).unwrap();
+    bless(&goldens, &cases, Policy::Write, true).unwrap();
     let case = &cases[2];
     let (w, h, mut codes) = framebuffer::read_rgba16_png(&case.image_path(&goldens)).unwrap();
     let centre = (h / 2 * w + w / 2) as usize;

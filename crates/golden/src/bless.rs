@@ -23,8 +23,14 @@ pub struct BlessReport {
     /// [`Case::scene_file`] does (e.g. by an absolute path, as manifests did before): only that field of
     /// the entry was rewritten.
     pub relabelled: Vec<String>,
-    /// Orphan stems removed.
+    /// Orphan stems (goldens of no case given) removed, with `prune`.
     pub removed: Vec<String>,
+    /// Orphan stems left as they were, without `prune`: removing goldens of scenes the caller did not
+    /// name (`bless --scenes` a folder of one) needs asking for.
+    pub kept_orphans: Vec<String>,
+    /// Manifest entries whose key is not a plain file stem (`../victim`, an absolute path): dropped
+    /// from the manifest, and no file was touched for them — a path is never built from one.
+    pub dropped_entries: Vec<String>,
     /// Why the manifest was rebuilt from scratch (it could not be read or parsed); `None` if it was fine.
     pub rebuilt_manifest: Option<String>,
     /// Temporary files of interrupted blesses, removed.
@@ -43,8 +49,19 @@ fn entry_for(case: &Case, render: &Render, codes: &[[u16; 4]]) -> Entry {
     }
 }
 
+/// Whether `stem` can name a golden file inside the golden folder: one path component, not hidden, no
+/// separator, no `..`, nothing absolute.
+fn plain_stem(stem: &str) -> bool {
+    !stem.is_empty()
+        && !stem.starts_with('.')
+        && !stem.contains(['/', '\\', '\0'])
+        && std::path::Path::new(stem).components().count() == 1
+}
+
 /// Brings every golden up to date: renders each case and rewrites (atomically: temporary file + rename)
-/// only the images, masks and manifest entries that are not current; removes orphans.
+/// only the images, masks and manifest entries that are not current; with `prune`, removes orphans (the
+/// goldens of no case given), else lists them in [`BlessReport::kept_orphans`]. Nothing outside `dir`
+/// is ever touched: a manifest key that is not a plain stem is dropped, never made into a path.
 ///
 /// It repairs what it finds damaged: an unreadable PNG or mask, or one of the wrong size, is rewritten;
 /// an unreadable manifest is rebuilt from scratch (PNGs that still match the reference are kept as they
@@ -52,7 +69,7 @@ fn entry_for(case: &Case, render: &Render, codes: &[[u16; 4]]) -> Entry {
 ///
 /// Under [`Policy::CheckOnly`] nothing is written and any problem [`check`] finds is an error listing
 /// every one with the command that regenerates it.
-pub fn bless(dir: &Path, cases: &[Case], policy: Policy) -> Result<BlessReport, GoldenError> {
+pub fn bless(dir: &Path, cases: &[Case], policy: Policy, prune: bool) -> Result<BlessReport, GoldenError> {
     let mut report = BlessReport::default();
     if policy == Policy::CheckOnly {
         let problems = check(dir, cases)?;
@@ -98,6 +115,16 @@ pub fn bless(dir: &Path, cases: &[Case], policy: Policy) -> Result<BlessReport, 
         report.written.push((stem, inspection.status));
     }
     for stem in orphans(&manifest, cases) {
+        if !plain_stem(&stem) {
+            manifest.golden.remove(&stem);
+            manifest.save(dir)?;
+            report.dropped_entries.push(stem);
+            continue;
+        }
+        if !prune {
+            report.kept_orphans.push(stem);
+            continue;
+        }
         manifest.golden.remove(&stem);
         manifest.save(dir)?;
         for path in [dir.join(format!("{stem}.png")), dir.join(format!("{stem}.mask.png"))] {

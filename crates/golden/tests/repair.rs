@@ -19,7 +19,7 @@ fn blessed(name: &str) -> (PathBuf, PathBuf, Vec<Case>) {
     std::fs::copy(catalog().join("ambient-only.toml"), scenes.join("ambient-only.toml")).unwrap();
     let goldens = dir.join("golden");
     let cases = catalog_cases(&scenes).unwrap();
-    assert_eq!(bless(&goldens, &cases, Policy::Write).unwrap().written.len(), 2);
+    assert_eq!(bless(&goldens, &cases, Policy::Write, true).unwrap().written.len(), 2);
     (scenes, goldens, cases)
 }
 
@@ -73,11 +73,11 @@ fn every_damaged_file_is_reported_and_plain_bless_repairs_them_all() {
     assert!(message.contains("ambient-only.gouraud.png") && message.contains("is unreadable: not a readable PNG"));
     assert!(problems[0].to_string().contains("line 2"), "{}", problems[0]);
     // Under CI, bless lists all three too and writes nothing.
-    let err = bless(&goldens, &cases, Policy::CheckOnly).unwrap_err().to_string();
+    let err = bless(&goldens, &cases, Policy::CheckOnly, true).unwrap_err().to_string();
     assert!(err.starts_with("3 golden(s)"), "{err}");
     assert_ne!(snapshot(&goldens), pristine);
 
-    let report = bless(&goldens, &cases, Policy::Write).unwrap();
+    let report = bless(&goldens, &cases, Policy::Write, true).unwrap();
     assert!(report.rebuilt_manifest.as_deref().is_some_and(|r| r.starts_with("line 2:")), "{report:?}");
     assert_eq!(report.written.len(), 2);
     assert!(check(&goldens, &cases).unwrap().is_empty());
@@ -95,7 +95,7 @@ fn a_rebuilt_manifest_keeps_the_pngs_that_are_still_current() {
     assert!(matches!(problems[0].status, Status::ManifestUnreadable { .. }));
     let image = cases[0].image_path(&goldens);
     let before = std::fs::metadata(&image).unwrap().modified().unwrap();
-    let report = bless(&goldens, &cases, Policy::Write).unwrap();
+    let report = bless(&goldens, &cases, Policy::Write, true).unwrap();
     assert_eq!(report.kept_images, ["ambient-only.gouraud", "ambient-only.phong"]);
     assert_eq!(std::fs::metadata(&image).unwrap().modified().unwrap(), before, "the PNG was not rewritten");
     assert_eq!(snapshot(&goldens), pristine);
@@ -108,7 +108,7 @@ fn a_rebuilt_manifest_keeps_the_pngs_that_are_still_current() {
     let problems = check(&goldens, &cases).unwrap();
     assert_eq!(problems.len(), 2, "{problems:#?}");
     assert_eq!(problems[1].status, Status::PixelsChanged { pixels: 1, max_code_diff: 4, mask_differs: false });
-    let report = bless(&goldens, &cases, Policy::Write).unwrap();
+    let report = bless(&goldens, &cases, Policy::Write, true).unwrap();
     assert_eq!(report.kept_images, ["ambient-only.phong"]);
     assert_eq!(snapshot(&goldens), pristine);
     let _ = std::fs::remove_dir_all(goldens.parent().unwrap());
@@ -128,7 +128,7 @@ fn a_wrong_size_golden_has_its_own_status_and_message() {
     let refused = load_expected(&goldens, &cases[1]).unwrap_err();
     assert_eq!(refused.status, Status::WrongSize { golden: (4, 3), scene: (256, 256) });
 
-    bless(&goldens, &cases, Policy::Write).unwrap();
+    bless(&goldens, &cases, Policy::Write, true).unwrap();
     assert!(check(&goldens, &cases).unwrap().is_empty());
     let _ = std::fs::remove_dir_all(goldens.parent().unwrap());
 }
@@ -150,7 +150,7 @@ fn stale_temporaries_are_reported_and_removed_but_others_files_are_not() {
     assert_eq!(problems[0].path, stale);
     assert!(problems[0].to_string().contains("interrupted"), "{}", problems[0]);
 
-    let report = bless(&goldens, &cases, Policy::Write).unwrap();
+    let report = bless(&goldens, &cases, Policy::Write, true).unwrap();
     assert_eq!(report.removed_temporaries, std::slice::from_ref(&stale));
     assert!(report.written.is_empty(), "{report:?}");
     assert!(!stale.exists() && live.exists() && foreign.exists());
@@ -168,14 +168,14 @@ fn the_manifest_names_the_scene_by_catalog_folder_and_file_only() {
     // The same catalog named another way: the entries must come out byte for byte the same.
     std::fs::remove_file(goldens.join(MANIFEST_FILE)).unwrap();
     let detour = scenes.join("..").join("scenes");
-    let report = bless(&goldens, &catalog_cases(&detour).unwrap(), Policy::Write).unwrap();
+    let report = bless(&goldens, &catalog_cases(&detour).unwrap(), Policy::Write, true).unwrap();
     assert_eq!(report.kept_images.len(), 2);
     assert_eq!(std::fs::read(goldens.join(MANIFEST_FILE)).unwrap(), first);
 
     // A manifest from before, naming the scene by an absolute path, is brought to the same bytes.
     let absolute = scenes.join("ambient-only.toml").display().to_string();
     std::fs::write(goldens.join(MANIFEST_FILE), text.replace("scenes/ambient-only.toml", &absolute)).unwrap();
-    let report = bless(&goldens, &catalog_cases(&scenes).unwrap(), Policy::Write).unwrap();
+    let report = bless(&goldens, &catalog_cases(&scenes).unwrap(), Policy::Write, true).unwrap();
     assert_eq!((report.relabelled.len(), report.written.len()), (2, 0), "{report:?}");
     assert_eq!(std::fs::read(goldens.join(MANIFEST_FILE)).unwrap(), first);
     let _ = std::fs::remove_dir_all(goldens.parent().unwrap());
@@ -212,4 +212,38 @@ fn load_expected_tells_missing_from_untrustworthy() {
     assert!(matches!(err.status, Status::ManifestUnreadable { .. }), "{err}");
     assert!(err.to_string().contains("format 7"), "{err}");
     let _ = std::fs::remove_dir_all(goldens.parent().unwrap());
+}
+
+/// A manifest key is never made into a path outside the golden folder, and goldens of scenes not
+/// given are only removed when asked (`prune`): `bless --scenes` a folder of one scene used to delete
+/// every other golden, and `[golden."../victim"]` the file beside the folder.
+#[test]
+fn bless_never_deletes_outside_its_folder_nor_unasked() {
+    let (_, goldens, cases) = blessed("outside");
+    let victim = goldens.parent().unwrap().join("victim.png");
+    std::fs::write(&victim, b"not a golden").unwrap();
+    let manifest = goldens.join(MANIFEST_FILE);
+    let text = std::fs::read_to_string(&manifest).unwrap();
+    let (key, entry) = text.split_once("[golden.").map(|(_, rest)| rest.split_once(']').unwrap()).unwrap();
+    let entry = entry.split("\n[").next().unwrap();
+    let _ = key;
+    let planted =
+        format!("{text}\n[golden.\"../victim\"]{entry}\n[golden.\"{}\"]{entry}\n", victim.with_extension("").display());
+    std::fs::write(&manifest, planted).unwrap();
+    // An orphan of the folder's own: a scene no longer in the catalog given.
+    let orphan = |ext: &str| goldens.join(format!("old-scene.phong{ext}"));
+    std::fs::copy(goldens.join(format!("{}.png", cases[0].stem())), orphan(".png")).unwrap();
+    let text = std::fs::read_to_string(&manifest).unwrap();
+    std::fs::write(&manifest, format!("{text}\n[golden.\"old-scene.phong\"]{entry}\n")).unwrap();
+
+    let kept = bless(&goldens, &cases, Policy::Write, false).unwrap();
+    assert_eq!(kept.dropped_entries.len(), 2, "{kept:?}");
+    assert_eq!(kept.kept_orphans, ["old-scene.phong"]);
+    assert!(kept.removed.is_empty() && orphan(".png").exists());
+    assert_eq!(std::fs::read(&victim).unwrap(), b"not a golden", "a file outside the folder was touched");
+
+    let pruned = bless(&goldens, &cases, Policy::Write, true).unwrap();
+    assert_eq!(pruned.removed, ["old-scene.phong"]);
+    assert!(!orphan(".png").exists() && victim.exists());
+    std::fs::remove_dir_all(goldens.parent().unwrap()).unwrap();
 }

@@ -52,5 +52,5 @@ pub use crate::html::{claim_report_dir, html_report, lock_report_dir, write_html
 pub use crate::junit::junit;
 pub use crate::names::{sanitise_name, unique_names, EMPTY_NAME, MAX_NAME_BYTES};
 pub use crate::prairielearn::{prairielearn, IMAGE_BUDGET as PRAIRIELEARN_IMAGE_BUDGET};
-pub use crate::terminal::terminal;
+pub use crate::terminal::{printable, terminal};
 pub use crate::text::hint_id;

@@ -3,9 +3,26 @@
 
 use outcome::{Graded, Localizer, Message};
 
+/// `text` safe to print on a terminal: every control character but the newline and the tab, and the
+/// bidirectional overrides that reorder what a reader sees, written as `\u{…}`. A submission's bytes
+/// (a source line under a problem, a file name in a class) then cannot clear the screen, set the
+/// window's title or hide code from the reader.
+pub fn printable(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        let bidi = matches!(c, '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}');
+        if (c.is_control() && c != '\n' && c != '\t') || bidi {
+            out.push_str(&format!("\\u{{{:x}}}", c as u32));
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
 /// The terminal text of `g`: problems with their source lines (a caret under the column), one line per
 /// scene with its status and message, ill-conditioning notes, skipped scenes, the verdict, the hint and
-/// where the images are — every word in `g.lang`.
+/// where the images are — every word in `g.lang`, and nothing a terminal would obey ([`printable`]).
 pub fn terminal(g: &Graded) -> String {
     let l = Localizer::get(g.lang);
     let mut out = String::new();
@@ -64,5 +81,19 @@ pub fn terminal(g: &Graded) -> String {
         out += &format!("{}\n", l.render(&Message::new("term-images").arg("dir", dir.display().to_string())));
     }
     out += &format!("({:.2} s)\n", g.seconds);
-    out
+    printable(&out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn control_characters_and_bidi_overrides_are_shown_not_obeyed() {
+        let hostile = "let x = 1; \u{1b}]0;owned\u{7}\u{1b}[2J // \u{202e}evil\nnext\tline";
+        let shown = printable(hostile);
+        assert_eq!(shown, "let x = 1; \\u{1b}]0;owned\\u{7}\\u{1b}[2J // \\u{202e}evil\nnext\tline");
+        assert!(!shown.chars().any(|c| c.is_control() && c != '\n' && c != '\t'));
+        assert_eq!(printable("Açaí — ok"), "Açaí — ok");
+    }
 }
