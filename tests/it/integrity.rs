@@ -70,17 +70,20 @@ fn students_whose_names_collide_each_get_their_own_renders() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// The state letter and the parent of process `pid`, from `/proc/PID/stat` (`pid (comm) state ppid
+/// …`; comm may hold spaces, so it is read after the last `)`); `None` once the process is gone.
+fn state_and_parent(pid: u32) -> Option<(String, u32)> {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    let mut fields = stat.rsplit_once(')')?.1.split_whitespace();
+    Some((fields.next()?.to_string(), fields.next()?.parse().ok()?))
+}
+
 /// The processes whose parent is `pid`.
 fn children(pid: u32) -> Vec<u32> {
     let Ok(dir) = std::fs::read_dir("/proc") else { return Vec::new() };
     dir.flatten()
         .filter_map(|e| e.file_name().to_str()?.parse::<u32>().ok())
-        .filter(|child| {
-            // /proc/PID/stat: `pid (comm) state ppid …`; comm may hold spaces, so read after the last ')'.
-            let stat = std::fs::read_to_string(format!("/proc/{child}/stat")).unwrap_or_default();
-            let after = stat.rsplit_once(')').map_or("", |(_, rest)| rest);
-            after.split_whitespace().nth(1).and_then(|p| p.parse::<u32>().ok()) == Some(pid)
-        })
+        .filter(|&child| state_and_parent(child).is_some_and(|(_, parent)| parent == pid))
         .collect()
 }
 
@@ -116,9 +119,7 @@ fn a_worker_dies_with_its_parent() {
     parent.wait().unwrap();
     // The kernel sends the worker SIGKILL as its parent dies; give a loaded machine time to reap it.
     let gone = (0..400).any(|_| {
-        let stat = std::fs::read_to_string(format!("/proc/{worker}/stat")).unwrap_or_default();
-        let state = stat.rsplit_once(')').and_then(|(_, rest)| rest.split_whitespace().next().map(String::from));
-        let dead = matches!(state.as_deref(), None | Some("Z") | Some("X"));
+        let dead = state_and_parent(worker).is_none_or(|(state, _)| state == "Z" || state == "X");
         if !dead {
             std::thread::sleep(std::time::Duration::from_millis(50));
         }

@@ -13,6 +13,13 @@ use std::time::{Duration, Instant};
 
 use common::*;
 
+/// Chromium, or `None` after `testkit::present`'s skip line (a failure under SHADECHECK_REQUIRE_BROWSER=1).
+fn browser() -> Option<PathBuf> {
+    let found = find_browser();
+    let present = testkit::present(testkit::Need::Browser, found.is_some(), "chromium is not on PATH");
+    found.filter(|_| present)
+}
+
 /// The badge colours of the page's style sheet (`--pass`, `--fail`).
 const PASS_GREEN: [u8; 3] = [0x1a, 0x7f, 0x37];
 const FAIL_RED: [u8; 3] = [0xcf, 0x22, 0x2e];
@@ -89,11 +96,7 @@ fn region(shot: &image::RgbImage, c: [u8; 3]) -> (u64, Option<(u32, u32, u32, u3
 
 #[test]
 fn a_failing_report_with_a_hint_draws_its_badges_and_images_in_chromium() {
-    let browser = find_browser();
-    if !testkit::present(testkit::Need::Browser, browser.is_some(), "chromium is not on PATH") {
-        return;
-    }
-    let browser = browser.expect("present");
+    let Some(browser) = browser() else { return };
     let dir = scratch("browser");
     let images = write_images(&dir.join("artifacts"), "nus", 32);
     let graded = failing_with_hint("Zoë", Some(images));
@@ -166,11 +169,7 @@ fn parsed_dom(browser: &Path, page: &Path, profile: &Path) -> String {
 
 #[test]
 fn a_portuguese_report_in_a_folder_with_accents_reaches_chromium_as_utf8() {
-    let browser = find_browser();
-    if !testkit::present(testkit::Need::Browser, browser.is_some(), "chromium is not on PATH") {
-        return;
-    }
-    let browser = browser.expect("present");
+    let Some(browser) = browser() else { return };
     let dir = scratch("browser-pt");
     let images = write_images(&dir.join("artifacts"), "nus", 32);
     let mut graded = failing_with_hint("João Açaí", Some(images));
