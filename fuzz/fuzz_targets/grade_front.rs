@@ -6,8 +6,8 @@
 #![no_main]
 
 use intake::{check, from_bytes};
-use outcome::Lang;
 use libfuzzer_sys::fuzz_target;
+use outcome::Lang;
 
 /// The read stage's limit here. The shaders crate has its own, smaller or equal cap
 /// (`shaders::MAX_SOURCE_BYTES`); inputs over either are rejected before naga runs.
