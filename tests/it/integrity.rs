@@ -193,3 +193,21 @@ fn options_out_of_range_are_the_instructors_and_said_so() {
     assert!(text(&conform).contains("--timeout must be"), "{}", text(&conform));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Out of time before any scene was planned: the summary says it timed out, the score is 0 of what the
+/// catalog is worth, never "0 of 0 scenes: -0 of -0 points".
+#[test]
+fn a_timeout_before_the_plan_says_so() {
+    let dir = scratch("early-timeout");
+    let json = dir.join("r.json");
+    let shader = crate::common::repo("examples/submissions/correct-phong/phong.wgsl");
+    let run =
+        shadecheck(&["grade", &shader, "--expect", "phong", "--timeout", "1e-9", "--json", json.to_str().unwrap()]);
+    assert_eq!(run.status.code(), Some(1), "{}", text(&run));
+    assert!(text(&run).contains("timed out after 0.0 s before any scene was rendered"), "{}", text(&run));
+    let graded: outcome::Graded = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(graded.score.to_bits(), 0.0f64.to_bits(), "a score of +0, not -0");
+    assert!(graded.max_score > 0.0, "the catalog is still worth its points");
+    assert_eq!(graded.summary.message.id, "summary-timed-out-early");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -96,6 +96,16 @@ pub fn assemble(header: &Header, events: &[Event], ending: &Ending, seconds: f64
         graded.summary = rejected_summary(&graded.problems, lang);
         return graded;
     }
+    if let (Ending::TimedOut { seconds }, true) = (ending, plan.is_empty() && !judged) {
+        // Out of time before the scenes were even planned — still reading, translating and checking the
+        // shader, or loading the scenes (a preprocessor bomb, a tiny --timeout): say so; the catalog's
+        // points are still what it was worth.
+        graded.status = Status::Failed;
+        graded.max_score = header.max_score;
+        let message = Message::new("summary-timed-out-early").arg("seconds", format!("{seconds:.1}"));
+        graded.summary = Text::new(message, lang);
+        return graded;
+    }
     if !judged {
         // Not every scene finished: take the finished ones as the model asked for (or the first tried),
         // the one in progress as timed out (or failed with the worker), the rest as not run.
@@ -150,8 +160,9 @@ pub fn assemble(header: &Header, events: &[Event], ending: &Ending, seconds: f64
             });
         }
     }
-    graded.score = graded.scenes.iter().map(|s| s.points).sum();
-    graded.max_score = graded.scenes.iter().map(|s| s.max_points).sum();
+    // `+ 0.0`: the sum of no scenes is -0.0 in IEEE arithmetic, which reports would print as "-0".
+    graded.score = graded.scenes.iter().map(|s| s.points).sum::<f64>() + 0.0;
+    graded.max_score = graded.scenes.iter().map(|s| s.max_points).sum::<f64>() + 0.0;
     let (passed, total) = (graded.passed_scenes(), graded.scenes.len());
     let numbers = |id: &str| {
         Message::new(id)

@@ -100,6 +100,7 @@ summary-rejected = rejected before rendering: { $count ->
     [one] 1 problem
    *[other] { $count } problems
   } to fix (the first: { $first })
+summary-timed-out-early = timed out after { $seconds } s before any scene was rendered (while the shader was read, translated and checked, or the scenes loaded); no scene passes
 summary-timed-out = timed out in scene { $scene } after { $seconds } s; { $passed } of { $total } scenes pass
 summary-tool-error = the grader could not grade this submission: { $what }
 summary-not-done = this looks unfinished (it still renders what the template renders): { $passed } of { $total } scenes pass

@@ -110,6 +110,7 @@ summary-rejected = rejeitado antes da renderização: { $count ->
     [one] 1 problema
    *[other] { $count } problemas
   } a corrigir (o primeiro: { $first })
+summary-timed-out-early = tempo esgotado após { $seconds } s, antes de qualquer cena ser renderizada (enquanto o shader era lido, traduzido e verificado, ou as cenas carregadas); nenhuma cena passa
 summary-timed-out = tempo esgotado na cena { $scene } após { $seconds } s; { $passed } de { $total } cenas passam
 summary-tool-error = o corretor não conseguiu avaliar esta entrega: { $what }
 summary-not-done = parece inacabado (ainda renderiza o que o template renderiza): { $passed } de { $total } cenas passam
