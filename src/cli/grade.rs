@@ -342,8 +342,9 @@ fn progress_bar(total: usize) -> Option<indicatif::ProgressBar> {
 
 /// `merge`: joins the gradebooks of shards into one.
 pub(crate) fn merge(out: &std::path::Path, shards: &[PathBuf]) -> Result<Exit> {
-    let _held = report::lock_report_dir(out)?;
+    // The shards are read first, so a bad shard leaves no folder behind; the folder is then held while written.
     let graded = report::merge_gradebooks(shards)?;
+    let _held = report::lock_report_dir(out)?;
     let book = report::write_gradebook(&graded, out)?;
     println!(
         "{} rows from {} shards; wrote {} and {}",

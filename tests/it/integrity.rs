@@ -211,3 +211,63 @@ fn a_timeout_before_the_plan_says_so() {
     assert_eq!(graded.summary.message.id, "summary-timed-out-early");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Runs `shadecheck ARGS` and returns its exit code and text, or panics if it is still running after a
+/// minute: the inputs below are a FIFO and a device, which a blocking read would never finish.
+fn bounded(args: &[&std::ffi::OsStr]) -> (Option<i32>, String) {
+    use std::process::Stdio;
+    let mut child = crate::common::command().args(args).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
+    for _ in 0..1200 {
+        if child.try_wait().unwrap().is_some() {
+            let out = child.wait_with_output().unwrap();
+            return (out.status.code(), text(&out));
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let _ = child.kill();
+    panic!("shadecheck {args:?} blocked on its input");
+}
+
+/// An instructor's input that is a FIFO or a device (a scene for `render`, a shard for `merge`, the
+/// golden manifest for `bless`) is refused without being read: exit 3 naming it, never a hang.
+#[test]
+fn an_instructors_fifo_or_device_is_refused_not_read() {
+    let dir = scratch("fifos");
+    let fifo = dir.join("scene.toml");
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status().is_ok_and(|s| s.success());
+    let os = |s: &str| std::ffi::OsString::from(s);
+    if made {
+        let (code, said) = bounded(&[
+            os("render").as_os_str(),
+            fifo.as_os_str(),
+            os("--out").as_os_str(),
+            dir.join("x.png").as_os_str(),
+        ]);
+        assert_eq!(code, Some(3), "{said}");
+        assert!(said.contains("not a regular file"), "{said}");
+        let golden = dir.join("golden");
+        std::fs::create_dir_all(&golden).unwrap();
+        let made = std::process::Command::new("mkfifo").arg(golden.join("manifest.toml")).status();
+        assert!(made.is_ok_and(|s| s.success()));
+        let scenes = crate::common::root().join("scenes");
+        let (code, said) = bounded(&[
+            os("bless").as_os_str(),
+            os("--check").as_os_str(),
+            os("--scenes").as_os_str(),
+            scenes.as_os_str(),
+            os("--golden").as_os_str(),
+            golden.as_os_str(),
+        ]);
+        assert_ne!(code, Some(0), "{said}");
+        assert!(said.contains("not a regular file"), "{said}");
+    }
+    let (code, said) = bounded(&[
+        os("merge").as_os_str(),
+        os("--out").as_os_str(),
+        dir.join("m").as_os_str(),
+        os("/dev/zero").as_os_str(),
+    ]);
+    assert_eq!(code, Some(3), "{said}");
+    assert!(said.contains("not a regular file"), "{said}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -5,6 +5,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::{GoldenError, Problem, Status};
 
+/// The largest manifest read: the catalog's is a few KB.
+pub const MAX_MANIFEST_BYTES: u64 = 16 << 20;
+
 /// The manifest's file name inside the golden directory.
 pub const MANIFEST_FILE: &str = "manifest.toml";
 
@@ -68,9 +71,19 @@ impl Manifest {
         }
     }
 
-    /// Reads `<dir>/manifest.toml`; an absent file is an empty manifest (every golden then "missing").
+    /// Reads `<dir>/manifest.toml`; an absent file is an empty manifest (every golden then "missing"); one
+    /// that is not a regular file of at most [`MAX_MANIFEST_BYTES`] is an error, never opened.
     pub fn load(dir: &Path) -> Result<Self, GoldenError> {
         let path = dir.join(MANIFEST_FILE);
+        // A manifest is a regular file of a few KB: anything else (a FIFO would block, a device fill
+        // memory) is refused before it is opened.
+        match std::fs::symlink_metadata(&path) {
+            Ok(m) if !m.is_file() || m.len() > MAX_MANIFEST_BYTES => {
+                let what = format!("not a regular file of at most {MAX_MANIFEST_BYTES} bytes");
+                return Err(GoldenError::Manifest { path, line: 0, message: what });
+            }
+            _ => {}
+        }
         let text = match std::fs::read_to_string(&path) {
             Ok(text) => text,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Self::empty()),

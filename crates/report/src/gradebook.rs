@@ -26,6 +26,8 @@ use crate::ReportError;
 pub const GRADEBOOK_CSV: &str = "gradebook.csv";
 /// See [`GRADEBOOK_CSV`].
 pub const GRADEBOOK_JSON: &str = "gradebook.json";
+/// The largest gradebook read: a class of thousands is a few tens of MB.
+pub const MAX_GRADEBOOK_BYTES: u64 = 1 << 30;
 /// The class page's file name.
 pub const CLASS_PAGE: &str = "index.html";
 /// The folder under the gradebook's folder that holds one report folder per student.
@@ -73,6 +75,12 @@ pub fn write_gradebook(graded: &[Graded], dir: &Path) -> Result<Gradebook, Repor
 /// Every entry must have this build's [`SCHEMA_VERSION`].
 pub fn read_gradebook(path: &Path) -> Result<Vec<Graded>, ReportError> {
     let file = if path.is_dir() { path.join(GRADEBOOK_JSON) } else { path.to_path_buf() };
+    // Only a regular file is opened (a FIFO shard would block the merge, `/dev/zero` fill its memory).
+    let meta = std::fs::metadata(&file).map_err(|source| ReportError::Read { path: file.clone(), source })?;
+    if !meta.is_file() || meta.len() > MAX_GRADEBOOK_BYTES {
+        let what = std::io::Error::other(format!("not a regular file of at most {MAX_GRADEBOOK_BYTES} bytes"));
+        return Err(ReportError::Read { path: file, source: what });
+    }
     let text = std::fs::read_to_string(&file).map_err(|source| ReportError::Read { path: file.clone(), source })?;
     // The schema is checked before the full parse, so a newer gradebook gets the schema message.
     let loose: Vec<serde_json::Value> =

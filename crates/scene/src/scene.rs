@@ -126,6 +126,12 @@ impl Scene {
         let path = path.as_ref();
         let error = |reason: String| SceneError::new(path, ErrorKind::NotSceneText { reason });
         let read_error = |e: std::io::Error| SceneError::new(path, ErrorKind::Read { reason: e.to_string() });
+        // Only a regular file is opened: opening a FIFO for reading would block until a writer came.
+        let meta = std::fs::metadata(path).map_err(read_error)?;
+        if !meta.is_file() {
+            let reason = "not a regular file (a folder, FIFO or device); name a scene file (.toml)".to_string();
+            return Err(SceneError::new(path, ErrorKind::Read { reason }));
+        }
         let file = std::fs::File::open(path).map_err(read_error)?;
         let mut bytes = Vec::new();
         // One byte past the cap tells a file of exactly the cap from a longer one.

@@ -402,11 +402,21 @@ fn an_obj_at_both_limits_loads_through_a_scene() {
 // ---- The scene file itself --------------------------------------------------------------------------
 
 #[test]
-fn an_endless_scene_file_is_cut_at_the_limit() {
+fn an_endless_or_oversized_scene_file_is_refused_before_it_is_read_whole() {
+    // A device (or FIFO) is not opened at all: reading one could block or never end.
     let e = Scene::load("/dev/zero").unwrap_err();
+    assert!(matches!(*e.kind, ErrorKind::Read { .. }), "{e:?}");
+    assert!(e.to_string().contains("not a regular file"), "{e}");
+    // A regular file is read one byte past the cap, no further.
+    let dir = std::env::temp_dir().join(format!("shadecheck-scene-oversized-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let big = dir.join("big.toml");
+    std::fs::write(&big, "#".repeat(MAX_SCENE_BYTES as usize + 1)).unwrap();
+    let e = Scene::load(&big).unwrap_err();
     assert!(matches!(*e.kind, ErrorKind::NotSceneText { .. }), "{e:?}");
-    assert!(e.to_string().starts_with("/dev/zero: the file is longer than MAX_SCENE_BYTES"), "{e}");
+    assert!(e.to_string().contains("the file is longer than MAX_SCENE_BYTES"), "{e}");
     assert_eq!(MAX_SCENE_BYTES, 1 << 20);
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
