@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use crate::{GoldenError, Problem, Status};
 
 /// The largest manifest read: the catalog's is a few KB.
-pub const MAX_MANIFEST_BYTES: u64 = 16 << 20;
+pub(crate) const MAX_MANIFEST_BYTES: u64 = 16 << 20;
 
 /// The manifest's file name inside the golden directory.
 pub const MANIFEST_FILE: &str = "manifest.toml";
@@ -72,7 +72,7 @@ impl Manifest {
     }
 
     /// Reads `<dir>/manifest.toml`; an absent file is an empty manifest (every golden then "missing"); one
-    /// that is not a regular file of at most [`MAX_MANIFEST_BYTES`] is an error, never opened.
+    /// that is not a regular file of at most `MAX_MANIFEST_BYTES` (16 MiB) is an error, never opened.
     pub fn load(dir: &Path) -> Result<Self, GoldenError> {
         let path = dir.join(MANIFEST_FILE);
         // A manifest is a regular file of a few KB: anything else (a FIFO would block, a device fill
