@@ -83,6 +83,9 @@ pub(crate) fn render_all(
     .into_iter()
     .filter(|c| models(model).contains(&c.model))
     .collect();
+    // A folder of someone else's files (`--out-dir ~`) is refused before any work; it is claimed (marked
+    // as the project's) only once every render succeeded, so a failure still writes nothing.
+    framebuffer::check_claimable(out_dir, compare::Artifacts::MARKER)?;
     let outs: Vec<PathBuf> = cases.iter().map(|case| out_dir.join(format!("{}.png", case.stem()))).collect();
     for out in &outs {
         framebuffer::check_writable(out)?;
@@ -114,6 +117,7 @@ pub(crate) fn render_all(
         encoded.push(framebuffer::encode_rgba16_png(out, &image)?);
         println!("  {:<34} {:>7.1} ms", case.stem(), t.elapsed().as_secs_f64() * 1e3);
     }
+    compare::Artifacts::claim(out_dir)?;
     for (out, png) in outs.iter().zip(&encoded) {
         framebuffer::write_atomic(out, png)?;
     }

@@ -112,3 +112,20 @@ fn render_all_writes_nothing_when_a_later_scene_cannot_be_rendered() {
     assert!(written.is_empty(), "nothing written, found {written:?}: {out}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `render --all --out-dir` writes only into a folder of its own: one holding someone else's files is
+/// refused before any render (exit 3), and left as it was.
+#[test]
+fn render_all_refuses_a_folder_it_does_not_own() {
+    let dir = scratch("foreign");
+    let theirs = dir.join("thesis.tex");
+    std::fs::write(&theirs, b"mine").unwrap();
+    let args = [Path::new("render"), Path::new("--all"), Path::new("--out-dir"), &dir];
+    let (code, out) = shadecheck(&args, Duration::from_secs(60));
+    assert_eq!(code, Some(3), "{out}");
+    assert!(out.contains("new or empty folder"), "{out}");
+    let names: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(names, ["thesis.tex"], "{out}");
+    assert_eq!(std::fs::read(&theirs).unwrap(), b"mine");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -24,6 +24,6 @@ pub use crate::error::IoError;
 pub use crate::format::TargetFormat;
 pub use crate::image::Image;
 pub use crate::mask::{Exemption, Mask};
-pub use crate::owned_dir::{claim_dir, claim_dir_locked, DirLock};
+pub use crate::owned_dir::{check_claimable, claim_dir, claim_dir_locked, Claim, DirLock};
 pub use crate::png::{encode_rgba16_png, read_mask_png, read_rgba16_png, write_mask_png, write_rgba16_png};
 pub use crate::temporary::{stale_temporaries, Temporary};

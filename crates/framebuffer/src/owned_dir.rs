@@ -13,25 +13,46 @@ use crate::{write_atomic, IoError};
 /// already holding `marker` is ours. Anything else — a folder with other files and no marker, or a path
 /// that is not a folder — is an error naming it and what to do, and nothing is written.
 pub fn claim_dir(dir: &Path, marker: &str, note: &str) -> Result<(), IoError> {
-    let marker_path = dir.join(marker);
-    match std::fs::metadata(dir) {
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+    match check_claimable(dir, marker)? {
+        Claim::Ours => Ok(()),
+        Claim::Missing => {
             std::fs::create_dir_all(dir).map_err(|e| IoError::write(dir, e))?;
+            write_atomic(&dir.join(marker), note.as_bytes())
         }
-        Err(e) => return Err(IoError::write(dir, e)),
-        Ok(m) if !m.is_dir() => return Err(IoError::NotAFolder { path: dir.to_path_buf() }),
+        Claim::Empty => write_atomic(&dir.join(marker), note.as_bytes()),
+    }
+}
+
+/// What [`check_claimable`] found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Claim {
+    /// No folder yet: claiming creates it.
+    Missing,
+    /// An empty folder: claiming marks it.
+    Empty,
+    /// Already marked as the project's.
+    Ours,
+}
+
+/// Whether [`claim_dir`] would take `dir`, without writing anything: for a run that must find a foreign
+/// folder before its work, but writes (and so claims) only once the work has succeeded.
+pub fn check_claimable(dir: &Path, marker: &str) -> Result<Claim, IoError> {
+    match std::fs::metadata(dir) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(Claim::Missing),
+        Err(e) => Err(IoError::write(dir, e)),
+        Ok(m) if !m.is_dir() => Err(IoError::NotAFolder { path: dir.to_path_buf() }),
         Ok(_) => {
-            if std::fs::symlink_metadata(&marker_path).is_ok_and(|m| m.is_file()) {
-                return Ok(());
+            if std::fs::symlink_metadata(dir.join(marker)).is_ok_and(|m| m.is_file()) {
+                return Ok(Claim::Ours);
             }
             let mut entries =
                 std::fs::read_dir(dir).map_err(|source| IoError::Io { path: dir.to_path_buf(), source })?;
-            if entries.next().is_some() {
-                return Err(IoError::ForeignDir { dir: dir.to_path_buf(), marker: marker.to_string() });
+            match entries.next() {
+                Some(_) => Err(IoError::ForeignDir { dir: dir.to_path_buf(), marker: marker.to_string() }),
+                None => Ok(Claim::Empty),
             }
         }
     }
-    write_atomic(&marker_path, note.as_bytes())
 }
 
 /// An output folder held for one run: while it lives, no other run can claim the folder with
