@@ -11,8 +11,8 @@ use super::render::{models, read_shader};
 use super::{filter_note, ConformArgs};
 
 pub(crate) fn conform(args: ConformArgs) -> Result<Exit> {
+    let ConformArgs { scenes, golden, gouraud, phong, model, json, artifacts, flip, timeout } = args;
     // At most a day: beyond it the seconds are no longer a time (Duration would overflow).
-    let timeout = args.timeout;
     if !(timeout.is_finite() && timeout > 0.0 && timeout <= 86_400.0) {
         anyhow::bail!("--timeout must be a number of seconds above 0 and at most 86400, not {timeout}");
     }
@@ -20,7 +20,6 @@ pub(crate) fn conform(args: ConformArgs) -> Result<Exit> {
     if adapters.is_empty() {
         anyhow::bail!("no GPU adapter found{}: nothing to conform", filter_note());
     }
-    let ConformArgs { scenes, golden, gouraud, phong, model, json, artifacts, flip, timeout } = args;
     // Without --golden, the working directory's `golden/` (a checkout's), else no goldens at all.
     let golden = golden.or_else(|| Some(std::path::PathBuf::from("golden")).filter(|g| g.is_dir()));
     if golden.is_none() {

@@ -3,14 +3,12 @@
 //!   browser): run when it is there; when it is not, print one line saying what was skipped and why
 //!   and pass — unless `SHADECHECK_REQUIRE_GPU=1` / `SHADECHECK_REQUIRE_BROWSER=1` (set in CI) turns
 //!   the absence into a failure;
-//! - [`scratch`]: a fresh folder of the test's own;
-//! - [`run`]: a command's exit code and output, in English whatever the machine's locale.
+//! - [`scratch`]: a fresh folder of the test's own.
 //!
 //! No dependency on the crates under test: a test passes in what it found (`gpu::adapters()`, a
 //! browser's path), so this crate builds in a second.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::path::PathBuf;
 use std::sync::Mutex;
 
 /// Something a test needs that a machine may not have.
@@ -82,45 +80,6 @@ pub fn scratch(name: &str) -> PathBuf {
     dir
 }
 
-/// A finished command: its exit code (`None`: killed by a signal) and what it printed.
-#[derive(Clone, Debug)]
-pub struct Ran {
-    pub code: Option<i32>,
-    pub stdout: String,
-    pub stderr: String,
-}
-
-impl Ran {
-    /// stdout then stderr, for assertions on what a user sees.
-    pub fn text(&self) -> String {
-        format!("{}{}", self.stdout, self.stderr)
-    }
-}
-
-/// Runs `command` to completion with `LC_ALL=C` (the assertions read English), unless the caller set
-/// a locale on it.
-pub fn run(command: &mut Command) -> Ran {
-    if !command.get_envs().any(|(k, _)| k == "LC_ALL") {
-        command.env("LC_ALL", "C");
-    }
-    let out = command.output().unwrap_or_else(|e| panic!("cannot run {command:?}: {e}"));
-    Ran {
-        code: out.status.code(),
-        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
-        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
-    }
-}
-
-/// The repository's root, from a crate's `CARGO_MANIFEST_DIR` (the root package's, or a member's
-/// under `crates/`).
-pub fn repo_root(manifest_dir: &str) -> PathBuf {
-    let dir = Path::new(manifest_dir);
-    match dir.parent().and_then(|p| p.file_name()) {
-        Some(name) if name == "crates" => dir.parent().and_then(Path::parent).unwrap_or(dir).to_path_buf(),
-        _ => dir.to_path_buf(),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -136,10 +95,12 @@ mod tests {
     }
 
     #[test]
-    fn scratch_is_empty_and_repo_root_finds_the_workspace() {
+    fn scratch_is_fresh_and_empty() {
         let dir = scratch("testkit-self");
-        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
-        let root = repo_root(env!("CARGO_MANIFEST_DIR"));
-        assert!(root.join("Cargo.toml").is_file() && root.join("crates").is_dir(), "{}", root.display());
+        std::fs::write(dir.join("left-over"), b"").unwrap();
+        let again = scratch("testkit-self");
+        assert_eq!(again, dir);
+        assert_eq!(std::fs::read_dir(&again).unwrap().count(), 0);
+        std::fs::remove_dir_all(&again).unwrap();
     }
 }
