@@ -28,7 +28,7 @@ pub(crate) fn conform(args: ConformArgs) -> Result<Exit> {
     let artifacts = artifacts.as_path();
     // Found before the run, not after it: an unwritable --json, an artifacts folder that is not ours.
     if let Some(path) = json.as_deref() {
-        framebuffer::check_writable(path)?;
+        files::check_writable(path)?;
     }
     compare::Artifacts::claim(artifacts)?;
     if let Some(dir) = scenes.as_deref() {
@@ -53,11 +53,16 @@ pub(crate) fn conform(args: ConformArgs) -> Result<Exit> {
         plan.glsl.clear();
         plan.shaders.specialise = false;
     }
-    if let Some(p) = gouraud {
-        plan.shaders.gouraud = read_shader(&p)?;
-    }
-    if let Some(p) = phong {
-        plan.shaders.phong = read_shader(&p)?;
+    for (given, model) in [(&gouraud, ShadingModel::Gouraud), (&phong, ShadingModel::Phong)] {
+        let Some(path) = given else { continue };
+        let shader = match read_shader(path, model)? {
+            Ok(shader) => shader,
+            Err(rejected) => return Ok(rejected),
+        };
+        match model {
+            ShadingModel::Gouraud => plan.shaders.gouraud = shader,
+            ShadingModel::Phong => plan.shaders.phong = shader,
+        }
     }
     let started = Instant::now();
     let report = plan.run(&adapters)?;
@@ -65,7 +70,7 @@ pub(crate) fn conform(args: ConformArgs) -> Result<Exit> {
     print!("{}", report.table());
     if let Some(path) = json.as_deref() {
         let text = serde_json::to_string_pretty(&report)?;
-        framebuffer::write_atomic(path, text.as_bytes())?;
+        files::write_atomic(path, text.as_bytes())?;
         println!("wrote {}", path.display());
     }
     Ok(if report.passed() { Exit::Passed } else { Exit::Failed })

@@ -65,7 +65,7 @@ pub(crate) fn measure(args: MeasureArgs) -> Result<Exit> {
         bail!("--out {}: not a folder", args.out.display());
     }
     if let Some(path) = &args.json {
-        framebuffer::check_writable(path)?;
+        files::check_writable(path)?;
     }
     let font = match &args.font {
         Some(path) => Some(std::fs::read(path).with_context(|| format!("--font {}", path.display()))?),
@@ -130,7 +130,7 @@ pub(crate) fn measure(args: MeasureArgs) -> Result<Exit> {
         println!("wrote {}", path.display());
     }
     if let Some(path) = &args.json {
-        framebuffer::write_atomic(path, serde_json::to_string(&report.sweep)?.as_bytes())?;
+        files::write_atomic(path, serde_json::to_string(&report.sweep)?.as_bytes())?;
         println!("wrote {}", path.display());
     }
     match (report.chosen(), &report.quick) {

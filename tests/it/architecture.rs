@@ -13,13 +13,14 @@ use serde_json::Value;
 const EDGES: &[(&str, &[&str])] = &[
     ("lighting", &[]),
     ("scene", &["lighting"]),
-    ("framebuffer", &[]),
+    ("files", &[]),
+    ("framebuffer", &["files"]),
     ("reference", &["framebuffer", "lighting", "scene"]),
     ("shaders", &["scene"]),
-    ("glsl", &["scene"]),
+    ("glsl", &["scene", "shaders"]),
     ("gpu", &["framebuffer", "scene", "shaders"]),
-    ("compare", &["framebuffer"]),
-    ("golden", &["framebuffer", "reference", "scene"]),
+    ("compare", &["files", "framebuffer"]),
+    ("golden", &["files", "framebuffer", "reference", "scene"]),
     ("outcome", &["compare"]),
     ("intake", &["outcome", "shaders"]),
     ("judge", &["compare", "framebuffer", "outcome", "reference", "scene"]),
@@ -27,6 +28,7 @@ const EDGES: &[(&str, &[&str])] = &[
         "grade",
         &[
             "compare",
+            "files",
             "framebuffer",
             "glsl",
             "golden",
@@ -39,8 +41,8 @@ const EDGES: &[(&str, &[&str])] = &[
             "shaders",
         ],
     ),
-    ("report", &["framebuffer", "outcome"]),
-    ("measure", &["compare", "framebuffer", "gpu", "grade", "judge", "reference", "scene", "shaders"]),
+    ("report", &["files", "framebuffer", "outcome"]),
+    ("measure", &["compare", "files", "framebuffer", "gpu", "grade", "judge", "reference", "scene", "shaders"]),
     ("testkit", &[]),
 ];
 
@@ -49,6 +51,7 @@ const EDGES: &[(&str, &[&str])] = &[
 const GPU_FREE: &[&str] = &[
     "lighting",
     "scene",
+    "files",
     "framebuffer",
     "reference",
     "compare",

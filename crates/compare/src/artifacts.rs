@@ -6,7 +6,8 @@
 
 use std::path::{Path, PathBuf};
 
-use framebuffer::{claim_dir, write_rgba16_png, Image, Mask};
+use files::claim_dir;
+use framebuffer::{write_rgba16_png, Image, Mask};
 use serde::{Deserialize, Serialize};
 
 use crate::{heat_map, CompareError, Comparison};
@@ -38,7 +39,7 @@ impl Artifacts {
     pub fn claim(dir: &Path) -> Result<(), CompareError> {
         let note = "shadecheck writes its failure images (expected, actual, diff) here and may overwrite them.\n";
         if only_failure_images(dir) {
-            framebuffer::write_atomic(&dir.join(Self::MARKER), note.as_bytes())?;
+            files::write_atomic(&dir.join(Self::MARKER), note.as_bytes())?;
         }
         Ok(claim_dir(dir, Self::MARKER, note)?)
     }

@@ -27,7 +27,10 @@ pub enum CompareError {
     InvalidTolerance { name: String, max_abs: f32 },
     /// Writing an artifact failed.
     #[error("writing failure artifacts: {0}")]
-    Io(#[from] framebuffer::IoError),
+    Io(#[from] framebuffer::PngError),
+    /// Writing an artifact's folder or file failed.
+    #[error("writing failure artifacts: {0}")]
+    File(#[from] files::FileError),
 }
 
 fn pixel_count(width: u32, height: u32) -> usize {

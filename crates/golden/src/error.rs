@@ -15,7 +15,10 @@ pub enum GoldenError {
     Render { stem: String, source: reference::RenderError },
     /// Writing a golden file failed.
     #[error(transparent)]
-    Image(#[from] framebuffer::IoError),
+    Image(#[from] framebuffer::PngError),
+    /// Writing the manifest failed.
+    #[error(transparent)]
+    File(#[from] files::FileError),
     /// Listing the golden folder or removing a file failed.
     #[error("{path}: {source}")]
     Io { path: PathBuf, source: std::io::Error },

@@ -108,7 +108,7 @@ impl Manifest {
     pub fn save(&self, dir: &Path) -> Result<(), GoldenError> {
         let text = toml::to_string_pretty(self).expect("a manifest always serializes");
         let header = "# Written by `shadecheck bless`; do not edit by hand. One entry per golden image.\n";
-        framebuffer::write_atomic(&dir.join(MANIFEST_FILE), format!("{header}{text}").as_bytes())?;
+        files::write_atomic(&dir.join(MANIFEST_FILE), format!("{header}{text}").as_bytes())?;
         Ok(())
     }
 }

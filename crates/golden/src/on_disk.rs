@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use framebuffer::{IoError, Mask};
+use framebuffer::{Mask, PngError};
 use reference::Render;
 use sha2::{Digest, Sha256};
 
@@ -61,20 +61,20 @@ impl<T> File<T> {
     }
 }
 
-fn read<T>(path: &Path, reader: impl Fn(&Path) -> Result<T, IoError>) -> File<T> {
+fn read<T>(path: &Path, reader: impl Fn(&Path) -> Result<T, PngError>) -> File<T> {
     match reader(path) {
         Ok(value) => File::Read(value),
-        Err(IoError::Io { source, .. }) if source.kind() == std::io::ErrorKind::NotFound => File::Absent,
+        Err(PngError::Read { source, .. }) if source.kind() == std::io::ErrorKind::NotFound => File::Absent,
         Err(err) => File::Unreadable(reason(&err)),
     }
 }
 
 /// What is wrong with a file, without the path and advice the problem's message adds itself.
-fn reason(err: &IoError) -> String {
+fn reason(err: &PngError) -> String {
     match err {
-        IoError::Io { source, .. } => source.to_string(),
-        IoError::Decode { source, .. } => format!("not a readable PNG ({source})"),
-        IoError::Format { expected, found, .. } => format!("expected a {expected} PNG, found {found:?}"),
+        PngError::Read { source, .. } => source.to_string(),
+        PngError::Decode { source, .. } => format!("not a readable PNG ({source})"),
+        PngError::Format { expected, found, .. } => format!("expected a {expected} PNG, found {found:?}"),
         other => other.to_string(),
     }
 }

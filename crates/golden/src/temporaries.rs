@@ -5,9 +5,9 @@ use std::path::Path;
 use crate::{GoldenError, Problem, Status, MANIFEST_FILE};
 
 /// The stale temporaries of files bless writes (PNGs and the manifest) directly in `dir`, as problems;
-/// see [`framebuffer::stale_temporaries`] for when one is stale. Others' files are never touched.
+/// see [`files::stale_temporaries`] for when one is stale. Others' files are never touched.
 pub(crate) fn stale(dir: &Path) -> Result<Vec<Problem>, GoldenError> {
-    Ok(framebuffer::stale_temporaries(dir)?
+    Ok(files::stale_temporaries(dir)?
         .into_iter()
         .filter(|t| t.target.ends_with(".png") || t.target == MANIFEST_FILE)
         .map(|t| Problem {

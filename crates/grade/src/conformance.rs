@@ -15,7 +15,7 @@ pub enum GradeError {
     #[error("{case}: the CPU reference could not render it: {source}")]
     Reference { case: String, source: reference::RenderError },
     #[error("{0}; regenerate the goldens with: {bless}", bless = golden::BLESS_COMMAND)]
-    Golden(#[from] framebuffer::IoError),
+    Golden(#[from] framebuffer::PngError),
 }
 
 /// What a case must look like: the judge's expected images (the live reference, the other readings on

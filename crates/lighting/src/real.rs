@@ -49,33 +49,43 @@ macro_rules! impl_real {
             const ONE: Self = 1.0;
             const TWO: Self = 2.0;
             const EPSILON: Self = <$t>::EPSILON;
+            #[inline]
             fn from_f64(x: f64) -> Self {
                 x as $t
             }
+            #[inline]
             fn to_f64(self) -> f64 {
                 self as f64
             }
+            #[inline]
             fn sqrt(self) -> Self {
                 <$t>::sqrt(self)
             }
+            #[inline]
             fn abs(self) -> Self {
                 <$t>::abs(self)
             }
+            #[inline]
             fn powf(self, n: Self) -> Self {
                 <$t>::powf(self, n)
             }
+            #[inline]
             fn is_finite(self) -> bool {
                 <$t>::is_finite(self)
             }
+            #[inline]
             fn max(self, other: Self) -> Self {
                 <$t>::max(self, other)
             }
+            #[inline]
             fn min(self, other: Self) -> Self {
                 <$t>::min(self, other)
             }
+            #[inline]
             fn acos(self) -> Self {
                 <$t>::acos(self)
             }
+            #[inline]
             fn exponent(self) -> i32 {
                 if self == 0.0 || !self.is_finite() {
                     return 0;
@@ -88,6 +98,7 @@ macro_rules! impl_real {
                     biased - $bias
                 }
             }
+            #[inline]
             fn scale_pow2(self, n: i32) -> Self {
                 let (mut x, mut n) = (self, n);
                 while n != 0 {

@@ -51,15 +51,19 @@ macro_rules! impl_vector {
         impl Vector3 for $v {
             type Real = $t;
             const ZERO: Self = <$v>::ZERO;
+            #[inline]
             fn new(x: $t, y: $t, z: $t) -> Self {
                 <$v>::new(x, y, z)
             }
+            #[inline]
             fn to_array(self) -> [$t; 3] {
                 <$v>::to_array(&self)
             }
+            #[inline]
             fn dot(self, other: Self) -> $t {
                 <$v>::dot(self, other)
             }
+            #[inline]
             fn cross(self, other: Self) -> Self {
                 <$v>::cross(self, other)
             }
@@ -67,12 +71,15 @@ macro_rules! impl_vector {
 
         impl Matrix3 for $m {
             type Vector = $v;
+            #[inline]
             fn from_cols(x: $v, y: $v, z: $v) -> Self {
                 <$m>::from_cols(x, y, z)
             }
+            #[inline]
             fn col(&self, i: usize) -> $v {
                 <$m>::col(self, i)
             }
+            #[inline]
             fn transform(&self, v: $v) -> $v {
                 *self * v
             }

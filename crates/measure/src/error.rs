@@ -26,5 +26,7 @@ pub enum MeasureError {
     #[error("writing JSON: {0}")]
     Json(#[from] serde_json::Error),
     #[error(transparent)]
-    Io(#[from] framebuffer::IoError),
+    Png(#[from] framebuffer::PngError),
+    #[error(transparent)]
+    File(#[from] files::FileError),
 }

@@ -104,7 +104,7 @@ pub fn write(report: &Measurement, dir: &Path, font: Option<Vec<u8>>) -> Result<
     let png = plot::png(&report.curve, report.chosen(), chosen_visible_defaults(&report.curve), text)?;
     let mut put = |name: &str, bytes: &[u8]| -> Result<(), MeasureError> {
         let path = dir.join(name);
-        framebuffer::write_atomic(&path, bytes)?;
+        files::write_atomic(&path, bytes)?;
         written.push(path);
         Ok(())
     };

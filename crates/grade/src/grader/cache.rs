@@ -51,7 +51,7 @@ pub fn store(path: &Path, image: &Image) {
             bytes.extend_from_slice(&c.to_le_bytes());
         }
     }
-    let _ = framebuffer::write_atomic(path, &bytes);
+    let _ = files::write_atomic(path, &bytes);
 }
 
 /// The reference render (image, mask and alternatives) stored at `path`, if it reads back whole. The
@@ -79,7 +79,7 @@ pub fn load_render(path: &Path) -> Option<reference::Render> {
 /// Stores a reference render at `path` (best effort, like [`store`]). The mask and the alternatives go
 /// first, so a reader that finds the image finds them.
 pub fn store_render(path: &Path, render: &reference::Render) {
-    let _ = framebuffer::write_atomic(&path.with_extension("mask"), &render.mask.flags);
+    let _ = files::write_atomic(&path.with_extension("mask"), &render.mask.flags);
     let mut alternatives = Vec::with_capacity(render.alternatives.len() * 20);
     for (i, rgba) in &render.alternatives {
         alternatives.extend_from_slice(&i.to_le_bytes());
@@ -87,7 +87,7 @@ pub fn store_render(path: &Path, render: &reference::Render) {
             alternatives.extend_from_slice(&c.to_le_bytes());
         }
     }
-    let _ = framebuffer::write_atomic(&path.with_extension("alt"), &alternatives);
+    let _ = files::write_atomic(&path.with_extension("alt"), &alternatives);
     store(path, &render.image);
 }
 

@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::IoError;
+use crate::FileError;
 
 /// A temporary file [`crate::write_atomic`] left behind: its writer died between creating and renaming it.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -32,14 +32,14 @@ fn parse(name: &str) -> Option<(&str, u32)> {
 
 /// Whether a process with this id is running. Linux answers through `/proc`; where there is no `/proc`
 /// every other process's temporary counts as stale (two writers into one folder would race anyway).
-fn alive(pid: u32) -> bool {
+pub(crate) fn alive(pid: u32) -> bool {
     Path::new("/proc/self").exists() && Path::new("/proc").join(pid.to_string()).exists()
 }
 
 /// The temporaries directly in `dir` that no running writer will rename: our naming, a regular file,
 /// and its process neither this one nor alive. An absent `dir` has none. Sorted by path.
-pub fn stale_temporaries(dir: &Path) -> Result<Vec<Temporary>, IoError> {
-    let io = |source| IoError::Io { path: dir.to_path_buf(), source };
+pub fn stale_temporaries(dir: &Path) -> Result<Vec<Temporary>, FileError> {
+    let io = |source| FileError::Io { path: dir.to_path_buf(), source };
     let entries = match std::fs::read_dir(dir) {
         Ok(entries) => entries,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),

@@ -10,18 +10,18 @@ use std::io::Write;
 use std::path::Path;
 
 use crate::temporary::temporary_path;
-use crate::IoError;
+use crate::FileError;
 
 /// Writes `bytes` to `path` atomically: into a temporary file beside it, flushed to disk, then renamed
 /// over `path`. An interrupted run leaves either the old file or the new one, never a torn one.
 ///
-/// Errors: [`IoError::NotRegularFile`] when `path` exists and is not a regular file (see the module
-/// docs: links, pipes and devices are refused, not written through); [`IoError::Write`], one message
+/// Errors: [`FileError::NotRegularFile`] when `path` exists and is not a regular file (see the module
+/// docs: links, pipes and devices are refused, not written through); [`FileError::Write`], one message
 /// with the OS's reason and advice, when the folder cannot be created or written.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), FileError> {
     refuse_non_regular(path)?;
     if let Some(dir) = parent(path) {
-        std::fs::create_dir_all(dir).map_err(|e| IoError::write(dir, e))?;
+        std::fs::create_dir_all(dir).map_err(|e| FileError::write(dir, e))?;
     }
     let tmp = temporary_path(path);
     let result = (|| {
@@ -36,29 +36,29 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
-    result.map_err(|e| IoError::write(path, e))
+    result.map_err(|e| FileError::write(path, e))
 }
 
 /// Checks, before any work is done, that [`write_atomic`] could write `path`: it is absent or a regular
 /// file, and the nearest existing folder on its way accepts a new file (probed by creating and removing
 /// a temporary there). Creates nothing that remains, so a run can check all its outputs first.
-pub fn check_writable(path: &Path) -> Result<(), IoError> {
+pub fn check_writable(path: &Path) -> Result<(), FileError> {
     refuse_non_regular(path)?;
     let mut dir = parent(path).unwrap_or(Path::new(".")).to_path_buf();
     loop {
         match std::fs::metadata(&dir) {
             Ok(m) if m.is_dir() => break,
-            Ok(_) => return Err(IoError::NotAFolder { path: dir }),
+            Ok(_) => return Err(FileError::NotAFolder { path: dir }),
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => match parent(&dir) {
                 Some(up) => dir = up.to_path_buf(),
-                None => return Err(IoError::write(path, e)),
+                None => return Err(FileError::write(path, e)),
             },
-            Err(e) => return Err(IoError::write(&dir, e)),
+            Err(e) => return Err(FileError::write(&dir, e)),
         }
     }
     let probe = temporary_path(&dir.join(path.file_name().unwrap_or("probe".as_ref())));
     let _ = std::fs::remove_file(&probe);
-    std::fs::OpenOptions::new().write(true).create_new(true).open(&probe).map_err(|e| IoError::write(path, e))?;
+    std::fs::OpenOptions::new().write(true).create_new(true).open(&probe).map_err(|e| FileError::write(path, e))?;
     let _ = std::fs::remove_file(&probe);
     Ok(())
 }
@@ -66,7 +66,7 @@ pub fn check_writable(path: &Path) -> Result<(), IoError> {
 /// Refuses a run whose outputs would replace one of its inputs or one another (`grade x.wgsl --json
 /// x.wgsl`, `--out a --json a`): `outputs` are (option, path), `inputs` the files the run reads. Paths
 /// are compared as the files they name (folders resolved, so `./x` and `x` are one), before anything runs.
-pub fn check_outputs(inputs: &[&Path], outputs: &[(&str, &Path)]) -> Result<(), IoError> {
+pub fn check_outputs(inputs: &[&Path], outputs: &[(&str, &Path)]) -> Result<(), FileError> {
     let key = |p: &Path| -> std::path::PathBuf {
         let dir = parent(p).unwrap_or(Path::new("."));
         let dir = std::fs::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf());
@@ -74,10 +74,10 @@ pub fn check_outputs(inputs: &[&Path], outputs: &[(&str, &Path)]) -> Result<(), 
     };
     for (k, (option, out)) in outputs.iter().enumerate() {
         if let Some(input) = inputs.iter().find(|i| key(i) == key(out)) {
-            return Err(IoError::OutputIsInput { option: option.to_string(), path: input.to_path_buf() });
+            return Err(FileError::OutputIsInput { option: option.to_string(), path: input.to_path_buf() });
         }
         if let Some((other, _)) = outputs[..k].iter().find(|(_, o)| key(o) == key(out)) {
-            return Err(IoError::OutputTwice {
+            return Err(FileError::OutputTwice {
                 first: other.to_string(),
                 second: option.to_string(),
                 path: out.to_path_buf(),
@@ -92,13 +92,13 @@ fn parent(path: &Path) -> Option<&Path> {
     path.parent().filter(|d| !d.as_os_str().is_empty())
 }
 
-/// [`IoError::NotRegularFile`] when `path` exists and is anything but a regular file (not following a
+/// [`FileError::NotRegularFile`] when `path` exists and is anything but a regular file (not following a
 /// symbolic link: the link itself is what a rename would replace).
-fn refuse_non_regular(path: &Path) -> Result<(), IoError> {
+fn refuse_non_regular(path: &Path) -> Result<(), FileError> {
     let meta = match std::fs::symlink_metadata(path) {
         Ok(meta) => meta,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
-        Err(e) => return Err(IoError::write(path, e)),
+        Err(e) => return Err(FileError::write(path, e)),
     };
     let file_type = meta.file_type();
     if file_type.is_file() {
@@ -112,7 +112,7 @@ fn refuse_non_regular(path: &Path) -> Result<(), IoError> {
     } else {
         (special_kind(&file_type), " (images are not streamed into pipes or devices)".to_string())
     };
-    Err(IoError::NotRegularFile { path: path.to_path_buf(), kind, hint })
+    Err(FileError::NotRegularFile { path: path.to_path_buf(), kind, hint })
 }
 
 #[cfg(unix)]
@@ -139,7 +139,7 @@ fn special_kind(_: &std::fs::FileType) -> &'static str {
 /// A fresh, empty scratch folder for a test.
 #[cfg(test)]
 pub(crate) fn scratch(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("framebuffer-{name}-{}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!("files-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir
@@ -156,7 +156,7 @@ mod tests {
         std::fs::write(&input, b"fn f() {}").unwrap();
         let same = dir.join(".").join("x.wgsl");
         let err = check_outputs(&[&input], &[("--json", &same)]).unwrap_err();
-        assert!(matches!(err, IoError::OutputIsInput { .. }) && err.to_string().starts_with("--json "), "{err}");
+        assert!(matches!(err, FileError::OutputIsInput { .. }) && err.to_string().starts_with("--json "), "{err}");
         let (a, b) = (dir.join("a.json"), dir.join("sub/../a.json"));
         std::fs::create_dir_all(dir.join("sub")).unwrap();
         let err = check_outputs(&[&input], &[("--out", &a), ("--json", &b)]).unwrap_err();
@@ -194,7 +194,7 @@ mod tests {
         let link = dir.join("link.png");
         std::os::unix::fs::symlink(&target, &link).unwrap();
         let err = write_atomic(&link, b"png").unwrap_err();
-        assert!(matches!(err, IoError::NotRegularFile { kind: "a symbolic link", .. }), "{err:?}");
+        assert!(matches!(err, FileError::NotRegularFile { kind: "a symbolic link", .. }), "{err:?}");
         let message = err.to_string();
         assert!(message.contains("link.png") && message.contains("name a regular file"), "{message}");
         assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
@@ -213,7 +213,7 @@ mod tests {
         assert!(made.success());
         // Opening a FIFO for writing would block with no reader: returning at all shows it was not opened.
         let err = write_atomic(&fifo, b"png").unwrap_err();
-        assert!(matches!(err, IoError::NotRegularFile { kind: "a named pipe (FIFO)", .. }), "{err:?}");
+        assert!(matches!(err, FileError::NotRegularFile { kind: "a named pipe (FIFO)", .. }), "{err:?}");
         assert!(check_writable(&fifo).is_err());
         assert_eq!(names(&dir), ["pipe.png"]);
         std::fs::remove_dir_all(&dir).unwrap();
@@ -223,7 +223,7 @@ mod tests {
     fn refuses_a_folder() {
         let dir = scratch("folder");
         let err = write_atomic(&dir, b"x").unwrap_err();
-        assert!(matches!(err, IoError::NotRegularFile { kind: "a folder", .. }), "{err:?}");
+        assert!(matches!(err, FileError::NotRegularFile { kind: "a folder", .. }), "{err:?}");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 
@@ -251,7 +251,7 @@ mod tests {
         };
         let path = locked.join("x.png");
         let err = write_atomic(&path, b"x").unwrap_err();
-        assert!(matches!(&err, IoError::Write { path: p, .. } if *p == path), "{err:?}");
+        assert!(matches!(&err, FileError::Write { path: p, .. } if *p == path), "{err:?}");
         assert!(std::error::Error::source(&err).is_none(), "the OS error is not repeated as a cause");
         let message = err.to_string();
         assert!(message.starts_with(&format!("cannot write {}: ", path.display())), "{message}");

@@ -6,17 +6,17 @@
 
 use std::path::Path;
 
-use crate::{write_atomic, IoError};
+use crate::{write_atomic, FileError};
 
 /// Makes `dir` a folder this project owns, or refuses: a missing `dir` is created (with its parents) and
 /// an empty one taken, each marked with the file `marker` (holding `note`, for whoever finds it); one
 /// already holding `marker` is ours. Anything else — a folder with other files and no marker, or a path
 /// that is not a folder — is an error naming it and what to do, and nothing is written.
-pub fn claim_dir(dir: &Path, marker: &str, note: &str) -> Result<(), IoError> {
+pub fn claim_dir(dir: &Path, marker: &str, note: &str) -> Result<(), FileError> {
     match check_claimable(dir, marker)? {
         Claim::Ours => Ok(()),
         Claim::Missing => {
-            std::fs::create_dir_all(dir).map_err(|e| IoError::write(dir, e))?;
+            std::fs::create_dir_all(dir).map_err(|e| FileError::write(dir, e))?;
             write_atomic(&dir.join(marker), note.as_bytes())
         }
         Claim::Empty => write_atomic(&dir.join(marker), note.as_bytes()),
@@ -36,19 +36,19 @@ pub enum Claim {
 
 /// Whether [`claim_dir`] would take `dir`, without writing anything: for a run that must find a foreign
 /// folder before its work, but writes (and so claims) only once the work has succeeded.
-pub fn check_claimable(dir: &Path, marker: &str) -> Result<Claim, IoError> {
+pub fn check_claimable(dir: &Path, marker: &str) -> Result<Claim, FileError> {
     match std::fs::metadata(dir) {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(Claim::Missing),
-        Err(e) => Err(IoError::write(dir, e)),
-        Ok(m) if !m.is_dir() => Err(IoError::NotAFolder { path: dir.to_path_buf() }),
+        Err(e) => Err(FileError::write(dir, e)),
+        Ok(m) if !m.is_dir() => Err(FileError::NotAFolder { path: dir.to_path_buf() }),
         Ok(_) => {
             if std::fs::symlink_metadata(dir.join(marker)).is_ok_and(|m| m.is_file()) {
                 return Ok(Claim::Ours);
             }
             let mut entries =
-                std::fs::read_dir(dir).map_err(|source| IoError::Io { path: dir.to_path_buf(), source })?;
+                std::fs::read_dir(dir).map_err(|source| FileError::Io { path: dir.to_path_buf(), source })?;
             match entries.next() {
-                Some(_) => Err(IoError::ForeignDir { dir: dir.to_path_buf(), marker: marker.to_string() }),
+                Some(_) => Err(FileError::ForeignDir { dir: dir.to_path_buf(), marker: marker.to_string() }),
                 None => Ok(Claim::Empty),
             }
         }
@@ -64,24 +64,30 @@ pub struct DirLock {
 }
 
 /// [`claim_dir`] for a whole run: locks `dir` first (creating it if missing), then claims it, so a
-/// second run into the same folder is told plainly that another holds it ([`IoError::Busy`]) instead of
+/// second run into the same folder is told plainly that another holds it ([`FileError::Busy`]) instead of
 /// finding the first one's half-written files and calling the folder foreign. Keep the lock for as long
 /// as the run writes there.
-pub fn claim_dir_locked(dir: &Path, marker: &str, note: &str) -> Result<DirLock, IoError> {
+pub fn claim_dir_locked(dir: &Path, marker: &str, note: &str) -> Result<DirLock, FileError> {
     match std::fs::metadata(dir) {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-            std::fs::create_dir_all(dir).map_err(|e| IoError::write(dir, e))?;
+            std::fs::create_dir_all(dir).map_err(|e| FileError::write(dir, e))?;
         }
-        Err(e) => return Err(IoError::write(dir, e)),
-        Ok(m) if !m.is_dir() => return Err(IoError::NotAFolder { path: dir.to_path_buf() }),
+        Err(e) => return Err(FileError::write(dir, e)),
+        Ok(m) if !m.is_dir() => return Err(FileError::NotAFolder { path: dir.to_path_buf() }),
         Ok(_) => {}
     }
-    let folder = std::fs::File::open(dir).map_err(|source| IoError::Io { path: dir.to_path_buf(), source })?;
-    lock(&folder).map_err(|e| match e.kind() {
-        std::io::ErrorKind::WouldBlock => IoError::Busy { dir: dir.to_path_buf() },
-        _ => IoError::Io { path: dir.to_path_buf(), source: e },
-    })?;
+    let held = lock_existing(dir)?;
     claim_dir(dir, marker, note)?;
+    Ok(held)
+}
+
+/// Locks the existing folder `dir` for this run, or says another run holds it ([`FileError::Busy`]).
+pub(crate) fn lock_existing(dir: &Path) -> Result<DirLock, FileError> {
+    let folder = std::fs::File::open(dir).map_err(|source| FileError::Io { path: dir.to_path_buf(), source })?;
+    lock(&folder).map_err(|e| match e.kind() {
+        std::io::ErrorKind::WouldBlock => FileError::Busy { dir: dir.to_path_buf() },
+        _ => FileError::Io { path: dir.to_path_buf(), source: e },
+    })?;
     Ok(DirLock { _folder: folder })
 }
 
@@ -128,7 +134,7 @@ mod tests {
         // What the first run is in the middle of writing: a second run must not call it foreign.
         std::fs::write(out.join(format!("{MARK}.4242.tmp")), b"half").unwrap();
         let busy = claim_dir_locked(&out, MARK, "note").unwrap_err();
-        assert!(matches!(busy, IoError::Busy { .. }), "{busy:?}");
+        assert!(matches!(busy, FileError::Busy { .. }), "{busy:?}");
         assert!(busy.to_string().contains("another shadecheck run"), "{busy}");
         drop(first);
         claim_dir_locked(&out, MARK, "note").expect("free again once the first run is over");
@@ -140,12 +146,12 @@ mod tests {
         let dir = scratch("foreign");
         std::fs::write(dir.join("thesis.tex"), b"mine").unwrap();
         let err = claim_dir(&dir, MARK, "note").unwrap_err();
-        assert!(matches!(err, IoError::ForeignDir { .. }), "{err:?}");
+        assert!(matches!(err, FileError::ForeignDir { .. }), "{err:?}");
         let message = err.to_string();
         assert!(message.contains(&dir.display().to_string()) && message.contains("new or empty folder"), "{message}");
         assert!(!dir.join(MARK).exists());
         let file = dir.join("thesis.tex");
-        assert!(matches!(claim_dir(&file, MARK, "note"), Err(IoError::NotAFolder { .. })));
+        assert!(matches!(claim_dir(&file, MARK, "note"), Err(FileError::NotAFolder { .. })));
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }
