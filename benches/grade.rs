@@ -73,7 +73,11 @@ fn main() {
         &slow,
         shaders::PHONG_WGSL.replace(
             "    return vec4<f32>(shade(in.eye_position, normalize(in.normal)), 1.0);  // lighting per fragment",
-            "    var c = in.eye_position.x;\n    for (var i = 0u; i < 1000000000u; i++) { c = sin(c) + 1e-7; }\n    return vec4<f32>(shade(in.eye_position, normalize(in.normal)) + c * 1e-9, 1.0);",
+            // Slow but within the lint's loop budget: 1,000 iterations of 64 dependent `sin`s a fragment.
+            &format!(
+                "    var c = in.eye_position.x;\n    for (var i = 0u; i < 1000u; i++) {{ {} }}\n    return vec4<f32>(shade(in.eye_position, normalize(in.normal)) + c * 1e-9, 1.0);",
+                "c = sin(c) + 1e-7; ".repeat(64)
+            ),
         ),
     )
     .unwrap();

@@ -9,10 +9,26 @@ use scene::{Scene, ShadingModel};
 
 use super::first_gpu;
 
-pub(crate) fn read_shader(path: &Path) -> Result<(String, String)> {
-    let source =
-        std::fs::read_to_string(path).with_context(|| format!("{}: cannot read the shader", path.display()))?;
-    Ok((path.display().to_string(), source))
+/// A shader the user hands `conform` or `render --gpu`, read and checked as a student's submission is
+/// before any pipeline is built: a regular file within the size limit, valid WGSL, the lint (loops with
+/// a bound, private memory, overrides with a value) and the contract. `Err(Exit::Rejected)` once its
+/// problems are printed, each at its line: a shader that would hang or crash a GPU never reaches one.
+pub(crate) fn read_shader(path: &Path, model: ShadingModel) -> Result<std::result::Result<(String, String), Exit>> {
+    let lang = grade::Lang::from_env();
+    let problems = match intake::read_submission(path, intake::DEFAULT_MAX_BYTES, model.name(), lang) {
+        Ok(file) => match intake::check(&file.file, &file.source, lang) {
+            Ok(_) => return Ok(Ok((file.file, file.source))),
+            Err(problems) => problems,
+        },
+        Err(problem) => vec![*problem],
+    };
+    for problem in &problems {
+        eprintln!("{}", report::printable(&problem.message.text));
+        if let Some(detail) = &problem.detail {
+            eprintln!("{}", report::printable(detail));
+        }
+    }
+    Ok(Err(Exit::Rejected))
 }
 
 pub(crate) fn render_one(
@@ -25,14 +41,17 @@ pub(crate) fn render_one(
     // A path that cannot be written, or names an input, is found before anything is read or rendered.
     let mut inputs = vec![scene_path];
     inputs.extend(shader);
-    framebuffer::check_outputs(&inputs, &[("--out", out)])?;
-    framebuffer::check_writable(out)?;
+    files::check_outputs(&inputs, &[("--out", out)])?;
+    files::check_writable(out)?;
     let frame = Scene::load(scene_path)?.frame()?;
     let started = Instant::now();
     let image = if on_gpu {
         let gpu = first_gpu()?;
         let (path, source) = match shader {
-            Some(p) => read_shader(p)?,
+            Some(p) => match read_shader(p, model)? {
+                Ok(shader) => shader,
+                Err(rejected) => return Ok(rejected),
+            },
             None => {
                 let (p, s) = shaders::model_answer(model);
                 (p.to_string(), s.to_string())
@@ -85,10 +104,10 @@ pub(crate) fn render_all(
     .collect();
     // A folder of someone else's files (`--out-dir ~`) is refused before any work; it is claimed (marked
     // as the project's) only once every render succeeded, so a failure still writes nothing.
-    framebuffer::check_claimable(out_dir, compare::Artifacts::MARKER)?;
+    files::check_claimable(out_dir, compare::Artifacts::MARKER)?;
     let outs: Vec<PathBuf> = cases.iter().map(|case| out_dir.join(format!("{}.png", case.stem()))).collect();
     for out in &outs {
-        framebuffer::check_writable(out)?;
+        files::check_writable(out)?;
     }
     let gpu = if on_gpu { Some(first_gpu()?) } else { None };
     match &gpu {
@@ -119,7 +138,7 @@ pub(crate) fn render_all(
     }
     compare::Artifacts::claim(out_dir)?;
     for (out, png) in outs.iter().zip(&encoded) {
-        framebuffer::write_atomic(out, png)?;
+        files::write_atomic(out, png)?;
     }
     println!("{} renders in {:.2} s into {}", cases.len(), started.elapsed().as_secs_f64(), out_dir.display());
     Ok(Exit::Passed)

@@ -65,8 +65,9 @@ fn a_broken_shader_is_naga_s_diagnostic_with_its_location() {
         out.to_str().unwrap(),
     ]);
     let stderr = String::from_utf8_lossy(&run.stderr);
-    assert_eq!(run.status.code(), Some(3), "{stderr}");
-    assert!(stderr.contains("broken.wgsl:"), "the diagnostic names the file and line: {stderr}");
+    // The shader is checked as `grade` checks a submission, before any pipeline: rejected, exit 2.
+    assert_eq!(run.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("broken.wgsl:63:5"), "the diagnostic names the file and line: {stderr}");
     assert!(!out.exists());
     let _ = std::fs::remove_dir_all(&dir);
 }

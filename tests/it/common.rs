@@ -42,3 +42,19 @@ pub fn adapters() -> Option<Vec<gpu::AdapterDescription>> {
 pub fn have_gpu() -> bool {
     adapters().is_some()
 }
+
+/// The Phong model answer made slow but legal: per fragment, 1,000 iterations (within the lint's
+/// `LOOP_ITERATION_BUDGET`) of 64 dependent `sin`s, ~64,000 in all, which keeps a software rasterizer
+/// on one scene for far longer than any time limit a test sets, so the limit, not the lint, stops it.
+pub fn slow_phong() -> String {
+    let lit = "    return vec4<f32>(shade(in.eye_position, normalize(in.normal)), 1.0);  // lighting per fragment";
+    assert!(shaders::PHONG_WGSL.contains(lit), "shaders/phong.wgsl changed: update slow_phong");
+    const { assert!(1000 <= shaders::LOOP_ITERATION_BUDGET, "the slow loop must stay within the lint's budget") };
+    let step = "c = sin(c) + 1e-7; ".repeat(64);
+    shaders::PHONG_WGSL.replace(
+        lit,
+        &format!(
+            "    var c = in.eye_position.x;\n    for (var i = 0u; i < 1000u; i++) {{ {step}}}\n    return vec4<f32>(shade(in.eye_position, normalize(in.normal)) + c * 1e-9, 1.0);"
+        ),
+    )
+}

@@ -3,18 +3,10 @@
 
 use std::path::PathBuf;
 
-use crate::common::{have_gpu, repo, shadecheck, text};
+use crate::common::{have_gpu, repo, shadecheck, slow_phong as slow_shader, text};
 
 fn scratch(name: &str) -> PathBuf {
     testkit::scratch(&format!("grade-{name}"))
-}
-
-/// A fragment loop that does end, but only after ~1e9 iterations of `sin` per fragment.
-fn slow_shader() -> String {
-    shaders::PHONG_WGSL.replace(
-        "    return vec4<f32>(shade(in.eye_position, normalize(in.normal)), 1.0);  // lighting per fragment",
-        "    var c = in.eye_position.x;\n    for (var i = 0u; i < 1000000000u; i++) { c = sin(c) + 1e-7; }\n    return vec4<f32>(shade(in.eye_position, normalize(in.normal)) + c * 1e-9, 1.0);",
-    )
 }
 
 #[test]

@@ -36,6 +36,9 @@ fn every_kept_hostile_shader_is_rejected_with_its_place() {
         ("huge-array.wgsl", ":101:5:", "at most 8192"),
         ("latin1.wgsl", ":2:11:", "not UTF-8"),
         ("loop-forever.wgsl", ":101:5:", "this loop never ends"),
+        // Loops that end only at run time: llvmpipe cuts them short and would pass them; a GPU hangs.
+        ("loop-too-long.wgsl", ":105:5:", "this loop can run up to 2000000004 times"),
+        ("loop-bound-unknown.wgsl", ":105:5:", "cannot tell how many times this loop runs"),
         ("material-const.wgsl", ":", "declared as a `const`"),
         // Valid WGSL that the contract allows, but no pipeline could be built from it: the student's.
         ("override-without-value.wgsl", ":40:1:", "`override MAX_LIGHTS` has no value"),

@@ -6,7 +6,7 @@
 use naga::front::glsl::{Frontend, Options};
 use naga::valid::{Capabilities, ValidationFlags, Validator};
 
-use crate::lower::Lowered;
+use crate::lower::{Lowered, STUDENT_MAIN};
 use crate::problem::GlslProblem;
 use crate::source::{Stage, StageSource};
 
@@ -50,6 +50,31 @@ fn stage_module(stage: Stage, lowered: &Lowered, source: &StageSource) -> Result
             .arg("stage", stage.name())
             .arg("message", format!("{}", e.as_inner()))]
     })?;
+    // The checks that protect a GPU (loops without a bound, huge arrays), on the student's own module:
+    // a problem points at the GLSL line and names the student's function, not the translation's.
+    let places = std::cell::RefCell::new(Vec::new());
+    let found = shaders::lint_module(&module, &|span| {
+        let place = place_of(span, lowered, source);
+        let location = shaders::Location { path: place.file.clone(), line: place.line, column: place.column };
+        places.borrow_mut().push(place);
+        location
+    });
+    let places = places.into_inner();
+    let lint: Vec<GlslProblem> = found
+        .iter()
+        .map(|p| {
+            let at = p.location();
+            let place = places.iter().find(|q| (q.line, q.column) == (at.line, at.column)).cloned();
+            let problem = GlslProblem::new(&format!("lint-{}", p.id()), place.unwrap_or_else(|| source.place(0)));
+            // The lowering renamed the student's `main`: the message names the function they wrote.
+            let student =
+                |k: &str, v: String| if k == "function" && v == STUDENT_MAIN { "main".to_string() } else { v };
+            p.args().into_iter().fold(problem.arg("problem", p.id()), |g, (k, v)| g.arg(k, student(k, v)))
+        })
+        .collect();
+    if !lint.is_empty() {
+        return Err(lint);
+    }
     rename(&mut module, stage);
     naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty()).map_err(|e| {
         vec![GlslProblem::whole("translate-internal", &source.file)
@@ -142,10 +167,23 @@ pub fn translate(lowered: [&Lowered; 2], sources: [&StageSource; 2]) -> Result<S
     match (vertex, fragment) {
         (Ok(v), Ok(f)) => {
             let f = without_shared(&f, &v);
-            Ok(format!(
+            let wgsl = format!(
                 "// Translated from GLSL ES by shadecheck: {} + {}\n{v}\n{f}\n",
                 sources[0].file, sources[1].file
-            ))
+            );
+            // The grader parses at most this much WGSL: a longer translation is the student's shader
+            // being too long, said in its terms, not a parse failure of a file they never wrote.
+            if wgsl.len() > shaders::MAX_SOURCE_BYTES {
+                let file = if sources[0].file == sources[1].file {
+                    sources[0].file.clone()
+                } else {
+                    format!("{} + {}", sources[0].file, sources[1].file)
+                };
+                return Err(vec![GlslProblem::whole("translation-too-large", &file)
+                    .arg("bytes", wgsl.len().to_string())
+                    .arg("limit", shaders::MAX_SOURCE_BYTES.to_string())]);
+            }
+            Ok(wgsl)
         }
         (v, f) => Err(v.err().into_iter().chain(f.err()).flatten().collect()),
     }

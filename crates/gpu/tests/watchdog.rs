@@ -44,8 +44,9 @@ fn frame(side: u32, work: f32) -> Frame {
 /// in all, so the work of one iteration must be large.
 const SINS_PER_ITERATION: usize = 64;
 
-/// The Phong model answer whose fragment shader loops `material.shininess` times, and returns the
-/// iterations it ran / 65536 in green (a driver that cuts loops short shows there).
+/// The Phong model answer whose fragment shader loops `material.shininess` times (at most the lint's
+/// `LOOP_ITERATION_BUDGET`, so the lint lets it through), and returns the iterations it ran / 65536 in
+/// green (a driver that cuts loops short shows there).
 fn slow_shader() -> String {
     let body = "    return vec4<f32>(shade(in.eye_position, normalize(in.normal)), 1.0);  // lighting per fragment";
     assert_eq!(shaders::PHONG_WGSL.matches(body).count(), 1);
@@ -53,9 +54,10 @@ fn slow_shader() -> String {
     shaders::PHONG_WGSL.replace(
         body,
         &format!(
-            "    var x = in.eye_position.x;\n    var count = 0.0;\n    let n = u32(material.shininess);\n    \
+            "    var x = in.eye_position.x;\n    var count = 0.0;\n    let n = min(u32(material.shininess), {budget}u);\n    \
              for (var i = 0u; i < n; i++) {{\n{sins}        count += 1.0;\n    }}\n    \
-             return vec4<f32>(x, count / 65536.0, 0.0, 1.0);"
+             return vec4<f32>(x, count / 65536.0, 0.0, 1.0);",
+            budget = shaders::LOOP_ITERATION_BUDGET
         ),
     )
 }
@@ -76,7 +78,7 @@ fn calibrate(gpu: &Gpu, slow: &str) -> Result<(u32, f32), String> {
         let ran = render.image.get(0, side - 1)[1] * 65536.0;
         let cut_short = ran < 0.9 * work;
         if took >= Duration::from_millis(200) {
-            // Iterations up to the 65535 every driver runs, fragments for the rest of the factor.
+            // Iterations up to what the shader runs at most, fragments for the rest of the factor.
             let scale = RUNAWAY.as_secs_f64() / took.as_secs_f64();
             let iterations = (f64::from(work) * scale).min(if cut_short { f64::from(work) } else { DRIVER_LOOP_CUT });
             let more_fragments = f64::from(work) * scale / iterations;
@@ -97,8 +99,9 @@ fn calibrate(gpu: &Gpu, slow: &str) -> Result<(u32, f32), String> {
 /// The largest frame side the calibration uses.
 const MAX_SIDE: u32 = 2048;
 
-/// The loop iterations llvmpipe and lavapipe run before they cut a loop short.
-const DRIVER_LOOP_CUT: f64 = 65535.0;
+/// The loop iterations the slow shader runs at most: llvmpipe and lavapipe cut a loop short after
+/// 65535, and the lint allows no more than `LOOP_ITERATION_BUDGET` in the first place.
+const DRIVER_LOOP_CUT: f64 = shaders::LOOP_ITERATION_BUDGET as f64;
 
 fn check(gpu: &Gpu) -> Result<(), String> {
     let name = gpu.adapter().to_string();

@@ -37,27 +37,16 @@ pub fn check(file: &str, source: &str, lang: Lang) -> Result<shaders::Validated,
     }
 }
 
-/// `lint-{id}`: the problem's fields as arguments, with `file`, `line`, `column` and `problem` (the id).
+/// `lint-{id}`: the problem's fields ([`shaders::LintProblem::args`]) as arguments, with `file`,
+/// `line`, `column` and `problem` (the id).
 fn lint_message(file: &str, p: &shaders::LintProblem) -> Message {
-    use shaders::LintProblem as P;
     let at = p.location();
     let message = Message::new(format!("lint-{}", p.id()))
         .arg("file", file)
         .arg("line", at.line)
         .arg("column", at.column)
         .arg("problem", p.id());
-    match p {
-        P::LoopNeverEnds { function, .. } => message.arg("function", function.as_str()),
-        P::FunctionMemoryTooLarge { function, variable, bytes, limit, .. } => message
-            .arg("function", function.as_str())
-            .arg("variable", variable.as_str())
-            .arg("bytes", bytes.to_string())
-            .arg("limit", limit.to_string()),
-        P::PrivateMemoryTooLarge { variable, bytes, limit, .. } => {
-            message.arg("variable", variable.as_str()).arg("bytes", bytes.to_string()).arg("limit", limit.to_string())
-        }
-        P::OverrideWithoutValue { name, .. } => message.arg("name", name.as_str()),
-    }
+    p.args().into_iter().fold(message, |m, (name, value)| m.arg(name, value.as_str()))
 }
 
 /// A stage as a message argument: `vertex`, `fragment`, `compute` or `other`.

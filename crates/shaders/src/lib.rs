@@ -4,8 +4,9 @@
 //! interface checked against the student contract, and the byte layout of the three uniform blocks.
 //!
 //! Data flow: source (at most [`MAX_SOURCE_BYTES`], a byte-order mark ignored) → [`validate`] →
-//! [`Validated`] → ([`interface`] → [`check_interface`]), ([`lint`]: loops that never end, private
-//! memory over [`PRIVATE_MEMORY_BUDGET`]) and ([`Validated::for_pipeline`]: overrides folded,
+//! [`Validated`] → ([`interface`] → [`check_interface`]), ([`lint`]: loops that never end, loop nests
+//! without a proven bound within [`LOOP_ITERATION_BUDGET`], private memory over
+//! [`PRIVATE_MEMORY_BUDGET`], overrides without a value) and ([`Validated::for_pipeline`]: overrides folded,
 //! varyings [`canonicalise`]d → the GPU pipeline, as naga IR). [`pack`] turns `scene::Uniforms` into
 //! the bytes of the uniform buffers; its tests prove the offsets against naga's layout of the contract.
 //!
@@ -28,7 +29,7 @@ pub use interface::{
     check_interface, interface, BindingInfo, DeclarationInfo, EntryPointInfo, Interface, InterfaceProblem, IoInfo,
     MemberInfo, Stage,
 };
-pub use lint::{lint, LintProblem, PRIVATE_MEMORY_BUDGET};
+pub use lint::{lint, lint_module, LintProblem, LOOP_ITERATION_BUDGET, PRIVATE_MEMORY_BUDGET};
 pub use pack::{
     pack, pack_lighting, pack_material, pack_transforms, UniformBytes, LIGHTING_SIZE, MATERIAL_SIZE, TRANSFORMS_SIZE,
 };

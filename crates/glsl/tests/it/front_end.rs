@@ -187,3 +187,49 @@ fn a_nul_character_is_reported_at_its_place_not_a_crash() {
     let at = p.at.clone().unwrap();
     assert_eq!((p.get("stage"), at.line, at.column), (Some("fragment"), line_of(&f, "u\0niform"), 2));
 }
+
+/// The lights profile's Phong answer with `extra` at the start of the fragment stage's `main`.
+fn lights_phong_with(extra: &str) -> Sources {
+    let a = answer(Profile::Lights, ShadingModel::Phong);
+    let start = "void main(void) {\n";
+    assert!(a.fragment.contains(start), "the answer's fragment main changed: update this test");
+    pair(a.vertex, &a.fragment.replacen(start, &format!("{start}{extra}\n"), 1))
+}
+
+/// GLSL that glslang accepts but that would hang or crash a GPU is the student's mistake, found by the
+/// same checks as WGSL's, at the line of the GLSL they wrote and naming their function (`main`).
+#[test]
+fn gpu_hazards_in_glsl_are_rejected_at_the_glsl_line() {
+    let hazards = [
+        ("    while (true) {}", "lint-loop-never-ends"),
+        ("    float big[100000]; big[0] = 1.0;", "lint-function-memory-too-large"),
+        ("    for (int k = 0; k < 100000; k++) { }", "lint-loop-too-long"),
+    ];
+    for (line, id) in hazards {
+        let sources = lights_phong_with(line);
+        let problem = one_problem(&sources, id);
+        let at = problem.at.as_ref().expect("a place");
+        assert_eq!((at.file.as_str(), at.line), ("s.frag", line_of(&sources.fragment.text, line.trim())), "{line}");
+        assert_eq!(problem.get("function"), Some("main"), "{problem:?}");
+    }
+    // Bounded by the light count, as GLSL ES 3.00 allows: no problem (the lowering's `uNumLights` is a
+    // private variable set once from the contract's count).
+    let a = answer(Profile::Lights, ShadingModel::Phong);
+    let by_count = a.fragment.replace(
+        "for (int i = 0; i < MAX_LIGHTS; i++) {\n        if (i >= uNumLights) break;",
+        "for (int i = 0; i < uNumLights; i++) {",
+    );
+    assert_ne!(by_count, a.fragment, "the answer's light loop changed: update this test");
+    translates(&pair(a.vertex, &by_count));
+}
+
+/// A GLSL shader whose translation is over the WGSL the grader parses is too long, said in its terms.
+#[test]
+fn a_translation_over_the_wgsl_limit_is_the_shader_being_too_long() {
+    let body: String =
+        (0..700).map(|k| format!("    float v{k} = vNormal.x * {k}.0 + sin(vNormal.y + {k}.0);\n")).collect();
+    let problem = one_problem(&lights_phong_with(&body), "translation-too-large");
+    let bytes: usize = problem.get("bytes").unwrap().parse().unwrap();
+    assert!(bytes > shaders::MAX_SOURCE_BYTES, "{problem:?}");
+    assert_eq!(problem.get("limit"), Some(shaders::MAX_SOURCE_BYTES.to_string().as_str()));
+}

@@ -20,7 +20,9 @@ pub fn is_glsl(path: &Path) -> bool {
 /// The grader's problem for one of the GLSL front end's: message `glsl-{id}` with its arguments
 /// (line, column and count as numbers), at its place.
 pub fn problem(p: &glsl::GlslProblem, lang: Lang) -> Problem {
-    let mut message = Message::new(format!("glsl-{}", p.id));
+    // The checks that protect a GPU speak for GLSL too: their messages are the WGSL ones (`lint-…`).
+    let id = if p.id.starts_with("lint-") { p.id.clone() } else { format!("glsl-{}", p.id) };
+    let mut message = Message::new(id);
     for (name, value) in &p.args {
         message = match (name.as_str(), value.parse::<f64>()) {
             ("line" | "column" | "count", Ok(n)) => message.arg(name, n),
@@ -29,8 +31,17 @@ pub fn problem(p: &glsl::GlslProblem, lang: Lang) -> Problem {
     }
     let stage = match p.id.as_str() {
         id if id.starts_with("html-") || id.starts_with("pair-") => Stage::Read,
-        "es" | "es-whole" | "es-link" | "es-unavailable" | "nul" | "version" | "version-mismatch" | "no-main"
-        | "translate" | "translate-internal" => Stage::Validate,
+        "es"
+        | "es-whole"
+        | "es-link"
+        | "es-unavailable"
+        | "nul"
+        | "version"
+        | "version-mismatch"
+        | "no-main"
+        | "translate"
+        | "translate-internal"
+        | "translation-too-large" => Stage::Validate,
         _ => Stage::Interface,
     };
     Problem {

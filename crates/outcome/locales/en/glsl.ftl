@@ -67,3 +67,4 @@ glsl-language = { $version }, { $profile ->
   }: { $graded } of { $total } scenes can be drawn through it
 glsl-skip-lights = needs { $count } lights; this interface has one
 glsl-skip-positional = needs a positional light; this interface has one directional light
+glsl-translation-too-large = { $file }: your shader becomes { $bytes } bytes of WGSL, more than the { $limit } the grader checks; make it shorter (a loop instead of copies of the same lines, a function for what repeats)

@@ -17,6 +17,8 @@ validate-too-large = { $file }: { $bytes } bytes of WGSL is more than this grade
 # One message per problem of the shaders crate (`lint-{id}`, `interface-{id}`), its fields as arguments:
 # an absent field is `none`, a stage is vertex, fragment, compute or other.
 lint-loop-never-ends = { $file }:{ $line }:{ $column }: this loop never ends: nothing in it leaves the loop (no `break`, `break if`, `return` or `discard` can be reached), so on a GPU `{ $function }` would never finish; give the loop a condition that becomes false
+lint-loop-too-long = { $file }:{ $line }:{ $column }: this loop can run up to { $iterations } times for every vertex or pixel (counting the loops around it and those in the functions it calls), but a shader may run at most { $limit }, so on a real GPU `{ $function }` would take far too long (a software renderer cuts such loops short, so the images may even look right); loop only over the lights in use: `for (var j = 0u; j < lighting.count; j++)`
+lint-loop-bound-unknown = { $file }:{ $line }:{ $column }: shadecheck cannot tell how many times this loop runs, so on a real GPU `{ $function }` might never finish; write it as `for (var j = 0u; j < lighting.count; j++)`: a counter changed only by its own step (`j++`), compared with a constant or `lighting.count`, so that shadecheck can see it runs at most { $limit } times for every vertex or pixel
 lint-function-memory-too-large = { $file }:{ $line }:{ $column }: the variables of `{ $function }` take { $bytes } bytes for every vertex or pixel (`{ $variable }` is the largest), but a shader may use at most { $limit }; make the array smaller
 lint-override-without-value = { $file }:{ $line }:{ $column }: `override { $name }` has no value, and the renderer sets none, so the shader could not run; give it one (`override { $name }: u32 = 4u;`) or make it a `const`
 lint-private-memory-too-large = { $file }:{ $line }:{ $column }: the `var<private>` variables take { $bytes } bytes for every vertex or pixel (`{ $variable }` is the largest), but a shader may use at most { $limit }; make the array smaller
@@ -135,6 +137,8 @@ region-non-finite = pixels that are NaN or infinite (look for pow of a negative 
 ## A whole class
 batch-outside = { $file }: a link to a file outside the class folder; it is not read — hand in the file itself
 batch-no-shader = { $file }: a student folder without phong.wgsl, gouraud.wgsl or a single .wgsl file
+batch-dangling = { $file }: a link to a file that does not exist; it is not read — hand in the file itself
+batch-several-shaders = { $file }: a student folder with { $count } submissions ({ $files }) and none named after its model: name them phong.wgsl and gouraud.wgsl (or .vert/.frag, .html), or keep one
 
 ## The terminal's own words
 term-graded-as = { $file } as { $model } on { $adapter }

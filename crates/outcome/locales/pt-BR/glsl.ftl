@@ -67,3 +67,4 @@ glsl-language = { $version }, { $profile ->
   }: { $graded } de { $total } cenas podem ser desenhadas por ela
 glsl-skip-lights = precisa de { $count } luzes; esta interface tem uma
 glsl-skip-positional = precisa de uma luz pontual; esta interface tem uma luz direcional
+glsl-translation-too-large = { $file }: seu shader vira { $bytes } bytes de WGSL, mais do que os { $limit } que o corretor verifica; deixe-o mais curto (um laço em vez de cópias das mesmas linhas, uma função para o que se repete)

@@ -18,6 +18,8 @@ validate-too-large = { $file }: { $bytes } bytes de WGSL é mais do que este cor
 # Uma mensagem por problema do crate shaders (`lint-{id}`, `interface-{id}`), com seus campos como
 # argumentos: um campo ausente é `none`, um estágio é vertex, fragment, compute ou other.
 lint-loop-never-ends = { $file }:{ $line }:{ $column }: este laço nunca termina: nada nele sai do laço (nenhum `break`, `break if`, `return` ou `discard` pode ser alcançado), então numa GPU `{ $function }` nunca terminaria; dê ao laço uma condição que se torne falsa
+lint-loop-too-long = { $file }:{ $line }:{ $column }: este laço pode rodar até { $iterations } vezes para cada vértice ou pixel (contando os laços em volta dele e os das funções que ele chama), mas um shader pode rodar no máximo { $limit }, então numa GPU de verdade `{ $function }` demoraria demais (um renderizador por software interrompe esses laços, então as imagens podem até parecer certas); percorra só as luzes em uso: `for (var j = 0u; j < lighting.count; j++)`
+lint-loop-bound-unknown = { $file }:{ $line }:{ $column }: o shadecheck não consegue saber quantas vezes este laço roda, então numa GPU de verdade `{ $function }` poderia nunca terminar; escreva-o como `for (var j = 0u; j < lighting.count; j++)`: um contador alterado só pelo próprio passo (`j++`), comparado com uma constante ou com `lighting.count`, para que o shadecheck veja que ele roda no máximo { $limit } vezes para cada vértice ou pixel
 lint-function-memory-too-large = { $file }:{ $line }:{ $column }: as variáveis de `{ $function }` ocupam { $bytes } bytes para cada vértice ou pixel (`{ $variable }` é a maior), mas um shader pode usar no máximo { $limit }; diminua o array
 lint-override-without-value = { $file }:{ $line }:{ $column }: `override { $name }` não tem valor, e o renderizador não define nenhum, então o shader não poderia rodar; dê um valor a ele (`override { $name }: u32 = 4u;`) ou torne-o um `const`
 lint-private-memory-too-large = { $file }:{ $line }:{ $column }: as variáveis `var<private>` ocupam { $bytes } bytes para cada vértice ou pixel (`{ $variable }` é a maior), mas um shader pode usar no máximo { $limit }; diminua o array
@@ -158,6 +160,8 @@ region-non-finite = pixels NaN ou infinitos (procure pow de um número negativo,
 ## Uma turma inteira
 batch-outside = { $file }: um link para um arquivo fora da pasta da turma; ele não é lido — entregue o próprio arquivo
 batch-no-shader = { $file }: uma pasta de aluno sem phong.wgsl, gouraud.wgsl ou um único arquivo .wgsl
+batch-dangling = { $file }: um link para um arquivo que não existe; ele não é lido — entregue o próprio arquivo
+batch-several-shaders = { $file }: uma pasta de aluno com { $count } entregas ({ $files }) e nenhuma com o nome do seu modelo: chame-as de phong.wgsl e gouraud.wgsl (ou .vert/.frag, .html), ou deixe só uma
 
 ## As palavras do próprio terminal
 term-graded-as = { $file } como { $model } em { $adapter }
