@@ -179,18 +179,22 @@ pub(crate) fn grade(args: GradeArgs) -> Result<Exit> {
         .collect();
     let mut inputs = vec![args.path.as_path()];
     inputs.extend(args.rubric.as_deref());
-    framebuffer::check_outputs(&inputs, &outputs)?;
+    files::check_outputs(&inputs, &outputs)?;
     for (_, path) in &outputs {
-        framebuffer::check_writable(path)?;
+        files::check_writable(path)?;
     }
     if args.path.is_dir() {
+        if let Some(entries) = grader::batch::student_folder(&args.path) {
+            return grade_student_folder(&args, &entries);
+        }
         return grade_class(args);
     }
     let mut options = options(&args)?;
-    // Held until the report is written: a second run into the folder is refused, not interleaved.
-    let _held = args.report.as_deref().map(report::lock_report_dir).transpose()?;
-    if let Some(dir) = &args.report {
-        options.images = Some(dir.join("images"));
+    // Held until the report is published: a second run into the folder is refused, not interleaved,
+    // and the report (page and images) is written beside it and switched in whole.
+    let staged = args.report.as_deref().map(report::stage_report_dir).transpose()?;
+    if let Some(staged) = &staged {
+        options.images = Some(staged.path().join("images"));
         options.all_images = true;
     }
     // `ana/phong.wgsl` is Ana's: a file named after its model takes its folder's name.
@@ -204,19 +208,61 @@ pub(crate) fn grade(args: GradeArgs) -> Result<Exit> {
         return grade_on_every_adapter(&args, options, &student);
     }
     let graded = grader::grade_file(&args.path, &student, &options);
+    // The page embeds the images from the staged folder; every other output names where they will be.
+    let page = staged.as_ref().map(|s| report::write_html_report(&graded, s.path())).transpose()?;
+    let graded = match &staged {
+        Some(staged) => graded.with_image_paths(|p| staged.published_path(p)),
+        None => graded,
+    };
     match args.format {
         Some(format) => emit(&formatted(format, std::slice::from_ref(&graded)), args.out.as_deref())?,
         None => print!("{}", report::terminal(&graded)),
     }
     if let Some(path) = &args.json {
-        framebuffer::write_atomic(path, serde_json::to_string_pretty(&graded)?.as_bytes())?;
+        files::write_atomic(path, serde_json::to_string_pretty(&graded)?.as_bytes())?;
         eprintln!("wrote {}", path.display());
     }
-    if let Some(dir) = &args.report {
-        let page = report::write_html_report(&graded, dir)?;
+    if let (Some(staged), Some(page)) = (staged, page) {
+        let page = staged.published_path(&page);
+        staged.publish()?;
         eprintln!("wrote {}", page.display());
     }
     Ok(graded.status.exit())
+}
+
+/// One student's folder (`ana/` with `phong.wgsl` and `gouraud.wgsl`): each file graded as that
+/// student under the model its name gives, printed like a single file, exiting with the worst status —
+/// a failing student is not a graded class. A report folder is written only when `--report` asks.
+fn grade_student_folder(args: &GradeArgs, entries: &[grader::batch::Entry]) -> Result<Exit> {
+    let mut options = options(args)?;
+    let staged = args.report.as_deref().map(report::stage_report_dir).transpose()?;
+    if staged.is_some() {
+        options.all_images = true;
+    }
+    let images = staged.as_ref().map(|s| s.path().join("images"));
+    let ids = report::unique_names(&entries.iter().map(|e| e.student.clone()).collect::<Vec<_>>());
+    let models: Vec<String> = entries.iter().map(|e| e.expect.map_or("any", |m| m.name()).to_string()).collect();
+    let images_for =
+        |k: usize, _: &grader::batch::Entry| images.as_ref().map(|i| i.join(format!("{}-{}", ids[k], models[k])));
+    let graded = grader::batch::grade_all(entries, &options, 1, &images_for, &|_, _, _| {});
+    let book = staged.as_ref().map(|s| report::write_staged_gradebook(&graded, s)).transpose()?;
+    let graded: Vec<Graded> = match &staged {
+        Some(s) => graded.into_iter().map(|g| g.with_image_paths(|p| s.published_path(p))).collect(),
+        None => graded,
+    };
+    match args.format {
+        Some(format) => emit(&formatted(format, &graded), args.out.as_deref())?,
+        None => graded.iter().for_each(|g| print!("{}", report::terminal(g))),
+    }
+    if let Some(path) = &args.json {
+        files::write_atomic(path, serde_json::to_string_pretty(&graded)?.as_bytes())?;
+        eprintln!("wrote {}", path.display());
+    }
+    if let (Some(staged), Some(book)) = (staged, book) {
+        staged.publish()?;
+        eprintln!("wrote {}", book.index.display());
+    }
+    Ok(Exit::worst(graded.iter().map(|g| g.status.exit())).unwrap_or(Exit::ToolFailed))
 }
 
 /// `--all-adapters`: the submission graded on each adapter in turn.
@@ -240,7 +286,7 @@ fn grade_on_every_adapter(args: &GradeArgs, options: GradeOptions, student: &str
         None => all.iter().for_each(|g| print!("{}", report::terminal(g))),
     }
     if let Some(path) = &args.json {
-        framebuffer::write_atomic(path, serde_json::to_string_pretty(&all)?.as_bytes())?;
+        files::write_atomic(path, serde_json::to_string_pretty(&all)?.as_bytes())?;
         eprintln!("wrote {}", path.display());
     }
     Ok(Exit::worst(all.iter().map(|g| g.status.exit())).unwrap_or(Exit::ToolFailed))
@@ -250,7 +296,7 @@ fn grade_on_every_adapter(args: &GradeArgs, options: GradeOptions, student: &str
 fn emit(text: &str, out: Option<&std::path::Path>) -> Result<()> {
     match out {
         Some(path) => {
-            framebuffer::write_atomic(path, text.as_bytes())?;
+            files::write_atomic(path, text.as_bytes())?;
             eprintln!("wrote {}", path.display());
         }
         None => print!("{text}"),
@@ -266,21 +312,36 @@ const CLASS_IMAGES: usize = 4;
 fn grade_class(args: GradeArgs) -> Result<Exit> {
     // A class's pages show the images of each student's worst failures; every scene's numbers.
     let out = args.report.clone().unwrap_or_else(|| PathBuf::from("grades"));
-    let options = GradeOptions { max_images: Some(CLASS_IMAGES), cache: Some(out.join(".cache")), ..options(&args)? };
     // Held for the whole run (grading, then the gradebook): a second run into the folder is refused
-    // at once, instead of seeing this one's half-written files or overwriting its gradebook.
-    let _held = report::lock_report_dir(&out)?;
-    let entries = grader::batch::shard(grader::batch::discover(&args.path).map_err(anyhow::Error::msg)?, args.shard);
-    if entries.is_empty() {
+    // at once, instead of seeing this one's half-written files or overwriting its gradebook. The run
+    // writes beside the folder and switches it in whole at the end, so a kill or a full disk leaves the
+    // previous report as it was.
+    let staged = report::stage_report_dir(&out)?;
+    let options =
+        GradeOptions { max_images: Some(CLASS_IMAGES), cache: Some(staged.path().join(".cache")), ..options(&args)? };
+    let found = grader::batch::discover(&args.path).map_err(anyhow::Error::msg)?;
+    for file in grader::batch::not_submissions(&args.path) {
+        eprintln!(
+            "{}",
+            report::printable(&format!(
+                "left out {}: not a submission (a .wgsl file, a GLSL pair, an HTML page or a folder per student)",
+                file.display()
+            ))
+        );
+    }
+    if found.is_empty() {
         bail!("{}: no submission found (a .wgsl file or a folder per student)", args.path.display());
     }
+    // A shard may be empty (more shards than submissions): it still writes its (empty) gradebook, so
+    // `merge` of every shard works.
+    let entries = grader::batch::shard(found, args.shard);
     // One more worker than cores: each spends part of its time starting up and waiting on readbacks
     // (`cargo bench --bench grade` on 2 cores, a class of 50: 16.0 s with 2 jobs, 14.2 s with 3).
     let jobs = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(2, |n| n.get()) + 1);
     // One identity per submission for every file it owns: its images under `images/<id>`, its page
     // under `students/<id>` (`write_gradebook` names the pages with the same function, over the same
     // students in the same order), so two names that sanitise alike never share a folder.
-    let images = out.join("images");
+    let images = staged.path().join("images");
     let ids = report::unique_names(&entries.iter().map(|e| e.student.clone()).collect::<Vec<_>>());
     let images_for = |k: usize, _: &grader::batch::Entry| Some(images.join(&ids[k]));
     let bar = progress_bar(entries.len());
@@ -308,12 +369,14 @@ fn grade_class(args: GradeArgs) -> Result<Exit> {
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
-    let book = report::write_gradebook(&graded, &out)?;
+    let book = report::write_staged_gradebook(&graded, &staged)?;
+    let graded: Vec<Graded> = graded.into_iter().map(|g| g.with_image_paths(|p| staged.published_path(p))).collect();
+    staged.publish()?;
     if let Some(format) = args.format {
         emit(&formatted(format, &graded), args.out.as_deref())?;
     }
     if let Some(path) = &args.json {
-        framebuffer::write_atomic(path, serde_json::to_string_pretty(&graded)?.as_bytes())?;
+        files::write_atomic(path, serde_json::to_string_pretty(&graded)?.as_bytes())?;
     }
     let passed = graded.iter().filter(|g| g.status == grade::Status::Passed).count();
     let tool_errors = graded.iter().filter(|g| g.status == grade::Status::ToolError).count();
@@ -344,8 +407,9 @@ fn progress_bar(total: usize) -> Option<indicatif::ProgressBar> {
 pub(crate) fn merge(out: &std::path::Path, shards: &[PathBuf]) -> Result<Exit> {
     // The shards are read first, so a bad shard leaves no folder behind; the folder is then held while written.
     let graded = report::merge_gradebooks(shards)?;
-    let _held = report::lock_report_dir(out)?;
-    let book = report::write_gradebook(&graded, out)?;
+    let staged = report::stage_report_dir(out)?;
+    let book = report::write_staged_gradebook(&graded, &staged)?;
+    staged.publish()?;
     println!(
         "{} rows from {} shards; wrote {} and {}",
         graded.len(),

@@ -96,9 +96,7 @@ fn a_worker_dies_with_its_parent() {
     }
     let dir = scratch("orphan");
     let slow = dir.join("slow.wgsl");
-    let lit = "    return vec4<f32>(shade(in.eye_position, normalize(in.normal)), 1.0);  // lighting per fragment";
-    let spin = "    var c = in.eye_position.x;\n    for (var i = 0u; i < 1000000000u; i++) { c = sin(c) + 1e-7; }\n    return vec4<f32>(c, 0.0, 0.0, 1.0);";
-    std::fs::write(&slow, shaders::PHONG_WGSL.replace(lit, spin)).unwrap();
+    std::fs::write(&slow, crate::common::slow_phong()).unwrap();
     let mut parent = crate::common::command()
         .args(["grade", slow.to_str().unwrap(), "--expect", "phong", "--timeout", "600"])
         .stdout(std::process::Stdio::null())
@@ -269,5 +267,169 @@ fn an_instructors_fifo_or_device_is_refused_not_read() {
     ]);
     assert_eq!(code, Some(3), "{said}");
     assert!(said.contains("not a regular file"), "{said}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The names directly in `dir`, sorted.
+fn entries(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> =
+        std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    names.sort();
+    names
+}
+
+/// A report folder holds one run, whole: a smaller re-run leaves no page or image of the larger one,
+/// and a run killed before it finishes leaves the previous report exactly as it was (and the next run
+/// removes what the killed one left beside it).
+#[test]
+fn a_report_folder_is_one_run_never_a_mixture() {
+    if !have_gpu() {
+        return;
+    }
+    let dir = scratch("staged");
+    let class = dir.join("class");
+    std::fs::create_dir_all(&class).unwrap();
+    for (name, rgb) in [("ana", [1.0, 0.0, 0.0]), ("bia", [0.0, 1.0, 0.0]), ("caio", [0.0, 0.0, 1.0])] {
+        std::fs::write(class.join(format!("{name}.wgsl")), constant(rgb)).unwrap();
+    }
+    let out = dir.join("out");
+    let grade = |class: &Path| {
+        shadecheck(&[
+            "grade",
+            class.to_str().unwrap(),
+            "--expect",
+            "phong",
+            "--scene",
+            "directional-one",
+            "--report",
+            out.to_str().unwrap(),
+        ])
+    };
+    let run = grade(&class);
+    assert_eq!(run.status.code(), Some(0), "{}", text(&run));
+    assert_eq!(entries(&out.join("students")), ["ana", "bia", "caio"]);
+    assert_eq!(entries(&out.join("images")), ["ana", "bia", "caio"]);
+
+    // The re-run grades only Ana: the folder is hers alone, and the gradebook names images that exist.
+    std::fs::remove_file(class.join("bia.wgsl")).unwrap();
+    std::fs::remove_file(class.join("caio.wgsl")).unwrap();
+    let run = grade(&class);
+    assert_eq!(run.status.code(), Some(0), "{}", text(&run));
+    assert_eq!(entries(&out.join("students")), ["ana"]);
+    assert_eq!(entries(&out.join("images")), ["ana"]);
+    let graded = report::read_gradebook(&out).unwrap();
+    let images = graded[0].scenes[0].images.as_ref().expect("a failing scene has images");
+    assert!(images.submission.is_file(), "{} is not there", images.submission.display());
+    assert_eq!(entries(&dir), ["class", "out"], "nothing is left beside the report folder");
+
+    // A run killed while grading: the report of the run before is untouched.
+    let before = std::fs::read(out.join("gradebook.json")).unwrap();
+    let slow = class.join("slow");
+    std::fs::create_dir_all(&slow).unwrap();
+    for k in 0..40 {
+        std::fs::write(slow.join(format!("s{k:02}.wgsl")), constant([1.0, 1.0, 0.0])).unwrap();
+    }
+    let mut killed = crate::common::command()
+        .args(["grade", slow.to_str().unwrap(), "--expect", "phong", "--jobs", "1", "--report", out.to_str().unwrap()])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    // Killed once it has graded a student (its images are in its staging folder by then).
+    let mut progress = std::io::BufReader::new(killed.stdout.take().unwrap());
+    let mut line = String::new();
+    std::io::BufRead::read_line(&mut progress, &mut line).unwrap();
+    assert!(line.starts_with("[1/40]"), "{line}");
+    killed.kill().unwrap();
+    killed.wait().unwrap();
+    assert_eq!(std::fs::read(out.join("gradebook.json")).unwrap(), before, "the old gradebook is intact");
+    assert_eq!(entries(&out.join("students")), ["ana"]);
+    assert!(
+        entries(&dir).iter().any(|n| n.ends_with(".staging")),
+        "the killed run's staging folder: {:?}",
+        entries(&dir)
+    );
+    std::fs::remove_dir_all(&slow).unwrap();
+    let run = grade(&class);
+    assert_eq!(run.status.code(), Some(0), "{}", text(&run));
+    assert_eq!(entries(&dir), ["class", "out"], "the next run removed what the killed one left");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// One student's folder (`ana/phong.wgsl` and `ana/gouraud.wgsl`) is that student's work, not a class:
+/// each file graded as Ana, the exit code hers (1: one fails), and no report folder unless asked.
+#[test]
+fn a_students_folder_is_graded_as_that_student() {
+    if !have_gpu() {
+        return;
+    }
+    let dir = scratch("student-folder");
+    let ana = dir.join("ana");
+    std::fs::create_dir_all(&ana).unwrap();
+    std::fs::write(ana.join("phong.wgsl"), shaders::PHONG_WGSL).unwrap();
+    std::fs::write(ana.join("gouraud.wgsl"), constant([1.0, 0.0, 0.0])).unwrap();
+    let json = dir.join("ana.json");
+    let run = crate::common::command()
+        .current_dir(&dir)
+        .args(["grade", "ana", "--scene", "directional-one", "--json", json.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(run.status.code(), Some(1), "{}", text(&run));
+    let graded: Vec<outcome::Graded> = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let rows: Vec<(&str, Option<&str>, outcome::Status)> =
+        graded.iter().map(|g| (g.student.as_str(), g.expected_model.as_deref(), g.status)).collect();
+    assert_eq!(
+        rows,
+        [("ana", Some("gouraud"), outcome::Status::Failed), ("ana", Some("phong"), outcome::Status::Passed)]
+    );
+    assert_eq!(entries(&dir), ["ana", "ana.json"], "no grades/ folder in the working directory");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// More shards than submissions: the empty shard still writes its (empty) gradebook, so `merge` of
+/// every shard works; and a report folder inside the class folder is never graded as a student.
+#[test]
+fn an_empty_shard_writes_a_gradebook_and_a_report_folder_is_no_student() {
+    if !have_gpu() {
+        return;
+    }
+    let dir = scratch("shards");
+    let class = dir.join("class");
+    std::fs::create_dir_all(&class).unwrap();
+    std::fs::write(class.join("ana.wgsl"), shaders::PHONG_WGSL).unwrap();
+    std::fs::write(class.join("README.txt"), "the class's notes").unwrap();
+    let shard = |k: &str| {
+        let out = class.join(format!("grades-{}", &k[..1]));
+        let run = shadecheck(&[
+            "grade",
+            class.to_str().unwrap(),
+            "--expect",
+            "phong",
+            "--scene",
+            "directional-one",
+            "--shard",
+            k,
+            "--report",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(run.status.code(), Some(0), "{}", text(&run));
+        (out, text(&run))
+    };
+    let (first, said) = shard("1/2");
+    assert!(said.contains("left out") && said.contains("README.txt"), "{said}");
+    // The second shard runs with the first one's report folder inside the class folder.
+    let (second, _) = shard("2/2");
+    assert_eq!(report::read_gradebook(&first).unwrap().len(), 1);
+    assert_eq!(report::read_gradebook(&second).unwrap().len(), 0, "grades-1 is not a student");
+    let merged = dir.join("merged");
+    let run = shadecheck(&[
+        "merge",
+        "--out",
+        merged.to_str().unwrap(),
+        first.to_str().unwrap(),
+        second.to_str().unwrap(),
+    ]);
+    assert_eq!(run.status.code(), Some(0), "{}", text(&run));
+    assert_eq!(report::read_gradebook(&merged).unwrap().len(), 1);
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -319,6 +319,17 @@ pub struct Skipped {
 }
 
 impl Graded {
+    /// This result with every image path it records rewritten by `move_to`: for a report folder written
+    /// in one place and published in another, so the gradebook names where the images will be.
+    pub fn with_image_paths(mut self, move_to: impl Fn(&std::path::Path) -> PathBuf) -> Graded {
+        for images in self.scenes.iter_mut().filter_map(|s| s.images.as_mut()) {
+            images.reference = move_to(&images.reference);
+            images.submission = move_to(&images.submission);
+            images.diff = move_to(&images.diff);
+        }
+        self
+    }
+
     /// Passed scenes out of all scenes judged.
     pub fn passed_scenes(&self) -> usize {
         self.scenes.iter().filter(|s| s.status.passed()).count()

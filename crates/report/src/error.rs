@@ -7,7 +7,10 @@ use std::path::PathBuf;
 pub enum ReportError {
     /// Writing a file or claiming a folder failed (the message says which and what to do).
     #[error(transparent)]
-    Io(#[from] framebuffer::IoError),
+    File(#[from] files::FileError),
+    /// Writing or reading an image failed.
+    #[error(transparent)]
+    Png(#[from] framebuffer::PngError),
     /// Reading a file failed.
     #[error("cannot read {path}: {source}")]
     Read {

@@ -9,7 +9,8 @@
 //! DIR/students/<name>/index.html      each student's report, <name> from `unique_names`
 //! ```
 //! Each file is written atomically; the reports first and the class page last, so it never links a page
-//! that is not there.
+//! that is not there. A run writes the whole folder beside it and switches it into place
+//! ([`write_staged_gradebook`], [`crate::stage_report_dir`]), so the folder never mixes two runs.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -52,6 +53,26 @@ pub struct Gradebook {
 /// share a folder), then `gradebook.json`, `gradebook.csv` and the class `index.html` with relative links.
 pub fn write_gradebook(graded: &[Graded], dir: &Path) -> Result<Gradebook, ReportError> {
     claim_report_dir(dir)?;
+    write_into(graded, dir, &|p: &Path| p.to_path_buf())
+}
+
+/// [`write_gradebook`] into a run's staged report folder ([`crate::stage_report_dir`]): the pages
+/// embed the images from where they are now, `gradebook.json` names them where publishing will put
+/// them, and the paths returned are the published ones. Publish the folder afterwards.
+pub fn write_staged_gradebook(graded: &[Graded], staged: &files::Staged) -> Result<Gradebook, ReportError> {
+    let published = |p: &Path| staged.published_path(p);
+    let book = write_into(graded, staged.path(), &published)?;
+    Ok(Gradebook {
+        csv: published(&book.csv),
+        json: published(&book.json),
+        index: published(&book.index),
+        reports: book.reports.iter().map(|p| published(p)).collect(),
+    })
+}
+
+/// The gradebook of `graded` in the claimed folder `dir`; `gradebook.json` records each image path as
+/// `published` maps it.
+fn write_into(graded: &[Graded], dir: &Path, published: &dyn Fn(&Path) -> PathBuf) -> Result<Gradebook, ReportError> {
     let students: Vec<String> = graded.iter().map(|g| g.student.clone()).collect();
     let names = unique_names(&students);
     let mut reports = Vec::with_capacity(graded.len());
@@ -61,13 +82,14 @@ pub fn write_gradebook(graded: &[Graded], dir: &Path) -> Result<Gradebook, Repor
         links.push(format!("{STUDENTS_DIR}/{name}/{REPORT_PAGE}"));
     }
     let json = dir.join(GRADEBOOK_JSON);
-    let mut text = serde_json::to_string_pretty(graded).map_err(ReportError::Serialize)?;
+    let recorded: Vec<Graded> = graded.iter().map(|g| g.clone().with_image_paths(published)).collect();
+    let mut text = serde_json::to_string_pretty(&recorded).map_err(ReportError::Serialize)?;
     text.push('\n');
-    framebuffer::write_atomic(&json, text.as_bytes())?;
+    files::write_atomic(&json, text.as_bytes())?;
     let csv = dir.join(GRADEBOOK_CSV);
-    framebuffer::write_atomic(&csv, gradebook_csv(graded, &links).as_bytes())?;
+    files::write_atomic(&csv, gradebook_csv(graded, &links).as_bytes())?;
     let index = dir.join(CLASS_PAGE);
-    framebuffer::write_atomic(&index, class_page(graded, &links).as_bytes())?;
+    files::write_atomic(&index, class_page(graded, &links).as_bytes())?;
     Ok(Gradebook { csv, json, index, reports })
 }
 

@@ -34,14 +34,16 @@ pub const REPORT_PAGE: &str = "index.html";
 /// [`crate::write_gradebook`] call it; call it first to write other files (images) into the folder.
 pub fn claim_report_dir(dir: &Path) -> Result<(), ReportError> {
     let note = "shadecheck writes grading reports (index.html, gradebooks) here and may overwrite them.\n";
-    Ok(framebuffer::claim_dir(dir, REPORT_MARKER, note)?)
+    Ok(files::claim_dir(dir, REPORT_MARKER, note)?)
 }
 
-/// [`claim_report_dir`] for a whole run, holding the folder until the lock is dropped: a second run
-/// into it is refused with a message saying another run holds it.
-pub fn lock_report_dir(dir: &Path) -> Result<framebuffer::DirLock, ReportError> {
+/// A report folder for a whole run, written in full beside `dir` and switched into its place when the
+/// run succeeds ([`files::Staged::publish`]): a reader sees the old report or the new one, never a
+/// mixture, and a smaller run leaves no page of a larger one behind. The folder is held (a second run is
+/// refused, saying another holds it) and claimed as [`claim_report_dir`] does, before anything is graded.
+pub fn stage_report_dir(dir: &Path) -> Result<files::Staged, ReportError> {
     let note = "shadecheck writes grading reports (index.html, gradebooks) here and may overwrite them.\n";
-    Ok(framebuffer::claim_dir_locked(dir, REPORT_MARKER, note)?)
+    Ok(files::stage_dir(dir, REPORT_MARKER, note)?)
 }
 
 /// Writes the report of `graded` to `dir/index.html` (atomically, in a folder claimed by
@@ -50,7 +52,7 @@ pub fn lock_report_dir(dir: &Path) -> Result<framebuffer::DirLock, ReportError> 
 pub fn write_html_report(graded: &Graded, dir: &Path) -> Result<PathBuf, ReportError> {
     claim_report_dir(dir)?;
     let path = dir.join(REPORT_PAGE);
-    framebuffer::write_atomic(&path, html_report(graded).as_bytes())?;
+    files::write_atomic(&path, html_report(graded).as_bytes())?;
     Ok(path)
 }
 

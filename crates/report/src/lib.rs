@@ -2,7 +2,7 @@
 //! submission, and a whole class's gradebook.
 //!
 //! Every function takes plain data and returns a string, or writes files atomically
-//! ([`framebuffer::write_atomic`]) into a folder it claims ([`claim_report_dir`]). None panics on odd
+//! ([`files::write_atomic`]) into a folder it claims ([`claim_report_dir`]). None panics on odd
 //! input: names with quotes, markup, accents, newlines or control characters are escaped (HTML, XML),
 //! quoted (CSV) or sanitised (file names, [`sanitise_name`]).
 //!
@@ -44,11 +44,11 @@ pub use crate::error::ReportError;
 pub use crate::format::{formatted, Format};
 pub use crate::github_classroom::github_classroom;
 pub use crate::gradebook::{
-    merge_gradebooks, read_gradebook, write_gradebook, Gradebook, CLASS_PAGE, GRADEBOOK_CSV, GRADEBOOK_JSON,
-    STUDENTS_DIR,
+    merge_gradebooks, read_gradebook, write_gradebook, write_staged_gradebook, Gradebook, CLASS_PAGE, GRADEBOOK_CSV,
+    GRADEBOOK_JSON, STUDENTS_DIR,
 };
 pub use crate::gradescope::gradescope;
-pub use crate::html::{claim_report_dir, html_report, lock_report_dir, write_html_report, REPORT_MARKER, REPORT_PAGE};
+pub use crate::html::{claim_report_dir, html_report, stage_report_dir, write_html_report, REPORT_MARKER, REPORT_PAGE};
 pub use crate::junit::junit;
 pub use crate::names::{sanitise_name, unique_names, EMPTY_NAME, MAX_NAME_BYTES};
 pub use crate::prairielearn::{prairielearn, IMAGE_BUDGET as PRAIRIELEARN_IMAGE_BUDGET};

@@ -92,8 +92,58 @@ fn name_of(path: &Path) -> String {
     path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
 }
 
-/// The submissions in `dir`, sorted by student then file. Hidden entries (`.name`) are ignored; a link
-/// pointing outside `dir` is listed as refused, never read.
+/// Whether `path` is a folder shadecheck writes into (a report, gradebook or artifacts folder: it holds
+/// a `.shadecheck-…` marker): an output of an earlier run, never a student's folder.
+fn owned_by_shadecheck(path: &Path) -> bool {
+    std::fs::read_dir(path).is_ok_and(|entries| {
+        entries.flatten().any(|e| {
+            e.file_name().to_string_lossy().starts_with(".shadecheck-") && e.file_type().is_ok_and(|t| t.is_file())
+        })
+    })
+}
+
+/// When `dir` is one student's folder rather than a class's — it holds files named after their model
+/// (`phong.wgsl`, `gouraud.vert`, …) — those submissions, the student named after the folder.
+pub fn student_folder(dir: &Path) -> Option<Vec<Entry>> {
+    let student = std::fs::canonicalize(dir).ok().map(|d| name_of(&d)).unwrap_or_else(|| name_of(dir));
+    let entries: Vec<Entry> = MODEL_FILES
+        .iter()
+        .filter(|(file, _)| dir.join(file).is_file() && inside(dir, &dir.join(file)))
+        .map(|(file, model)| Entry {
+            student: student.clone(),
+            path: dir.join(file),
+            expect: Some(*model),
+            refused: None,
+        })
+        .collect();
+    (!entries.is_empty()).then_some(entries)
+}
+
+/// Whether `path` is a symbolic link whose target does not exist.
+fn dangling(path: &Path) -> bool {
+    std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink()) && std::fs::metadata(path).is_err()
+}
+
+/// The regular files directly in the class folder that are no submission at all (`README.txt`,
+/// `notes.pdf`): discovery leaves them out, and the grader says which it left out.
+pub fn not_submissions(dir: &Path) -> Vec<PathBuf> {
+    let mut found: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map(|r| {
+            r.flatten()
+                .map(|e| e.path())
+                .filter(|p| !name_of(p).starts_with('.') && p.is_file())
+                .filter(|p| glsl::pair::kind(p).is_none() && p.extension().is_none_or(|e| e != "wgsl"))
+                .collect()
+        })
+        .unwrap_or_default();
+    found.sort();
+    found
+}
+
+/// The submissions in `dir`, sorted by student then file. Hidden entries (`.name`), folders shadecheck
+/// wrote (a report folder inside the class folder) and files that are no submission
+/// ([`not_submissions`]) are left out; a link pointing outside `dir`, or to nothing, is listed as
+/// refused, never read.
 pub fn discover(dir: &Path) -> Result<Vec<Entry>, String> {
     let read = std::fs::read_dir(dir).map_err(|e| format!("{}: cannot list the class folder: {e}", dir.display()))?;
     let mut entries = Vec::new();
@@ -109,9 +159,13 @@ pub fn discover(dir: &Path) -> Result<Vec<Entry>, String> {
             path,
             expect: None,
         };
-        if !inside(dir, &path) {
+        if dangling(&path) || !inside(dir, &path) {
             let student = Path::new(&name).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or(name);
-            entries.push(refused(student, path, "batch-outside"));
+            let id = if dangling(&path) { "batch-dangling" } else { "batch-outside" };
+            entries.push(refused(student, path, id));
+            continue;
+        }
+        if path.is_dir() && owned_by_shadecheck(&path) {
             continue;
         }
         if path.is_dir() {
@@ -136,7 +190,15 @@ pub fn discover(dir: &Path) -> Result<Vec<Entry>, String> {
                     [one] if inside(dir, one) => {
                         entries.push(Entry { student: name.clone(), path: one.clone(), expect: None, refused: None })
                     }
-                    _ => entries.push(refused(name.clone(), path.clone(), "batch-no-shader")),
+                    [] | [_] => entries.push(refused(name.clone(), path.clone(), "batch-no-shader")),
+                    several => {
+                        let mut names: Vec<String> = several.iter().map(|p| name_of(p)).collect();
+                        names.sort();
+                        let mut entry = refused(name.clone(), path.clone(), "batch-several-shaders");
+                        entry.refused =
+                            entry.refused.map(|m| m.arg("count", several.len()).arg("files", names.join(", ")));
+                        entries.push(entry);
+                    }
                 }
             }
         } else if glsl::pair::kind(&path).is_some() || path.extension().is_some_and(|e| e == "wgsl") {
@@ -147,10 +209,8 @@ pub fn discover(dir: &Path) -> Result<Vec<Entry>, String> {
                 .or_else(|| Path::new(&name).file_stem().map(|s| s.to_string_lossy().into_owned()))
                 .unwrap_or(name);
             entries.push(Entry { student, path, expect: None, refused: None });
-        } else {
-            let student = Path::new(&name).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or(name);
-            entries.push(Entry { student, path, expect: None, refused: None });
         }
+        // Anything else (README.txt, notes.pdf) is no submission: `not_submissions` lists it.
     }
     entries.sort_by(|a, b| (&a.student, &a.path).cmp(&(&b.student, &b.path)));
     Ok(entries)
@@ -251,7 +311,17 @@ mod tests {
         std::fs::write(dir.join("bruna/gouraud.wgsl"), "x").unwrap();
         std::fs::create_dir_all(dir.join("carla")).unwrap();
         std::os::unix::fs::symlink("/etc/passwd", dir.join("davi.wgsl")).unwrap();
+        std::os::unix::fs::symlink(dir.join("gone.wgsl"), dir.join("edu.wgsl")).unwrap();
         std::fs::write(dir.join(".hidden.wgsl"), "x").unwrap();
+        // Files that are no submission, and a report folder an earlier run wrote here: left out.
+        std::fs::write(dir.join("README.txt"), "x").unwrap();
+        std::fs::write(dir.join("notes.pdf"), "x").unwrap();
+        std::fs::create_dir_all(dir.join("grades/students/ana")).unwrap();
+        std::fs::write(dir.join("grades/.shadecheck-report"), "x").unwrap();
+        std::fs::write(dir.join("grades/students/ana/phong.wgsl"), "x").unwrap();
+        std::fs::create_dir_all(dir.join("fabi")).unwrap();
+        std::fs::write(dir.join("fabi/a.wgsl"), "x").unwrap();
+        std::fs::write(dir.join("fabi/b.wgsl"), "x").unwrap();
         let found = discover(&dir).unwrap();
         let summary: Vec<(String, Option<String>, Option<String>)> = found
             .iter()
@@ -267,8 +337,18 @@ mod tests {
                 ("bruna".into(), Some("phong".into()), None),
                 ("carla".into(), None, Some("batch-no-shader".into())),
                 ("davi".into(), None, Some("batch-outside".into())),
+                ("edu".into(), None, Some("batch-dangling".into())),
+                ("fabi".into(), None, Some("batch-several-shaders".into())),
             ]
         );
+        let several = found.iter().find(|e| e.student == "fabi").and_then(|e| e.refused.as_ref()).unwrap();
+        assert_eq!(several.args.get("files"), Some(&outcome::Arg::from("a.wgsl, b.wgsl")), "{several:?}");
+        let ignored: Vec<String> = not_submissions(&dir).iter().map(|p| name_of(p)).collect();
+        assert_eq!(ignored, ["README.txt", "notes.pdf"]);
+        assert_eq!(student_folder(&dir), None, "a class folder is no student's");
+        let bruna = student_folder(&dir.join("bruna")).expect("bruna's folder is hers");
+        let models: Vec<(&str, Option<ShadingModel>)> = bruna.iter().map(|e| (e.student.as_str(), e.expect)).collect();
+        assert_eq!(models, [("bruna", Some(ShadingModel::Gouraud)), ("bruna", Some(ShadingModel::Phong))]);
         let _ = std::fs::remove_dir_all(&dir);
     }
 
