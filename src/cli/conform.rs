@@ -10,11 +10,21 @@ use scene::ShadingModel;
 use super::render::{models, read_shader};
 use super::{filter_note, ConformArgs};
 
+/// The wall-clock bound of a `conform` run given the user's shaders: every stage, on every adapter.
+const CONFORM_SHADER_WALL: std::time::Duration = std::time::Duration::from_secs(120);
+
 pub(crate) fn conform(args: ConformArgs) -> Result<Exit> {
     let ConformArgs { scenes, golden, gouraud, phong, model, json, artifacts, flip, timeout } = args;
     // At most a day: beyond it the seconds are no longer a time (Duration would overflow).
     if !(timeout.is_finite() && timeout > 0.0 && timeout <= 86_400.0) {
         anyhow::bail!("--timeout must be a number of seconds above 0 and at most 86400, not {timeout}");
+    }
+    // The user's shaders run in a child under the limits of a student's submission (a whole catalog
+    // on every adapter takes ~20 s on 2 cores: two minutes is the run's bound, not a tolerance).
+    if gouraud.is_some() || phong.is_some() {
+        if let Some(outcome) = super::supervised::supervised(CONFORM_SHADER_WALL) {
+            return outcome;
+        }
     }
     let adapters = gpu::adapters();
     if adapters.is_empty() {

@@ -49,8 +49,9 @@ pub(crate) struct GradeArgs {
     /// Render on the adapter whose name contains this (default: the first, Vulkan preferred).
     #[arg(long)]
     pub(crate) adapter: Option<String>,
-    /// Grade on every adapter present, one after the other (the exit code is the worst).
-    #[arg(long, conflicts_with = "adapter")]
+    /// Grade one file on every adapter present, one after the other (the exit code is the worst).
+    /// Not with --report (one page per submission) nor a folder.
+    #[arg(long, conflicts_with_all = ["adapter", "report"])]
     pub(crate) all_adapters: bool,
     /// Wall-clock limit for one submission (parse, validate and every scene), in seconds.
     #[arg(long, default_value_t = 10.0)]
@@ -182,6 +183,22 @@ pub(crate) fn grade(args: GradeArgs) -> Result<Exit> {
     files::check_outputs(&inputs, &outputs)?;
     for (_, path) in &outputs {
         files::check_writable(path)?;
+    }
+    // The failure images' folder is found foreign before grading, not after (the verdict would be lost).
+    if args.report.is_none() {
+        files::check_claimable(&args.artifacts, compare::Artifacts::MARKER)?;
+    }
+    if args.all_adapters && args.path.is_dir() {
+        bail!(
+            "--all-adapters grades one file on each adapter, not a folder: grade the folder with --adapter NAME, \
+             once per adapter, into two report folders"
+        );
+    }
+    if args.all_adapters && args.format.is_some_and(|f| !matches!(f, Format::Junit)) {
+        bail!(
+            "--all-adapters gives several results for one submission, but a course platform takes one: use \
+             --adapter NAME with --format, or --format junit"
+        );
     }
     if args.path.is_dir() {
         if let Some(entries) = grader::batch::student_folder(&args.path) {

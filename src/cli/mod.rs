@@ -5,6 +5,7 @@ mod conform;
 mod grade;
 mod measure;
 mod render;
+mod supervised;
 
 use ::grade::Exit;
 use std::path::{Path, PathBuf};

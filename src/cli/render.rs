@@ -31,6 +31,10 @@ pub(crate) fn read_shader(path: &Path, model: ShadingModel) -> Result<std::resul
     Ok(Err(Exit::Rejected))
 }
 
+/// The wall-clock bound of `render --gpu --shader`: one scene, where a correct shader takes well under
+/// a second (three times the sandbox's per-submission limit).
+const RENDER_SHADER_WALL: std::time::Duration = std::time::Duration::from_secs(30);
+
 pub(crate) fn render_one(
     scene_path: &Path,
     model: ShadingModel,
@@ -38,6 +42,12 @@ pub(crate) fn render_one(
     shader: Option<&Path>,
     out: &Path,
 ) -> Result<Exit> {
+    // A shader of the user's renders in a child under a student submission's limits.
+    if on_gpu && shader.is_some() {
+        if let Some(outcome) = super::supervised::supervised(RENDER_SHADER_WALL) {
+            return outcome;
+        }
+    }
     // A path that cannot be written, or names an input, is found before anything is read or rendered.
     let mut inputs = vec![scene_path];
     inputs.extend(shader);

@@ -91,3 +91,42 @@ fn generated_hostile_inputs_are_rejected_in_time() {
     assert!(text.contains("not a regular file"), "{text}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The whole corpus as one class, beside a correct submission: one row per submission, every hostile
+/// one rejected, the correct one passed, and the class graded (exit 0: the students' mistakes are not
+/// the tool's failure), with no row lost to another's crash or hang.
+#[test]
+fn a_class_of_every_hostile_submission_is_graded_row_by_row() {
+    if !crate::common::have_gpu() {
+        return;
+    }
+    let dir = testkit::scratch("hostile-class");
+    let class = dir.join("class");
+    std::fs::create_dir_all(&class).unwrap();
+    let mut hostile: Vec<String> = std::fs::read_dir(corpus(""))
+        .unwrap()
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".wgsl"))
+        .collect();
+    hostile.sort();
+    for name in &hostile {
+        std::fs::copy(corpus(name), class.join(name)).unwrap();
+    }
+    std::fs::write(class.join("zz-correct.wgsl"), shaders::PHONG_WGSL).unwrap();
+    let out = dir.join("grades");
+    let run = Command::new(env!("CARGO_BIN_EXE_shadecheck"))
+        .args(["grade", class.to_str().unwrap(), "--expect", "phong", "--scene", "directional-one", "--report"])
+        .arg(&out)
+        .output()
+        .expect("the binary runs");
+    let said = format!("{}{}", String::from_utf8_lossy(&run.stdout), String::from_utf8_lossy(&run.stderr));
+    assert_eq!(run.status.code(), Some(0), "{said}");
+    let graded = report::read_gradebook(&out).unwrap();
+    assert_eq!(graded.len(), hostile.len() + 1, "one row per submission: {said}");
+    for g in &graded {
+        let wanted = if g.student == "zz-correct" { outcome::Status::Passed } else { outcome::Status::Rejected };
+        assert_eq!(g.status, wanted, "{}: {}", g.student, g.summary.text);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

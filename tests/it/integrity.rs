@@ -422,14 +422,54 @@ fn an_empty_shard_writes_a_gradebook_and_a_report_folder_is_no_student() {
     assert_eq!(report::read_gradebook(&first).unwrap().len(), 1);
     assert_eq!(report::read_gradebook(&second).unwrap().len(), 0, "grades-1 is not a student");
     let merged = dir.join("merged");
-    let run = shadecheck(&[
-        "merge",
-        "--out",
-        merged.to_str().unwrap(),
-        first.to_str().unwrap(),
-        second.to_str().unwrap(),
-    ]);
+    let run =
+        shadecheck(&["merge", "--out", merged.to_str().unwrap(), first.to_str().unwrap(), second.to_str().unwrap()]);
     assert_eq!(run.status.code(), Some(0), "{}", text(&run));
     assert_eq!(report::read_gradebook(&merged).unwrap().len(), 1);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A foreign `--artifacts` folder is the instructor's mistake, found before anything is graded (exit 3,
+/// naming the folder), not after the renders with the verdict lost.
+#[test]
+fn a_foreign_artifacts_folder_is_refused_before_grading() {
+    let dir = scratch("artifacts");
+    let foreign = dir.join("mine");
+    std::fs::create_dir_all(&foreign).unwrap();
+    std::fs::write(foreign.join("thesis.tex"), "mine").unwrap();
+    let failing = dir.join("red.wgsl");
+    std::fs::write(&failing, constant([1.0, 0.0, 0.0])).unwrap();
+    let run = shadecheck(&[
+        "grade",
+        failing.to_str().unwrap(),
+        "--expect",
+        "phong",
+        "--artifacts",
+        foreign.to_str().unwrap(),
+    ]);
+    assert_eq!(run.status.code(), Some(3), "{}", text(&run));
+    assert!(text(&run).contains("mine is not empty"), "{}", text(&run));
+    assert!(!text(&run).contains("FAILED"), "nothing was graded: {}", text(&run));
+    assert_eq!(entries(&foreign), ["thesis.tex"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// `--all-adapters` grades one file on each adapter; what cannot hold several results of one
+/// submission (a report page, a class, a course platform's one result) is refused up front, exit 3.
+#[test]
+fn all_adapters_is_refused_where_one_result_per_submission_is_due() {
+    let dir = scratch("all-adapters");
+    let shader = crate::common::repo("examples/submissions/correct-phong/phong.wgsl");
+    let report = dir.join("r");
+    for (args, said) in [
+        (vec!["grade", shader.as_str(), "--all-adapters", "--report", report.to_str().unwrap()], "--report"),
+        (vec!["grade", dir.to_str().unwrap(), "--all-adapters"], "not a folder"),
+        (vec!["grade", shader.as_str(), "--all-adapters", "--format", "gradescope"], "a course platform takes one"),
+    ] {
+        let run = shadecheck(&args);
+        assert_eq!(run.status.code(), Some(3), "{args:?}: {}", text(&run));
+        assert!(text(&run).contains(said), "{args:?}: {}", text(&run));
+    }
+    assert!(!report.exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -49,8 +49,11 @@ pub fn check_writable(path: &Path) -> Result<(), FileError> {
         match std::fs::metadata(&dir) {
             Ok(m) if m.is_dir() => break,
             Ok(_) => return Err(FileError::NotAFolder { path: dir }),
+            // A relative path's first folder may be missing too (`--json new/x.json`): its parent is
+            // the working directory.
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => match parent(&dir) {
                 Some(up) => dir = up.to_path_buf(),
+                None if dir.is_relative() && dir != Path::new(".") => dir = Path::new(".").to_path_buf(),
                 None => return Err(FileError::write(path, e)),
             },
             Err(e) => return Err(FileError::write(&dir, e)),
@@ -261,6 +264,15 @@ mod tests {
         assert!(!path.exists());
         let _ = std::process::Command::new("chmod").arg("-R").arg("u+w").arg(&dir).status();
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_relative_path_under_a_new_folder_is_writable() {
+        // Relative to the working directory, which the test must not change: a name no run leaves.
+        let new = format!("files-new-{}", std::process::id());
+        check_writable(&Path::new(&new).join("x.json")).unwrap();
+        check_writable(&Path::new(&new).join("deeper").join("x.json")).unwrap();
+        assert!(!Path::new(&new).exists(), "the check creates nothing");
     }
 
     #[test]

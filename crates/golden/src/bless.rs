@@ -7,7 +7,7 @@ use reference::Render;
 use crate::check::orphans;
 use crate::inspect::{inspect, render};
 use crate::on_disk::pixels_hash;
-use crate::{check, temporaries, Case, Entry, GoldenError, Manifest, Policy, Status};
+use crate::{check, temporaries, Case, Entry, GoldenError, Manifest, Policy, Status, MANIFEST_FILE};
 
 /// What [`bless`] did.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -58,6 +58,29 @@ fn plain_stem(stem: &str) -> bool {
         && std::path::Path::new(stem).components().count() == 1
 }
 
+/// Refuses to bless into a folder that is not a golden folder: one that exists, holds other files and
+/// neither the manifest nor only golden images (`*.png`, a golden folder whose manifest was lost) nor
+/// hidden files (our temporaries). `bless --golden ~` must not fill someone's folder with PNGs.
+fn golden_folder(dir: &Path) -> Result<(), GoldenError> {
+    match files::check_claimable(dir, MANIFEST_FILE) {
+        Ok(_) => Ok(()),
+        Err(e @ files::FileError::ForeignDir { .. }) => {
+            let entries =
+                std::fs::read_dir(dir).map_err(|source| GoldenError::Io { path: dir.to_path_buf(), source })?;
+            let only_goldens = entries.flatten().all(|e| {
+                let name = e.file_name().to_string_lossy().into_owned();
+                (name.ends_with(".png") || name.starts_with('.')) && e.file_type().is_ok_and(|t| t.is_file())
+            });
+            if only_goldens {
+                Ok(())
+            } else {
+                Err(GoldenError::File(e))
+            }
+        }
+        Err(e) => Err(GoldenError::File(e)),
+    }
+}
+
 /// Brings every golden up to date: renders each case and rewrites (atomically: temporary file + rename)
 /// only the images, masks and manifest entries that are not current; with `prune`, removes orphans (the
 /// goldens of no case given), else lists them in [`BlessReport::kept_orphans`]. Nothing outside `dir`
@@ -80,6 +103,7 @@ pub fn bless(dir: &Path, cases: &[Case], policy: Policy, prune: bool) -> Result<
         let list = problems.iter().map(|p| format!("  - {p}")).collect::<Vec<_>>().join("\n");
         return Err(GoldenError::NotCurrent { count: problems.len(), list });
     }
+    golden_folder(dir)?;
     report.removed_temporaries = temporaries::remove_stale(dir)?;
     let (mut manifest, damaged) = Manifest::load_or_damaged(dir);
     report.rebuilt_manifest = damaged.map(|p| match p.status {

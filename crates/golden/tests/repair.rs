@@ -247,3 +247,25 @@ fn bless_never_deletes_outside_its_folder_nor_unasked() {
     assert!(!orphan(".png").exists() && victim.exists());
     std::fs::remove_dir_all(goldens.parent().unwrap()).unwrap();
 }
+
+/// `bless --golden DIR` writes only into a golden folder: new, empty, holding the manifest, or holding
+/// nothing but PNGs (one whose manifest was lost). A folder of someone else's files is refused, untouched.
+#[test]
+fn bless_writes_only_into_a_golden_folder() {
+    let (scenes, goldens, cases) = blessed("ownership");
+    let root = goldens.parent().unwrap().to_path_buf();
+    let mine = root.join("mine");
+    std::fs::create_dir_all(&mine).unwrap();
+    std::fs::write(mine.join("thesis.tex"), b"mine").unwrap();
+    let err = bless(&mine, &cases, Policy::Write, false).unwrap_err().to_string();
+    assert!(err.contains("mine is not empty") && err.contains("manifest.toml"), "{err}");
+    assert_eq!(std::fs::read_dir(&mine).unwrap().count(), 1, "nothing was written");
+    // A golden folder whose manifest was lost is still one: rebuilt, not refused.
+    std::fs::remove_file(goldens.join(golden::MANIFEST_FILE)).unwrap();
+    let cases = catalog_cases(&scenes).unwrap();
+    let report = bless(&goldens, &cases, Policy::Write, false).unwrap();
+    // Every entry is recorded again; the images themselves were current and are kept as they were.
+    assert_eq!(report.written.len(), report.kept_images.len(), "{report:?}");
+    assert!(!report.kept_images.is_empty() && report.removed.is_empty(), "{report:?}");
+    let _ = std::fs::remove_dir_all(&root);
+}

@@ -27,6 +27,11 @@ impl Exit {
         }
     }
 
+    /// The outcome a process exit code says ([`Exit::code`] read back); `None` for any other code.
+    pub fn from_code(code: i32) -> Option<Exit> {
+        [Exit::Passed, Exit::Failed, Exit::Rejected, Exit::ToolFailed].into_iter().find(|e| i32::from(e.code()) == code)
+    }
+
     /// The worst of several outcomes (a run over several adapters or submissions).
     pub fn worst(all: impl IntoIterator<Item = Exit>) -> Option<Exit> {
         all.into_iter().max()
@@ -49,5 +54,7 @@ mod tests {
         assert_eq!(all.map(Exit::code), [0, 1, 2, 3]);
         assert_eq!(Exit::worst([Exit::Failed, Exit::Passed, Exit::Rejected]), Some(Exit::Rejected));
         assert_eq!(Exit::worst([]), None);
+        assert_eq!(all.map(|e| Exit::from_code(e.code().into())), all.map(Some));
+        assert_eq!(Exit::from_code(101), None);
     }
 }

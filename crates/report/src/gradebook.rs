@@ -132,10 +132,25 @@ fn row_key(g: &Graded) -> (String, String, String) {
 /// every shard, sorted by student, model and file. A row is the (student, model, file) it grades; one
 /// that appears twice — in two shards, or twice in one — is refused with [`ReportError::DuplicateRow`]
 /// naming both places, since keeping either would silently drop a grade (re-grade the shard instead).
+///
+/// A row's images are kept only where they lie inside its shard's folder: the pages the merge writes
+/// embed them, and a hand-edited gradebook must not make it read a file from anywhere else.
 pub fn merge_gradebooks(paths: &[PathBuf]) -> Result<Vec<Graded>, ReportError> {
     let mut rows: BTreeMap<(String, String, String), (Graded, PathBuf)> = BTreeMap::new();
     for path in paths {
-        for graded in read_gradebook(path)? {
+        let folder = if path.is_dir() { path.clone() } else { path.parent().unwrap_or(Path::new(".")).to_path_buf() };
+        let folder = std::fs::canonicalize(&folder).unwrap_or(folder);
+        for mut graded in read_gradebook(path)? {
+            for scene in &mut graded.scenes {
+                let inside = |p: &Path| std::fs::canonicalize(p).is_ok_and(|p| p.starts_with(&folder));
+                if scene
+                    .images
+                    .as_ref()
+                    .is_some_and(|i| !(inside(&i.reference) && inside(&i.submission) && inside(&i.diff)))
+                {
+                    scene.images = None;
+                }
+            }
             let key = row_key(&graded);
             if let Some((_, first)) = rows.get(&key) {
                 return Err(ReportError::DuplicateRow {

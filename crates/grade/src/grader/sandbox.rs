@@ -74,27 +74,7 @@ pub fn run_sandboxed(job: &Job, exe: &PathBuf, limits: &Limits) -> (Vec<Event>, 
     if let Some(dir) = runtime_dir() {
         command.env("XDG_RUNTIME_DIR", dir);
     }
-    let memory = limits.memory_bytes;
-    let cpu_seconds = cpu_limit(limits.wall);
-    // SAFETY: only async-signal-safe calls (setrlimit, prctl) between fork and exec.
-    unsafe {
-        use std::os::unix::process::CommandExt;
-        command.pre_exec(move || {
-            let limit = libc::rlimit { rlim_cur: memory as libc::rlim_t, rlim_max: memory as libc::rlim_t };
-            libc::setrlimit(libc::RLIMIT_AS, &limit);
-            let none = libc::rlimit { rlim_cur: 0, rlim_max: 0 };
-            libc::setrlimit(libc::RLIMIT_CORE, &none);
-            // The worker's own bound, should the parent not be there to enforce the wall clock: SIGXCPU
-            // (then SIGKILL at the hard limit) once its threads used more CPU than any run within the
-            // limit can.
-            let cpu = libc::rlimit { rlim_cur: cpu_seconds, rlim_max: cpu_seconds + 5 };
-            libc::setrlimit(libc::RLIMIT_CPU, &cpu);
-            // Dies with the parent however the parent ends (SIGINT, SIGTERM, kill -9): never an orphan
-            // under PID 1 running a student's shader without a limit.
-            libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL as libc::c_ulong);
-            Ok(())
-        });
-    }
+    confine(&mut command, limits);
     let mut child = match command.spawn() {
         Ok(c) => c,
         Err(e) => {
@@ -157,6 +137,74 @@ pub fn run_sandboxed(job: &Job, exe: &PathBuf, limits: &Limits) -> (Vec<Event>, 
     (events, ending)
 }
 
+/// Puts `command`'s process under `limits`: its address space, no core dumps, a CPU-time bound of its
+/// own, and death with its parent.
+fn confine(command: &mut Command, limits: &Limits) {
+    let memory = limits.memory_bytes;
+    let cpu_seconds = cpu_limit(limits.wall);
+    // SAFETY: only async-signal-safe calls (setrlimit, prctl) between fork and exec.
+    unsafe {
+        use std::os::unix::process::CommandExt;
+        command.pre_exec(move || {
+            let limit = libc::rlimit { rlim_cur: memory as libc::rlim_t, rlim_max: memory as libc::rlim_t };
+            libc::setrlimit(libc::RLIMIT_AS, &limit);
+            let none = libc::rlimit { rlim_cur: 0, rlim_max: 0 };
+            libc::setrlimit(libc::RLIMIT_CORE, &none);
+            // The worker's own bound, should the parent not be there to enforce the wall clock: SIGXCPU
+            // (then SIGKILL at the hard limit) once its threads used more CPU than any run within the
+            // limit can.
+            let cpu = libc::rlimit { rlim_cur: cpu_seconds, rlim_max: cpu_seconds + 5 };
+            libc::setrlimit(libc::RLIMIT_CPU, &cpu);
+            // Dies with the parent however the parent ends (SIGINT, SIGTERM, kill -9): never an orphan
+            // under PID 1 running a student's shader without a limit.
+            libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL as libc::c_ulong);
+            Ok(())
+        });
+    }
+}
+
+/// Set in the environment of a command [`supervise`] runs: that run is the supervised one.
+pub const SUPERVISED_ENV: &str = "SHADECHECK_SUPERVISED";
+
+/// How a supervised run ended.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Supervised {
+    /// It exited with this code.
+    Exited(i32),
+    /// It ran past the wall-clock limit and was killed.
+    TimedOut { seconds: f64 },
+    /// Something stopped it: a driver crash, the memory limit.
+    Died { what: String },
+}
+
+/// Runs `exe args` — the same command again, with [`SUPERVISED_ENV`] set — under `limits`, as a
+/// student's submission runs in `grade`: for `conform` and `render` given a shader of the user's, whose
+/// pipeline may take minutes to build or crash the driver. Its output goes straight to ours.
+pub fn supervise(exe: &std::path::Path, args: &[std::ffi::OsString], limits: &Limits) -> std::io::Result<Supervised> {
+    let mut command = Command::new(exe);
+    command.args(args).env(SUPERVISED_ENV, "1").stdin(Stdio::null());
+    if let Some(dir) = runtime_dir() {
+        command.env("XDG_RUNTIME_DIR", dir);
+    }
+    confine(&mut command, limits);
+    let mut child = command.spawn()?;
+    let deadline = Instant::now() + limits.wall;
+    loop {
+        if let Some(status) = child.try_wait()? {
+            return Ok(match status.code() {
+                Some(code) => Supervised::Exited(code),
+                None => Supervised::Died { what: died(Some(status), "") },
+            });
+        }
+        if Instant::now() >= deadline {
+            let _ = child.kill();
+            let _ = child.wait();
+            return Ok(Supervised::TimedOut { seconds: limits.wall.as_secs_f64() });
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
 /// The CPU seconds a worker may use under a wall-clock limit of `wall`: every core busy for the whole
 /// limit, once more, plus 10 s for start-up. The parent's wall clock always stops a worker first; this
 /// bounds one whose parent is gone.
@@ -187,5 +235,27 @@ fn died(status: Option<std::process::ExitStatus>, stderr: &str) -> String {
         }
         Some(s) => format!("the worker exited with {s}{last}"),
         None => format!("the worker could not be waited for{last}"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sh(script: &str, wall: Duration) -> Supervised {
+        let limits = Limits { wall, ..Limits::default() };
+        supervise(std::path::Path::new("/bin/sh"), &["-c".into(), script.into()], &limits).unwrap()
+    }
+
+    #[test]
+    fn a_supervised_run_reports_its_code_its_time_out_and_its_death() {
+        assert_eq!(sh("exit 2", Duration::from_secs(30)), Supervised::Exited(2));
+        assert_eq!(sh(&format!("test \"${SUPERVISED_ENV}\" = 1"), Duration::from_secs(30)), Supervised::Exited(0));
+        // `sleep 30` would exit 0: a time-out means it was killed at its limit.
+        assert_eq!(sh("sleep 30", Duration::from_millis(300)), Supervised::TimedOut { seconds: 0.3 });
+        match sh("kill -SEGV $$", Duration::from_secs(30)) {
+            Supervised::Died { what } => assert!(what.contains("crashed") && what.contains("signal 11"), "{what}"),
+            other => panic!("{other:?}"),
+        }
     }
 }

@@ -156,3 +156,24 @@ fn merging_refuses_what_is_not_a_gradebook_of_this_schema() {
     assert_eq!(report::merge_gradebooks(&[]).unwrap(), Vec::<Graded>::new());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A merge embeds a row's images only from inside its shard's folder: a hand-edited gradebook naming
+/// a file elsewhere gets no image, not that file.
+#[test]
+fn a_merge_reads_images_only_from_inside_each_shard() {
+    let dir = scratch("merge-images");
+    let shard = dir.join("shard-0");
+    // The shard's folder is the report's own (claimed by its first write) before its images go in.
+    report::write_gradebook(&[], &shard).unwrap();
+    let inside = write_images(&shard.join("images"), "cube", 4);
+    let outside = write_images(&dir.join("elsewhere"), "cube", 4);
+    let mut ann = failing_with_hint("ann", None);
+    ann.scenes = vec![fail_scene("cube", "phong", Some(inside.clone()))];
+    let mut bo = failing_with_hint("bo", None);
+    bo.scenes = vec![fail_scene("cube", "phong", Some(outside))];
+    report::write_gradebook(&[ann, bo], &shard).unwrap();
+    let merged = report::merge_gradebooks(&[shard]).unwrap();
+    assert_eq!(merged[0].scenes[0].images.as_ref(), Some(&inside), "ann's own images are kept");
+    assert_eq!(merged[1].scenes[0].images, None, "bo's gradebook pointed outside its shard");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
