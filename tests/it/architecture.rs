@@ -14,14 +14,15 @@ const EDGES: &[(&str, &[&str])] = &[
     ("lighting", &[]),
     ("scene", &["lighting"]),
     ("files", &[]),
+    ("location", &[]),
     ("framebuffer", &["files"]),
     ("reference", &["framebuffer", "lighting", "scene"]),
-    ("shaders", &["scene"]),
-    ("glsl", &["scene", "shaders"]),
+    ("shaders", &["location", "scene"]),
+    ("glsl", &["location", "scene", "shaders"]),
     ("gpu", &["framebuffer", "scene", "shaders"]),
     ("compare", &["files", "framebuffer"]),
     ("golden", &["files", "framebuffer", "reference", "scene"]),
-    ("outcome", &["compare"]),
+    ("outcome", &["compare", "location"]),
     ("intake", &["outcome", "shaders"]),
     ("judge", &["compare", "framebuffer", "outcome", "reference", "scene"]),
     (
@@ -50,6 +51,7 @@ const EDGES: &[(&str, &[&str])] = &[
 /// the GLSL front end, the judge, the plain results, the front stages the fuzz target runs, reports.
 const GPU_FREE: &[&str] = &[
     "lighting",
+    "location",
     "scene",
     "files",
     "framebuffer",

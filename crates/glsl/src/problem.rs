@@ -4,14 +4,8 @@
 
 use serde::{Deserialize, Serialize};
 
-/// A place in a file the student wrote: 1-based line and column (in characters), and that line.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Place {
-    pub file: String,
-    pub line: u32,
-    pub column: u32,
-    pub source_line: String,
-}
+/// A place in a file the student wrote: the workspace's one source-location type.
+pub use location::Location as Place;
 
 /// One problem of a GLSL submission.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -52,20 +52,11 @@ fn stage_module(stage: Stage, lowered: &Lowered, source: &StageSource) -> Result
     })?;
     // The checks that protect a GPU (loops without a bound, huge arrays), on the student's own module:
     // a problem points at the GLSL line and names the student's function, not the translation's.
-    let places = std::cell::RefCell::new(Vec::new());
-    let found = shaders::lint_module(&module, &|span| {
-        let place = place_of(span, lowered, source);
-        let location = shaders::Location { path: place.file.clone(), line: place.line, column: place.column };
-        places.borrow_mut().push(place);
-        location
-    });
-    let places = places.into_inner();
+    let found = shaders::lint_module(&module, &|span| place_of(span, lowered, source));
     let lint: Vec<GlslProblem> = found
         .iter()
         .map(|p| {
-            let at = p.location();
-            let place = places.iter().find(|q| (q.line, q.column) == (at.line, at.column)).cloned();
-            let problem = GlslProblem::new(&format!("lint-{}", p.id()), place.unwrap_or_else(|| source.place(0)));
+            let problem = GlslProblem::new(&format!("lint-{}", p.id()), p.location().clone());
             // The lowering renamed the student's `main`: the message names the function they wrote.
             let student =
                 |k: &str, v: String| if k == "function" && v == STUDENT_MAIN { "main".to_string() } else { v };

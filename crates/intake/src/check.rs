@@ -10,8 +10,7 @@ pub fn check(file: &str, source: &str, lang: Lang) -> Result<shaders::Validated,
     let mut problems: Vec<Problem> = shaders::lint(&validated)
         .into_iter()
         .map(|p| {
-            let (line, column) = (p.location().line, p.location().column);
-            let location = location(file, source, line, column);
+            let location = p.location().clone();
             let message = lint_message(file, &p);
             Problem {
                 stage: Stage::Interface,
@@ -129,12 +128,6 @@ fn interface_message(file: &str, p: &shaders::InterfaceProblem) -> Message {
     }
 }
 
-/// The 1-based line `line` of `source` with its position, for showing under a message.
-pub(crate) fn location(file: &str, source: &str, line: u32, column: u32) -> Location {
-    let source_line = source.lines().nth(line.saturating_sub(1) as usize).unwrap_or_default().to_string();
-    Location { file: file.to_string(), line, column, source_line }
-}
-
 /// The first `file:line:column` naga's diagnostic names.
 fn diagnostic_location(diagnostic: &str, file: &str) -> Option<(u32, u32)> {
     let needle = format!("{file}:");
@@ -168,7 +161,7 @@ fn validate_problem(file: &str, source: &str, error: &shaders::ShaderError, lang
         ),
         (_, Some((line, column))) => (
             Message::new("validate-error").arg("file", file).arg("line", line).arg("column", column).arg("what", what),
-            Some(location(file, source, line, column)),
+            Some(Location::at_line(file, source, line, column)),
         ),
         (_, None) => (Message::new("validate-error-nowhere").arg("file", file).arg("what", what), None),
     };

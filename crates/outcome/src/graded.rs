@@ -32,15 +32,8 @@ impl Text {
     }
 }
 
-/// Where in the submission a problem is: 1-based line and column, and the source line itself.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Location {
-    pub file: String,
-    pub line: u32,
-    pub column: u32,
-    /// The text of that line (without its newline), for showing under the message.
-    pub source_line: String,
-}
+/// Where in the submission a problem is: the workspace's one source-location type.
+pub use location::Location;
 
 /// The stages a submission goes through, in order; grading stops at the first that fails.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]

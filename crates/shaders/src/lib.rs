@@ -30,10 +30,11 @@ pub use interface::{
     MemberInfo, Stage,
 };
 pub use lint::{lint, lint_module, LintProblem, LOOP_ITERATION_BUDGET, PRIVATE_MEMORY_BUDGET};
+pub use location::Location;
 pub use pack::{
     pack, pack_lighting, pack_material, pack_transforms, UniformBytes, LIGHTING_SIZE, MATERIAL_SIZE, TRANSFORMS_SIZE,
 };
-pub use source::{snippet, Location, MAX_SOURCE_BYTES};
+pub use source::MAX_SOURCE_BYTES;
 pub use specialise::{fold_overrides, override_constants, ATTENUATION, MAX_LIGHTS, NORMALS, SPECULAR};
 pub use validate::{validate, ShaderError, Validated};
 

@@ -3,7 +3,8 @@
 use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
 
 use crate::nesting::{deepest_nesting, NAGA_NESTING_LIMIT};
-use crate::source::{snippet, strip_bom, Location, MAX_SOURCE_BYTES, PARSER_STACK_BYTES};
+use crate::source::{strip_bom, MAX_SOURCE_BYTES, PARSER_STACK_BYTES};
+use crate::Location;
 
 /// A WGSL module that naga parsed and validated, with the path its diagnostics use.
 #[derive(Clone, Debug)]
@@ -90,7 +91,7 @@ fn parse_error(e: &naga::front::wgsl::ParseError, source: &str, path: &str) -> S
             let diagnostic = format!(
                 "error: brackets are nested too deeply: naga reads about {NAGA_NESTING_LIMIT} levels \
                  (Parser recursion limit exceeded)\n{}  = split the expression into several `let` declarations\n",
-                snippet(source, &at, &label)
+                at.snippet(&label)
             );
             return ShaderError::Parse { path: path.to_string(), diagnostic, location: Some((at.line, at.column)) };
         }

@@ -8,7 +8,7 @@ use glsl::pair::Kind;
 
 use crate::Lang;
 use outcome::message::Message;
-use outcome::{Location, Problem, Stage, Text};
+use outcome::{Problem, Stage, Text};
 
 use intake::read_submission;
 
@@ -44,17 +44,7 @@ pub fn problem(p: &glsl::GlslProblem, lang: Lang) -> Problem {
         | "translation-too-large" => Stage::Validate,
         _ => Stage::Interface,
     };
-    Problem {
-        stage,
-        message: Text::new(message, lang),
-        location: p.at.as_ref().map(|at| Location {
-            file: at.file.clone(),
-            line: at.line,
-            column: at.column,
-            source_line: at.source_line.clone(),
-        }),
-        detail: p.detail.clone(),
-    }
+    Problem { stage, message: Text::new(message, lang), location: p.at.clone(), detail: p.detail.clone() }
 }
 
 /// Reads the GLSL ES submission at `path`: an HTML page, or one file of a pair (its partner beside it).

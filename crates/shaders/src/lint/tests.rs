@@ -88,11 +88,12 @@ fn nested_and_helper_function_loops_are_each_reported_once() {
 
 #[test]
 fn a_huge_function_array_is_rejected_even_unused() {
-    let p = problems(&fragment("    var big: array<f32, 100000000>;"));
+    let source = fragment("    var big: array<f32, 100000000>;");
+    let p = problems(&source);
     assert_eq!(
         p,
         [LintProblem::FunctionMemoryTooLarge {
-            location: Location { path: "student.wgsl".into(), line: 4, column: 5 },
+            location: Location::at_line("student.wgsl", &source, 4, 5),
             function: "fs_main".into(),
             variable: "big".into(),
             bytes: 400_000_000 + 4, // `big`, and the 4 bytes of `var x: f32`
@@ -118,7 +119,7 @@ fn memory_is_summed_per_function_and_over_private_globals() {
     assert_eq!(
         p,
         [LintProblem::PrivateMemoryTooLarge {
-            location: Location { path: "student.wgsl".into(), line: 1, column: 1 },
+            location: Location::at_line("student.wgsl", &private, 1, 1),
             variable: "table".into(),
             bytes: 9600,
             limit: PRIVATE_MEMORY_BUDGET,
