@@ -2,11 +2,11 @@
 //! interface are held to it — all before any pipeline is built, so wgpu's own messages never reach a
 //! student for something these checks can explain. Every problem is listed at once.
 
-use outcome::{Lang, Location, Message, Problem, Stage, Text};
+use outcome::{Lang, Message, Problem, Stage, Text};
 
 /// The validated module, or every problem that rejects it.
 pub fn check(file: &str, source: &str, lang: Lang) -> Result<shaders::Validated, Vec<Problem>> {
-    let validated = shaders::validate(source, file).map_err(|e| vec![validate_problem(file, source, &e, lang)])?;
+    let validated = shaders::validate(source, file).map_err(|e| vec![validate_problem(file, &e, lang)])?;
     let mut problems: Vec<Problem> = shaders::lint(&validated)
         .into_iter()
         .map(|p| {
@@ -128,18 +128,7 @@ fn interface_message(file: &str, p: &shaders::InterfaceProblem) -> Message {
     }
 }
 
-/// The first `file:line:column` naga's diagnostic names.
-fn diagnostic_location(diagnostic: &str, file: &str) -> Option<(u32, u32)> {
-    let needle = format!("{file}:");
-    diagnostic.match_indices(&needle).find_map(|(i, _)| {
-        let mut parts = diagnostic[i + needle.len()..].split(|c: char| !c.is_ascii_digit());
-        let line = parts.next()?.parse().ok()?;
-        let column = parts.next()?.parse().ok()?;
-        Some((line, column))
-    })
-}
-
-fn validate_problem(file: &str, source: &str, error: &shaders::ShaderError, lang: Lang) -> Problem {
+fn validate_problem(file: &str, error: &shaders::ShaderError, lang: Lang) -> Problem {
     let diagnostic = error.to_string();
     // naga's first line, then its causes (the lines it starts with `=`): the cause is what to fix.
     let mut lines = diagnostic.lines().map(str::trim).filter(|l| !l.is_empty());
@@ -148,8 +137,10 @@ fn validate_problem(file: &str, source: &str, error: &shaders::ShaderError, lang
         what = format!("{what}: {}", cause.trim());
     }
     let at = match error {
-        shaders::ShaderError::Parse { location: Some(l), .. } => Some(*l),
-        _ => diagnostic_location(&diagnostic, file),
+        shaders::ShaderError::Parse { location, .. } | shaders::ShaderError::Validation { location, .. } => {
+            location.clone()
+        }
+        _ => None,
     };
     let (message, location) = match (error, at) {
         (shaders::ShaderError::TooLarge { bytes, limit, .. }, _) => (
@@ -159,9 +150,13 @@ fn validate_problem(file: &str, source: &str, error: &shaders::ShaderError, lang
                 .arg("limit", *limit as f64),
             None,
         ),
-        (_, Some((line, column))) => (
-            Message::new("validate-error").arg("file", file).arg("line", line).arg("column", column).arg("what", what),
-            Some(Location::at_line(file, source, line, column)),
+        (_, Some(at)) => (
+            Message::new("validate-error")
+                .arg("file", file)
+                .arg("line", at.line)
+                .arg("column", at.column)
+                .arg("what", what),
+            Some(at),
         ),
         (_, None) => (Message::new("validate-error-nowhere").arg("file", file).arg("what", what), None),
     };

@@ -28,12 +28,17 @@ pub enum ShaderError {
     Parse {
         path: String,
         diagnostic: String,
-        /// 1-based (line, column) of the first label, where naga gave one.
-        location: Option<(u32, u32)>,
+        /// Where the first label is, where naga gave one.
+        location: Option<Location>,
     },
     /// The module parsed but breaks a validation rule (types, bindings, uniformity, ...).
     #[error("{diagnostic}")]
-    Validation { path: String, diagnostic: String },
+    Validation {
+        path: String,
+        diagnostic: String,
+        /// Where the first label is, where naga gave one (a rule of the whole module has none).
+        location: Option<Location>,
+    },
     /// The pipeline constants could not be applied (a bug in the caller or in the shader's `override`s).
     #[error("{path}: the pipeline constants {constants:?} could not be applied: {message}")]
     Overrides { path: String, constants: Vec<(String, f64)>, message: String },
@@ -76,7 +81,12 @@ pub fn validate(source: &str, path: &str) -> Result<Validated, ShaderError> {
 fn parse_and_validate(source: &str, path: &str) -> Result<Validated, ShaderError> {
     let module = naga::front::wgsl::parse_str(source).map_err(|e| parse_error(&e, source, path))?;
     let info = Validator::new(ValidationFlags::all(), capabilities()).validate(&module).map_err(|e| {
-        ShaderError::Validation { path: path.to_string(), diagnostic: e.emit_to_string_with_path(source, path) }
+        let location = e.spans().find_map(|(span, _)| span.to_range()).map(|r| Location::at(path, source, r.start));
+        ShaderError::Validation {
+            path: path.to_string(),
+            diagnostic: e.emit_to_string_with_path(source, path),
+            location,
+        }
     })?;
     Ok(Validated { path: path.to_string(), module, info, source: source.to_string() })
 }
@@ -93,17 +103,14 @@ fn parse_error(e: &naga::front::wgsl::ParseError, source: &str, path: &str) -> S
                  (Parser recursion limit exceeded)\n{}  = split the expression into several `let` declarations\n",
                 at.snippet(&label)
             );
-            return ShaderError::Parse { path: path.to_string(), diagnostic, location: Some((at.line, at.column)) };
+            return ShaderError::Parse { path: path.to_string(), diagnostic, location: Some(at) };
         }
     }
     ShaderError::Parse {
         path: path.to_string(),
         diagnostic: e.emit_to_string_with_path(source, path),
-        location: e.location(source).map(|l| {
-            // naga counts the column in bytes; editors count characters.
-            let at = Location::at(path, source, l.offset as usize);
-            (at.line, at.column)
-        }),
+        // naga counts the column in bytes; editors count characters.
+        location: e.location(source).map(|l| Location::at(path, source, l.offset as usize)),
     }
 }
 
@@ -144,7 +151,7 @@ mod tests {
         let err = validate(source, "student.wgsl").unwrap_err();
         let text = err.to_string();
         println!("{text}");
-        assert!(matches!(err, ShaderError::Parse { location: Some((line, _)), .. } if line == 3 || line == 4));
+        assert!(matches!(err, ShaderError::Parse { location: Some(ref at), .. } if at.line == 3 || at.line == 4));
         assert!(text.contains("student.wgsl:"), "no file name in:\n{text}");
         let has_line_col = text.lines().any(|l| {
             l.split("student.wgsl:").nth(1).is_some_and(|rest| {
@@ -197,7 +204,8 @@ mod tests {
         let err = validate(&source, "deep.wgsl").unwrap_err();
         let text = err.to_string();
         println!("{text}");
-        let ShaderError::Parse { location: Some((line, column)), .. } = err else { panic!("no location: {err:?}") };
+        let ShaderError::Parse { location: Some(at), .. } = err else { panic!("no location: {err:?}") };
+        let (line, column) = (at.line, at.column);
         // Line 3; the function's brace is level 1, so the 189th parenthesis is level 190.
         let first = "    let x = ".len() as u32 + 1;
         assert_eq!((line, column), (3, first + NAGA_NESTING_LIMIT as u32 - 2));
