@@ -36,14 +36,49 @@ fn attribute(tag: &str, name: &str) -> Option<String> {
     None
 }
 
+/// The end of the HTML comment whose `<!--` is at `open` in `lower` (the byte after its `-->`), as a
+/// browser reads it: `<!-->` and `<!--->` are whole (empty) comments, `--!>` closes one too, and a
+/// comment that never closes runs to the end of the page.
+fn comment_end(lower: &str, open: usize) -> usize {
+    let body = open + "<!--".len();
+    for empty in [">", "->"] {
+        if lower[body..].starts_with(empty) {
+            return body + empty.len();
+        }
+    }
+    // One pass over the comment, whatever it holds (a hostile page may hold thousands of comments).
+    let mut at = body;
+    while let Some(dashes) = lower[at..].find("--").map(|d| at + d) {
+        let after = &lower[dashes + 2..];
+        if after.starts_with('>') {
+            return dashes + 3;
+        }
+        if after.starts_with("!>") {
+            return dashes + 4;
+        }
+        at = dashes + 1;
+    }
+    lower.len()
+}
+
 /// Every `<script>` element of `page` (case-insensitive tags; a script without `</script>` runs to
-/// the end of the page, as a browser reads it).
+/// the end of the page, as a browser reads it). What lies inside an HTML comment `<!-- … -->` is no
+/// element (a commented-out old shader is not read); inside a script's text `<!--` is the script's own
+/// (its text runs to `</script`).
 fn scripts(page: &str) -> Vec<Script> {
     let lower = page.to_ascii_lowercase();
     let mut found = Vec::new();
     let mut from = 0;
-    while let Some(open) = lower[from..].find("<script") {
-        let open = from + open;
+    let mut next = lower.find("<script");
+    while let Some(open) = next {
+        if open < from {
+            next = lower[from..].find("<script").map(|e| from + e);
+            continue;
+        }
+        if let Some(comment) = lower[from..open].find("<!--") {
+            from = comment_end(&lower, from + comment);
+            continue;
+        }
         let Some(tag_end) = lower[open..].find('>').map(|e| open + e) else { break };
         let tag = &page[open..tag_end];
         let text_start = tag_end + 1;
@@ -79,13 +114,13 @@ pub fn extract(file: &str, page: &str) -> Result<Sources, Vec<GlslProblem>> {
         let (start, end) = s.text;
         let before = &page[..start];
         let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-        StageSource {
+        StageSource::within(
             stage,
-            file: file.to_string(),
-            text: page[start..end].to_string(),
-            line: before.matches('\n').count() as u32,
-            prefix: page[line_start..start].to_string(),
-        }
+            file,
+            &page[start..end],
+            before.matches('\n').count() as u32,
+            page[line_start..start].to_string(),
+        )
     };
     let mut problems = Vec::new();
     let mut pick = |stage: Stage| -> Option<StageSource> {
@@ -158,5 +193,19 @@ mod tests {
         assert_eq!(attribute("<script  type = \"a/b\" id='x'", "type").as_deref(), Some("a/b"));
         assert_eq!(attribute("<script id=x type=y", "type").as_deref(), Some("y"));
         assert_eq!(attribute("<script data-type=\"no\"", "type"), None);
+    }
+
+    #[test]
+    fn comments_end_as_a_browser_ends_them() {
+        for (page, end) in
+            [("<!-- a -- b -->x", 15), ("<!-->x", 5), ("<!--->x", 6), ("<!-- a --!>x", 11), ("<!-- a", 6)]
+        {
+            assert_eq!(comment_end(page, 0), end, "{page}");
+        }
+        let kinds = |page: &str| scripts(page).into_iter().map(|s| s.kind).collect::<Vec<_>>();
+        assert_eq!(
+            kinds("<!-- <script type=a></script> --!><script type=b>x<!-- y</script><script type=c>"),
+            ["b", "c"]
+        );
     }
 }

@@ -16,6 +16,7 @@ pub mod lower;
 pub mod pair;
 pub mod problem;
 pub mod profile;
+mod semicolon;
 pub mod source;
 pub mod tokens;
 pub mod translate;

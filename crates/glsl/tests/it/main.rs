@@ -4,3 +4,4 @@
 
 mod front_end;
 mod model_answers;
+mod places;

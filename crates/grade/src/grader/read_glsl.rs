@@ -32,6 +32,7 @@ pub fn problem(p: &glsl::GlslProblem, lang: Lang) -> Problem {
     let stage = match p.id.as_str() {
         id if id.starts_with("html-") || id.starts_with("pair-") => Stage::Read,
         "es"
+        | "es-expected-semicolon"
         | "es-whole"
         | "es-link"
         | "es-unavailable"

@@ -26,6 +26,10 @@ glsl-es = { $file }:{ $line }:{ $column }: the { $stage ->
     [vertex] vertex
    *[other] fragment
   } shader is not valid { $version }: { $message }
+glsl-es-expected-semicolon = { $file }:{ $line }:{ $column }: the { $stage ->
+    [vertex] vertex
+   *[other] fragment
+  } shader is not valid { $version }: expected `;` after `{ $after }` (every statement and declaration ends with `;`)
 glsl-es-whole = { $file }: the { $stage ->
     [vertex] vertex
    *[other] fragment

@@ -26,6 +26,10 @@ glsl-es = { $file }:{ $line }:{ $column }: o shader de { $stage ->
     [vertex] vértice
    *[other] fragmento
   } não é { $version } válido: { $message }
+glsl-es-expected-semicolon = { $file }:{ $line }:{ $column }: o shader de { $stage ->
+    [vertex] vértice
+   *[other] fragmento
+  } não é { $version } válido: falta um `;` depois de `{ $after }` (toda instrução e toda declaração terminam com `;`)
 glsl-es-whole = { $file }: o shader de { $stage ->
     [vertex] vértice
    *[other] fragmento
