@@ -14,7 +14,7 @@ use super::{filter_note, ConformArgs};
 const CONFORM_SHADER_WALL: std::time::Duration = std::time::Duration::from_secs(120);
 
 pub(crate) fn conform(args: ConformArgs) -> Result<Exit> {
-    let ConformArgs { scenes, golden, gouraud, phong, model, json, artifacts, flip, timeout } = args;
+    let ConformArgs { scenes, golden, gouraud, phong, model, reflection, json, artifacts, flip, timeout } = args;
     // At most a day: beyond it the seconds are no longer a time (Duration would overflow).
     if !(timeout.is_finite() && timeout > 0.0 && timeout <= 86_400.0) {
         anyhow::bail!("--timeout must be a number of seconds above 0 and at most 86400, not {timeout}");
@@ -54,7 +54,7 @@ pub(crate) fn conform(args: ConformArgs) -> Result<Exit> {
     .into_iter()
     .filter(|c| models(model).contains(&c.model))
     .collect();
-    let mut plan = Plan::project(cases, golden).map_err(anyhow::Error::msg)?;
+    let mut plan = Plan::project_in(cases, golden, reflection.into()).map_err(anyhow::Error::msg)?;
     plan.artifacts = Some(artifacts.to_path_buf());
     plan.perceptual = if flip { grade::FlipPolicy::Always } else { grade::FlipPolicy::OnFailure };
     plan.draw_timeout = std::time::Duration::from_secs_f64(timeout);

@@ -46,6 +46,10 @@ pub(crate) struct GradeArgs {
     /// The shading model the submission must implement (omitted: the report says which it matches).
     #[arg(long, value_enum)]
     pub(crate) expect: Option<Model>,
+    /// The reflection model of the assignment, which the submission is judged in: `lambert` (ambient +
+    /// diffuse), `phong` (the contract's: + Phong's specular) or `blinn-phong` (+ Blinn's).
+    #[arg(long, value_enum, default_value = "phong")]
+    pub(crate) reflection: super::Reflection,
     /// Render on the adapter whose name contains this (default: the first, Vulkan preferred).
     #[arg(long)]
     pub(crate) adapter: Option<String>,
@@ -155,8 +159,9 @@ fn options(args: &GradeArgs) -> Result<GradeOptions> {
     let limits = Limits { wall: Duration::from_secs_f64(args.timeout), memory_bytes: args.memory_mb << 20 };
     let options = GradeOptions {
         expect: args.expect.map(Into::into),
+        reflection: args.reflection.into(),
         scenes: args.scenes.clone().map_or(SceneSource::Builtin, SceneSource::Dir),
-        only_scenes: if args.quick { grade::quick::scenes() } else { args.only.clone() },
+        only_scenes: if args.quick { grade::quick::scenes_in(args.reflection.into()) } else { args.only.clone() },
         adapter: args.adapter.clone(),
         images: Some(args.artifacts.clone()),
         all_images: false,

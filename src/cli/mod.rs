@@ -31,6 +31,28 @@ pub(crate) enum Model {
     Phong,
 }
 
+/// The reflection model on the command line: which terms the colour equation sums.
+#[derive(Clone, Copy, ValueEnum, Default)]
+pub(crate) enum Reflection {
+    /// Ambient + Lambert diffuse, no specular.
+    Lambert,
+    /// Ambient + diffuse + Phong's specular: the contract's equation.
+    #[default]
+    Phong,
+    /// Ambient + diffuse + Blinn's half-vector specular.
+    BlinnPhong,
+}
+
+impl From<Reflection> for scene::ReflectionModel {
+    fn from(r: Reflection) -> Self {
+        match r {
+            Reflection::Lambert => scene::ReflectionModel::Lambert,
+            Reflection::Phong => scene::ReflectionModel::Phong,
+            Reflection::BlinnPhong => scene::ReflectionModel::BlinnPhong,
+        }
+    }
+}
+
 impl From<Model> for ShadingModel {
     fn from(m: Model) -> Self {
         match m {
@@ -57,6 +79,10 @@ pub(crate) struct ConformArgs {
     /// Only the given shading model.
     #[arg(long, value_enum)]
     pub(crate) model: Option<Model>,
+    /// The reflection model the shaders implement and are judged in (the goldens hold `phong`, so
+    /// another is held to the live CPU reference only).
+    #[arg(long, value_enum, default_value = "phong")]
+    pub(crate) reflection: Reflection,
     /// Also write the results as JSON to this file.
     #[arg(long)]
     pub(crate) json: Option<PathBuf>,

@@ -123,7 +123,8 @@ fn adversarial_scenes_conform_or_are_flagged_ill_conditioned_on_every_adapter() 
             });
         }
     }
-    let expected = Expected::prepare(cases, None).expect("the reference renders every adversarial scene");
+    let expected = Expected::prepare(cases, None, scene::ReflectionModel::Phong)
+        .expect("the reference renders every adversarial scene");
     let artifacts = root().join("target").join("shadecheck").join("adversarial");
     let (mut flagged, mut failures, mut well) = (0, Vec::new(), 0);
     for adapter in &adapters {

@@ -10,21 +10,56 @@ use std::sync::OnceLock;
 
 use grade::plan::Plan;
 use grade::{conform, Expected, FlipPolicy, ShaderPair, Verdict};
-use scene::ShadingModel;
+use scene::{ReflectionModel, ShadingModel};
 
 use crate::common::{adapters, root};
 
 /// The reference renders and goldens of the whole catalog, rendered once for all tests of this file.
 fn expected() -> &'static [Expected] {
-    static EXPECTED: OnceLock<Vec<Expected>> = OnceLock::new();
-    EXPECTED.get_or_init(|| {
+    expected_in(ReflectionModel::Phong)
+}
+
+/// The reference renders of the whole catalog in reflection model `reflection` (and the goldens, which
+/// hold Phong's), rendered at most once for all tests of this file.
+fn expected_in(reflection: ReflectionModel) -> &'static [Expected] {
+    static EXPECTED: [OnceLock<Vec<Expected>>; 3] = [OnceLock::new(), OnceLock::new(), OnceLock::new()];
+    let slot = ReflectionModel::ALL.iter().position(|r| *r == reflection).expect("one of ALL");
+    EXPECTED[slot].get_or_init(|| {
         let cases = golden::catalog_cases(&root().join("scenes")).expect("the catalog loads");
-        Expected::prepare(cases, Some(&root().join("golden"))).expect("the reference renders the catalog")
+        Expected::prepare(cases, Some(&root().join("golden")), reflection).expect("the reference renders the catalog")
     })
 }
 
 fn artifacts() -> PathBuf {
     root().join("target").join("shadecheck")
+}
+
+/// The other reflection models, as `conform --reflection lambert|blinn-phong` runs them: the model
+/// answers in that model pass every scene on every adapter against the live reference in it; and the
+/// Phong answers fail a Lambert run (a highlight where the assignment wants none) and a Blinn–Phong one.
+#[test]
+fn the_model_answers_conform_in_every_reflection_model() {
+    let Some(adapters) = adapters() else { return };
+    let cases = golden::catalog_cases(&root().join("scenes")).expect("the catalog loads");
+    for reflection in [ReflectionModel::Lambert, ReflectionModel::BlinnPhong] {
+        let mut plan = Plan::project_in(cases.clone(), Some(root().join("golden")), reflection).unwrap();
+        plan.perceptual = FlipPolicy::Never;
+        assert!(plan.glsl.is_empty(), "the GLSL answers are written in Phong reflection only");
+        let report = plan.run(&adapters).unwrap();
+        assert_eq!(report.results.len(), cases.len() * adapters.len());
+        for r in &report.results {
+            assert!(r.verdict.passed(), "{} {} in {reflection} on {}: {:?}", r.scene, r.model, r.adapter, r.verdict);
+            assert_eq!(r.reflection, reflection.name());
+            assert!(r.golden.is_none() && r.shader.ends_with(&format!("({reflection})")), "{r:?}");
+        }
+        // The contract's Phong answers, judged in this model: the highlight gives them away.
+        plan.shaders = ShaderPair::project();
+        let report = plan.run(&adapters).unwrap();
+        let failed: Vec<&str> =
+            report.results.iter().filter(|r| !r.verdict.passed()).map(|r| r.scene.as_str()).collect();
+        println!("Phong answers judged in {reflection}: {} of {} rows fail", failed.len(), report.results.len());
+        assert!(failed.len() >= 10 * adapters.len(), "{reflection}: only {failed:?} fail");
+    }
 }
 
 /// What `shadecheck conform` runs — the same [`Plan`]: the WGSL answers and the GLSL ES answers of both
@@ -138,10 +173,11 @@ fn a_wrong_shader_is_rejected() {
     let mut least: Vec<(&str, Vec<(f32, String)>)> = Vec::new();
     for mistake in grade::mistakes::KNOWN {
         least.push((mistake.id, vec![(f32::INFINITY, String::new()); gpus.len()]));
-        for &model in mistake.models {
-            let (path, source) = shaders::model_answer(model);
+        for (&model, &reflection) in mistake.models.iter().flat_map(|m| mistake.reflections.iter().map(move |r| (m, r)))
+        {
+            let (path, source) = shaders::model_answer_in(model, reflection);
             let wrong = mistake.apply(source).unwrap_or_else(|| panic!("{path} no longer takes {:?}", mistake.edits));
-            let mut pair = ShaderPair::project();
+            let mut pair = ShaderPair::project_in(reflection);
             let slot = match model {
                 ShadingModel::Gouraud => &mut pair.gouraud,
                 ShadingModel::Phong => &mut pair.phong,
@@ -150,9 +186,12 @@ fn a_wrong_shader_is_rejected() {
             // A mistake breaks the contract the specialisation assumes (ignores-light-count reads the
             // decoy slots, which a frame without lights gets no normals to light).
             pair.specialise = false;
-            for scene in mistake.exposed_by {
-                let cases: Vec<&Expected> =
-                    expected().iter().filter(|e| e.case.scene == *scene && e.case.model == model).collect();
+            let case = format!("{model}, {reflection}");
+            for scene in mistake.exposed_by_in(reflection) {
+                let cases: Vec<&Expected> = expected_in(reflection)
+                    .iter()
+                    .filter(|e| e.case.scene == *scene && e.case.model == model)
+                    .collect();
                 assert_eq!(cases.len(), 1, "scene {scene} is in the catalog");
                 let mut one = cases[0].clone();
                 one.expected.golden = None;
@@ -168,7 +207,7 @@ fn a_wrong_shader_is_rejected() {
                     };
                     let margin = error / widest;
                     println!(
-                        "{} ({model}) on {adapter} ({scene}): {}, max error {error:.3e}{}, {:.0}x its tolerance \
+                        "{} ({case}) on {adapter} ({scene}): {}, max error {error:.3e}{}, {:.0}x its tolerance \
                          {own:.0e}, margin {margin:.1}x over {widest:.0e}",
                         mistake.id,
                         result.verdict.label(),
@@ -177,12 +216,12 @@ fn a_wrong_shader_is_rejected() {
                     );
                     if !matches!(result.verdict, Verdict::Fail { .. }) {
                         failures.push(format!(
-                            "{adapter}: the shader with '{}' ({model}) was not rejected on {scene}: {:?}",
+                            "{adapter}: the shader with '{}' ({case}) was not rejected on {scene}: {:?}",
                             mistake.id, result.verdict
                         ));
                     } else if margin.is_nan() || margin < MIN_MARGIN {
                         failures.push(format!(
-                            "{adapter}: '{}' ({model}) on {scene}: max error {error:.3e} is only {margin:.1}x the \
+                            "{adapter}: '{}' ({case}) on {scene}: max error {error:.3e} is only {margin:.1}x the \
                              tolerance {widest:.0e}, under {MIN_MARGIN}x: this scene does not expose it; fix \
                              exposed_by in crates/grade/src/mistakes.rs",
                             mistake.id
@@ -190,7 +229,7 @@ fn a_wrong_shader_is_rejected() {
                     }
                     let smallest = &mut least.last_mut().expect("pushed above").1[g];
                     if smallest.1.is_empty() || margin.is_nan() || margin < smallest.0 {
-                        *smallest = (margin, format!("{scene} {model}"));
+                        *smallest = (margin, format!("{scene} {case}"));
                     }
                 }
             }

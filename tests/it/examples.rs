@@ -12,7 +12,7 @@ use grade::grader::{grade_file, GradeOptions, Isolation};
 use grade::mistakes::KNOWN;
 use grade::mistakes_glsl::GLSL_KNOWN;
 use grade::Status;
-use scene::ShadingModel;
+use scene::{ReflectionModel, ShadingModel};
 
 fn examples() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/submissions")
@@ -22,6 +22,9 @@ fn examples() -> PathBuf {
 struct Expectation {
     status: String,
     hint: Option<String>,
+    /// The assignment's reflection model (`grade --reflection`); Phong, the contract's, when absent.
+    #[serde(default)]
+    reflection: Option<String>,
 }
 
 /// `(folder, file, contents)` of every example generated from a mistake.
@@ -31,18 +34,37 @@ fn generated() -> Vec<(String, String, String)> {
         let template = std::fs::read_to_string(path).expect("the template exists");
         (format!("template-{}", model.name()), format!("{}.wgsl", model.name()), template)
     });
+    // The model answers in the other reflection models, as a Lambert or Blinn–Phong assignment's
+    // correct submissions.
+    let correct = [ReflectionModel::Lambert, ReflectionModel::BlinnPhong].into_iter().flat_map(|reflection| {
+        ShadingModel::ALL.map(|model| {
+            let (_, answer) = shaders::model_answer_in(model, reflection);
+            let header = format!(
+                "// Example submission: the model answer of a {reflection} assignment \
+                 (`shadecheck grade --reflection {reflection}`).\n"
+            );
+            (format!("correct-{reflection}"), format!("{}.wgsl", model.name()), header + answer)
+        })
+    });
     KNOWN
         .iter()
         .map(|m| {
             let model = m.models[m.models.len() - 1];
-            let (_, answer) = shaders::model_answer(model);
+            let reflection = reflection_of(m);
+            let (_, answer) = shaders::model_answer_in(model, reflection);
             let source = m.apply(answer).expect("the mistake applies to its model answer");
+            let assignment = match reflection {
+                ReflectionModel::Phong => String::new(),
+                r => format!(" in a {r} assignment (`shadecheck grade --reflection {r}`)"),
+            };
             let header = format!(
-                "// Example submission with one known mistake: {} (see crates/outcome/locales/en/mistakes.ftl).\n",
+                "// Example submission with one known mistake{assignment}: {} (see \
+                 crates/outcome/locales/en/mistakes.ftl).\n",
                 m.id
             );
             (m.id.to_string(), format!("{}.wgsl", model.name()), header + &source)
         })
+        .chain(correct)
         .chain(templates)
         .chain(GLSL_KNOWN.iter().flat_map(|m| {
             let sources = m.apply().expect("the mistake applies to its GLSL model answer");
@@ -60,6 +82,16 @@ fn generated() -> Vec<(String, String, String)> {
                 .map(|(ext, text)| (m.example_name(), format!("{model}.{ext}"), with_header(text)))
         }))
         .collect()
+}
+
+/// The reflection model a mistake's example is written and graded in: the contract's where the mistake
+/// can be made in it, else the first it can be made in.
+fn reflection_of(m: &grade::mistakes::Mistake) -> ReflectionModel {
+    if m.reflections.contains(&ReflectionModel::Phong) {
+        ReflectionModel::Phong
+    } else {
+        m.reflections[0]
+    }
 }
 
 /// The file of `folder` that holds its `model` submission: `<model>.wgsl`, `.vert` (with its `.frag`)
@@ -90,11 +122,21 @@ fn every_mistake_has_a_current_example_and_an_expectation() {
         );
         let e = expected.get(&folder).unwrap_or_else(|| panic!("expected.toml has no [{folder}]"));
         let own = match folder.strip_prefix("glsl-") {
-            _ if folder.starts_with("template-") => "unfinished",
-            Some(rest) => GLSL_KNOWN.iter().find(|m| m.example_name() == folder).map_or(rest, |m| m.id),
-            None => folder.as_str(),
+            _ if folder.starts_with("template-") => Some("unfinished"),
+            _ if folder.starts_with("correct-") => None,
+            Some(rest) => Some(GLSL_KNOWN.iter().find(|m| m.example_name() == folder).map_or(rest, |m| m.id)),
+            None => Some(folder.as_str()),
         };
-        assert_eq!(e.hint.as_deref(), Some(own), "[{folder}] must expect its own hint");
+        assert_eq!(e.hint.as_deref(), own, "[{folder}] must expect its own hint");
+        let reflection = KNOWN
+            .iter()
+            .find(|m| m.id == folder)
+            .map(reflection_of)
+            .or_else(|| folder.strip_prefix("correct-").and_then(ReflectionModel::from_name));
+        let named = e.reflection.as_deref().map_or(Some(ReflectionModel::Phong), ReflectionModel::from_name);
+        if let Some(reflection) = reflection {
+            assert_eq!(named, Some(reflection), "[{folder}] must say reflection = \"{reflection}\"");
+        }
     }
     for folder in expected.keys() {
         assert!(examples().join(folder).is_dir(), "expected.toml names {folder}, which is not in examples/submissions");
@@ -153,8 +195,13 @@ fn grade_one(folder: &str, e: &Expectation, model: ShadingModel) -> Option<Strin
         .and_then(|m| KNOWN.iter().find(|k| k.id == m.id))
         .map(|k| k.exposed_by.iter().take(2).map(|s| s.to_string()).collect())
         .unwrap_or_default();
+    let reflection = e.reflection.as_deref().map_or(Some(ReflectionModel::Phong), ReflectionModel::from_name);
+    let Some(reflection) = reflection else {
+        return Some(format!("[{folder}]: no reflection model {:?}", e.reflection));
+    };
     let options = GradeOptions {
         expect: Some(model),
+        reflection,
         only_scenes,
         // The verdicts and hints are what this test checks; writing every failing scene's images would
         // cost more than grading.

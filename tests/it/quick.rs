@@ -17,12 +17,16 @@ fn every_mistake_is_exposed_by_a_quick_scene() {
         assert!(catalog.contains(scene), "the quick scene {scene} is not in the catalog");
     }
     for mistake in grade::mistakes::KNOWN {
-        assert!(
-            mistake.exposed_by.iter().any(|s| quick.iter().any(|q| q == s)),
-            "{} is exposed by no quick scene ({:?}); re-run `cargo run --release -- measure --out docs/`",
-            mistake.id,
-            mistake.exposed_by
-        );
+        for &reflection in mistake.reflections {
+            let quick = grade::quick::scenes_in(reflection);
+            let exposing = mistake.exposed_by_in(reflection);
+            assert!(
+                exposing.iter().any(|s| quick.iter().any(|q| q == s)),
+                "{} ({reflection}) is exposed by no quick scene ({exposing:?}); re-run `cargo run --release -- \
+                 measure --out docs/`",
+                mistake.id,
+            );
+        }
     }
 }
 

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use golden::Case;
 use gpu::Gpu;
-use scene::ShadingModel;
+use scene::{ReflectionModel, ShadingModel};
 
 use crate::{CaseResult, Verdict};
 
@@ -30,13 +30,21 @@ pub struct Expected {
 }
 
 impl Expected {
-    /// Renders the reference for every case and loads its golden from `golden_dir` (if given and present).
-    /// Renders once, so a run over several adapters shares them.
-    pub fn prepare(cases: Vec<Case>, golden_dir: Option<&Path>) -> Result<Vec<Expected>, GradeError> {
+    /// Renders the reference for every case in reflection model `reflection` and loads its golden from
+    /// `golden_dir` (if given and present; the goldens are the contract's Phong reflection, so another
+    /// model is held to the live reference only). Renders once, so a run over several adapters shares
+    /// them.
+    pub fn prepare(
+        cases: Vec<Case>,
+        golden_dir: Option<&Path>,
+        reflection: ReflectionModel,
+    ) -> Result<Vec<Expected>, GradeError> {
+        let golden_dir = golden_dir.filter(|_| reflection == ReflectionModel::Phong);
         cases
             .into_iter()
             .map(|case| {
-                let expected = judge::Expected::of(&case.frame, case.model)
+                let options = reference::Options { reflection, ..reference::Options::new(case.model) };
+                let expected = judge::Expected::render(&case.frame, options)
                     .map_err(|source| GradeError::Reference { case: case.stem(), source })?;
                 // Under CI every catalog scene must have its golden; elsewhere a missing one is only
                 // not compared.
@@ -55,6 +63,20 @@ impl Expected {
                 Ok(Expected { case, expected: expected.with_golden(golden), golden_problem })
             })
             .collect()
+    }
+
+    /// The reflection model the case is judged in.
+    pub fn reflection(&self) -> ReflectionModel {
+        self.expected.options.reflection
+    }
+
+    /// The case's file stem, with the reflection model where it is not the contract's
+    /// (`cube.phong`, `cube.phong.lambert`): failure images of two models never share a name.
+    pub fn stem(&self) -> String {
+        match self.reflection() {
+            ReflectionModel::Phong => self.case.stem(),
+            other => format!("{}.{other}", self.case.stem()),
+        }
     }
 }
 
@@ -75,8 +97,13 @@ pub struct ShaderPair {
 impl ShaderPair {
     /// The project's own shaders, `shaders/gouraud.wgsl` and `shaders/phong.wgsl`.
     pub fn project() -> Self {
+        ShaderPair::project_in(ReflectionModel::Phong)
+    }
+
+    /// The project's own shaders in reflection model `reflection` ([`shaders::model_answer_in`]).
+    pub fn project_in(reflection: ReflectionModel) -> Self {
         let own = |m| {
-            let (path, source) = shaders::model_answer(m);
+            let (path, source) = shaders::model_answer_in(m, reflection);
             (path.to_string(), source.to_string())
         };
         ShaderPair { gouraud: own(ShadingModel::Gouraud), phong: own(ShadingModel::Phong), specialise: true }
@@ -150,6 +177,7 @@ pub fn unopened(expected: &[Expected], adapter: &str, why: &str) -> Vec<CaseResu
         .map(|e| CaseResult {
             scene: e.case.scene.clone(),
             model: e.case.model.name().to_string(),
+            reflection: e.reflection().name().to_string(),
             adapter: adapter.to_string(),
             format: String::new(),
             shader: String::new(),
@@ -177,6 +205,7 @@ fn judge(
     let mut result = CaseResult {
         scene: e.case.scene.clone(),
         model: e.case.model.name().to_string(),
+        reflection: e.reflection().name().to_string(),
         adapter: adapter.to_string(),
         format: gpu.format().name().to_string(),
         shader: path.to_string(),
@@ -231,7 +260,7 @@ fn judge(
     let expected = &e.expected.reference;
     if !judged.passed() {
         result.verdict = Verdict::Fail { reason: reasons.join("\n") };
-        let stem = e.case.stem();
+        let stem = e.stem();
         let written = dir.map(|dir| {
             compare::write_failure_artifacts(dir, &stem, &expected.image, &render.image, &expected.mask, reference)
         });
@@ -249,7 +278,7 @@ fn judge(
         if let Ok(flip) = compare::perceptual(&expected.image, &render.image, &expected.mask) {
             result.perceptual = Some(flip.score);
             if let Some(dir) = dir.filter(|_| !result.verdict.passed()) {
-                let path = dir.join(format!("{}.flip.png", e.case.stem()));
+                let path = dir.join(format!("{}.flip.png", e.stem()));
                 if framebuffer::write_rgba16_png(&path, &flip.heat_map).is_ok() {
                     result.flip_map = Some(path);
                 }

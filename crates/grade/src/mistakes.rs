@@ -2,7 +2,7 @@
 //! model answer plus the catalog scene built to expose it. The conformance tests prove every one is
 //! rejected; the grader will render them to name the mistake a wrong submission's image matches best.
 
-use scene::ShadingModel;
+use scene::{ReflectionModel, ShadingModel};
 
 /// One known mistake: textual edits of the project's model answers that make it, and the catalog scenes
 /// built to expose it. Its name and hint are Fluent messages `mistake-<id>-name` and
@@ -14,6 +14,10 @@ pub struct Mistake {
     pub id: &'static str,
     /// The model answers the edits apply to (both, where the edit is in the shared `shade` function).
     pub models: &'static [ShadingModel],
+    /// The reflection models in which the mistake can be made and changes the image: all three for a
+    /// mistake outside the specular term, none with a specular term for one inside it (Lambert's answer
+    /// has no `r` or `e` to get wrong), only the model whose term the edit's text is.
+    pub reflections: &'static [ReflectionModel],
     /// `(from, to)`: each `from` occurs in every listed model answer and is replaced once by `to`.
     pub edits: &'static [(&'static str, &'static str)],
     /// The catalog scenes (file stems) on which the mistake is over tolerance by a wide margin.
@@ -21,9 +25,15 @@ pub struct Mistake {
 }
 
 impl Mistake {
-    /// Whether the mistake can be made in `model`'s answer.
+    /// Whether the mistake can be made in `model`'s answer (in some reflection model).
     pub fn applies_to(&self, model: ShadingModel) -> bool {
         self.models.contains(&model)
+    }
+
+    /// Whether the mistake can be made in `model`'s answer in reflection model `reflection`
+    /// ([`shaders::model_answer_in`]).
+    pub fn applies_in(&self, model: ShadingModel, reflection: ReflectionModel) -> bool {
+        self.applies_to(model) && self.reflections.contains(&reflection)
     }
 
     /// The model answer `source` with this mistake made, or `None` if an edit's `from` is missing from
@@ -39,6 +49,14 @@ impl Mistake {
         Some(out)
     }
 
+    /// The scenes of [`Mistake::exposed_by`] that expose it in reflection model `reflection`: the list is
+    /// measured in the contract's Phong model, and a scene whose margin rests on the highlight may
+    /// fall under it without one ([`WEAKER_IN`]).
+    pub fn exposed_by_in(&self, reflection: ReflectionModel) -> Vec<&'static str> {
+        let weak = |s: &str| WEAKER_IN.iter().any(|&(id, r, scene)| id == self.id && r == reflection && scene == s);
+        self.exposed_by.iter().copied().filter(|s| !weak(s)).collect()
+    }
+
     /// The Fluent message id of the mistake's name.
     pub fn name_id(&self) -> String {
         format!("mistake-{}-name", self.id)
@@ -50,10 +68,24 @@ impl Mistake {
     }
 }
 
+/// (mistake, reflection model, scene): a scene of the mistake's `exposed_by` that does not expose it
+/// with the 10× margin in that reflection model, as `tests/it/conformance.rs::a_wrong_shader_is_rejected`
+/// measures. phong-not-renormalized on squashed-torus: 21× in Phong (the highlight bends), 7.9× in
+/// Lambert (the diffuse term alone).
+pub const WEAKER_IN: &[(&str, ReflectionModel, &str)] =
+    &[("phong-not-renormalized", ReflectionModel::Lambert, "squashed-torus")];
+
 /// Shorthands for [`Mistake::models`].
 const PHONG: &[ShadingModel] = &[ShadingModel::Phong];
 const GOURAUD: &[ShadingModel] = &[ShadingModel::Gouraud];
 const BOTH: &[ShadingModel] = &[ShadingModel::Gouraud, ShadingModel::Phong];
+
+/// Shorthands for [`Mistake::reflections`].
+const EVERY: &[ReflectionModel] = &ReflectionModel::ALL;
+const SPECULAR: &[ReflectionModel] = &[ReflectionModel::Phong, ReflectionModel::BlinnPhong];
+const PHONG_R: &[ReflectionModel] = &[ReflectionModel::Phong];
+const LAMBERT_R: &[ReflectionModel] = &[ReflectionModel::Lambert];
+const BLINN_R: &[ReflectionModel] = &[ReflectionModel::BlinnPhong];
 
 /// Every known mistake. Edits inside `fn shade` (the same text in both model answers) apply to BOTH
 /// models; `exposed_by` lists scenes on which the mistaken shader's max error against the CPU reference
@@ -67,6 +99,7 @@ pub const KNOWN: &[Mistake] = &[
     Mistake {
         id: "normal-by-modelview",
         models: BOTH,
+        reflections: EVERY,
         edits: &[(
             "transforms.normal_matrix * vertex.normal",
             "(transforms.model_view * vec4<f32>(vertex.normal, 0.0)).xyz",
@@ -76,6 +109,7 @@ pub const KNOWN: &[Mistake] = &[
     Mistake {
         id: "normal-not-normalized",
         models: GOURAUD,
+        reflections: EVERY,
         edits: &[(
             "n = normalize(transforms.normal_matrix * vertex.normal);",
             "n = transforms.normal_matrix * vertex.normal;",
@@ -85,6 +119,7 @@ pub const KNOWN: &[Mistake] = &[
     Mistake {
         id: "phong-not-renormalized",
         models: PHONG,
+        reflections: EVERY,
         edits: &[("shade(in.eye_position, normalize(in.normal))", "shade(in.eye_position, in.normal)")],
         exposed_by: &["tessellation-coarse", "obj-pyramid", "squashed-torus"],
     },
@@ -92,6 +127,7 @@ pub const KNOWN: &[Mistake] = &[
     Mistake {
         id: "reflection-sign",
         models: BOTH,
+        reflections: PHONG_R,
         edits: &[("let r = 2.0 * n_dot_l * n - l;", "let r = reflect(l, n);")],
         exposed_by: &["low-shininess", "squashed-torus", "back-light-rim", "oblique-floor"],
     },
@@ -100,13 +136,33 @@ pub const KNOWN: &[Mistake] = &[
     Mistake {
         id: "eye-vector-sign",
         models: BOTH,
+        reflections: SPECULAR,
         edits: &[("let e = normalize(-p);", "let e = normalize(p);")],
         exposed_by: &["low-shininess", "tessellation-fine", "back-light-rim", "oblique-floor", "squashed-torus"],
     },
     Mistake {
         id: "blinn-half-vector",
         models: BOTH,
+        reflections: PHONG_R,
         edits: &[("max(dot(r, e), 0.0)", "max(dot(n, normalize(l + e)), 0.0)")],
+        exposed_by: &["high-shininess", "low-shininess", "back-light-rim", "oblique-floor", "squashed-torus"],
+    },
+    // ---- The reflection model: the specular term of another model ----
+    // The contract's Phong term where the assignment is Lambert's (the starter code's highlight kept).
+    Mistake {
+        id: "specular-in-lambert",
+        models: BOTH,
+        reflections: LAMBERT_R,
+        edits: &[(shaders::LAMBERT_SPECULAR, shaders::PHONG_SPECULAR)],
+        exposed_by: &["high-shininess", "low-shininess", "back-light-rim", "oblique-floor", "squashed-torus"],
+    },
+    // Phong's reflected vector where the assignment is Blinn's half vector (the converse of
+    // blinn-half-vector).
+    Mistake {
+        id: "phong-for-blinn",
+        models: BOTH,
+        reflections: BLINN_R,
+        edits: &[(shaders::BLINN_SPECULAR, shaders::PHONG_SPECULAR)],
         exposed_by: &["high-shininess", "low-shininess", "back-light-rim", "oblique-floor", "squashed-torus"],
     },
     // ---- Clamping and guards ----
@@ -115,18 +171,21 @@ pub const KNOWN: &[Mistake] = &[
     Mistake {
         id: "specular-unclamped",
         models: BOTH,
+        reflections: PHONG_R,
         edits: &[("pow(max(dot(r, e), 0.0), material.shininess)", "pow(dot(r, e), material.shininess)")],
         exposed_by: &["tessellation-fine", "torus", "back-light-rim", "oblique-floor", "squashed-torus"],
     },
     Mistake {
         id: "diffuse-unclamped",
         models: BOTH,
+        reflections: EVERY,
         edits: &[("* max(n_dot_l, 0.0);", "* n_dot_l;")],
         exposed_by: &["directional-one", "obj-pyramid", "back-light-rim", "squashed-torus"],
     },
     Mistake {
         id: "specular-unguarded",
         models: BOTH,
+        reflections: SPECULAR,
         edits: &[("if SPECULAR && n_dot_l > 0.0 {", "if SPECULAR {")],
         exposed_by: &["behind-light-grazing-view", "back-light-rim"],
     },
@@ -134,12 +193,14 @@ pub const KNOWN: &[Mistake] = &[
     Mistake {
         id: "shininess-off-by-one",
         models: BOTH,
+        reflections: SPECULAR,
         edits: &[("material.shininess)", "material.shininess + 1.0)")],
         exposed_by: &["low-shininess", "squashed-torus", "back-light-rim"],
     },
     Mistake {
         id: "shininess-halved",
         models: BOTH,
+        reflections: SPECULAR,
         edits: &[("material.shininess)", "material.shininess / 2.0)")],
         exposed_by: &["low-shininess", "high-shininess", "back-light-rim", "oblique-floor", "squashed-torus"],
     },
@@ -147,18 +208,21 @@ pub const KNOWN: &[Mistake] = &[
     Mistake {
         id: "ambient-missing",
         models: BOTH,
+        reflections: EVERY,
         edits: &[("var colour = material.ambient * lighting.ambient;", "var colour = vec3<f32>(0.0);")],
         exposed_by: &["ambient-only", "behind-light-grazing-view", "back-light-rim", "oblique-floor", "squashed-torus"],
     },
     Mistake {
         id: "ambient-uses-diffuse",
         models: BOTH,
+        reflections: EVERY,
         edits: &[("material.ambient * lighting.ambient", "material.diffuse * lighting.ambient")],
         exposed_by: &["ambient-only", "behind-light-grazing-view", "back-light-rim", "oblique-floor", "squashed-torus"],
     },
     Mistake {
         id: "specular-uses-diffuse",
         models: BOTH,
+        reflections: SPECULAR,
         edits: &[("material.specular * light.specular", "material.diffuse * light.specular")],
         exposed_by: &["high-shininess", "low-shininess", "back-light-rim", "oblique-floor", "squashed-torus"],
     },
@@ -166,18 +230,21 @@ pub const KNOWN: &[Mistake] = &[
     Mistake {
         id: "attenuation-ignored",
         models: BOTH,
+        reflections: EVERY,
         edits: &[("att = 1.0 / (k.x + k.y * d + k.z * d * d);", "att = 1.0;")],
         exposed_by: &["positional-inverse-distance", "positional-attenuation", "oblique-floor"],
     },
     Mistake {
         id: "attenuation-inverse-square",
         models: BOTH,
+        reflections: EVERY,
         edits: &[("att = 1.0 / (k.x + k.y * d + k.z * d * d);", "att = 1.0 / (d * d);")],
         exposed_by: &["positional-attenuation", "mixed-lights", "oblique-floor", "back-light-rim"],
     },
     Mistake {
         id: "directional-attenuated",
         models: BOTH,
+        reflections: EVERY,
         edits: &[(
             "l = normalize(-light.position.xyz);",
             "l = normalize(-light.position.xyz); att = 1.0 / dot(light.attenuation, vec3<f32>(1.0));",
@@ -187,6 +254,7 @@ pub const KNOWN: &[Mistake] = &[
     Mistake {
         id: "attenuation-kl-kq-swapped",
         models: BOTH,
+        reflections: EVERY,
         edits: &[("k.x + k.y * d + k.z * d * d", "k.x + k.z * d + k.y * d * d")],
         exposed_by: &["positional-attenuation", "mixed-lights", "oblique-floor"],
     },
@@ -194,6 +262,7 @@ pub const KNOWN: &[Mistake] = &[
     Mistake {
         id: "light-by-modelview",
         models: BOTH,
+        reflections: EVERY,
         edits: &[(
             "let light = lighting.lights[j];",
             "var light = lighting.lights[j];\n        light.position = transforms.model_view * light.position;",
@@ -209,18 +278,21 @@ pub const KNOWN: &[Mistake] = &[
     Mistake {
         id: "directional-sign",
         models: BOTH,
+        reflections: EVERY,
         edits: &[("l = normalize(-light.position.xyz);", "l = normalize(light.position.xyz);")],
         exposed_by: &["directional-one", "non-uniform-scale", "back-light-rim", "squashed-torus"],
     },
     Mistake {
         id: "only-light-zero",
         models: BOTH,
+        reflections: EVERY,
         edits: &[("j < min(lighting.count, MAX_LIGHTS)", "j < min(lighting.count, 1u)")],
         exposed_by: &["mixed-lights", "four-lights", "back-light-rim"],
     },
     Mistake {
         id: "ignores-light-count",
         models: BOTH,
+        reflections: EVERY,
         edits: &[("j < min(lighting.count, MAX_LIGHTS)", "j < 4u")],
         exposed_by: &["ambient-only", "mixed-lights", "back-light-rim", "oblique-floor", "squashed-torus"],
     },
@@ -230,6 +302,7 @@ pub const KNOWN: &[Mistake] = &[
     Mistake {
         id: "screen-space-interpolation",
         models: BOTH,
+        reflections: EVERY,
         edits: &[(
             "@builtin(position) clip_position: vec4<f32>,\n    @location(0) ",
             "@builtin(position) clip_position: vec4<f32>,\n    @location(0) @interpolate(linear) ",
@@ -274,6 +347,16 @@ mod tests {
     }
 
     #[test]
+    fn every_weaker_scene_is_one_its_mistake_lists() {
+        for &(id, reflection, scene) in super::WEAKER_IN {
+            let m = KNOWN.iter().find(|m| m.id == id).unwrap_or_else(|| panic!("WEAKER_IN names {id}, no mistake"));
+            assert!(m.exposed_by.contains(&scene), "{id}: {scene} is not in its exposed_by");
+            assert!(m.reflections.contains(&reflection), "{id} cannot be made in {reflection}");
+            assert!(!m.exposed_by_in(reflection).contains(&scene));
+        }
+    }
+
+    #[test]
     fn every_mistake_is_exposed_by_two_catalog_scenes() {
         let scenes = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes");
         for m in KNOWN {
@@ -289,13 +372,16 @@ mod tests {
     #[test]
     fn every_mistake_applies_to_its_model_answer_and_has_a_unique_id() {
         for m in KNOWN {
+            assert!(!m.reflections.is_empty(), "{}: no reflection model", m.id);
             for &model in m.models {
-                let (path, source) = shaders::model_answer(model);
-                let wrong =
-                    m.apply(source).unwrap_or_else(|| panic!("{}: {path} no longer contains {:?}", m.id, m.edits));
-                assert_ne!(wrong, source);
-                shaders::validate(&wrong, path)
-                    .unwrap_or_else(|e| panic!("{}: the mistaken shader must still compile: {e}", m.id));
+                for &reflection in m.reflections {
+                    let (path, source) = shaders::model_answer_in(model, reflection);
+                    let wrong =
+                        m.apply(source).unwrap_or_else(|| panic!("{}: {path} no longer contains {:?}", m.id, m.edits));
+                    assert_ne!(wrong, source);
+                    shaders::validate(&wrong, path)
+                        .unwrap_or_else(|e| panic!("{}: the mistaken shader must still compile: {e}", m.id));
+                }
             }
             assert_eq!(KNOWN.iter().filter(|o| o.id == m.id).count(), 1, "{} twice", m.id);
         }

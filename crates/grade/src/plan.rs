@@ -7,6 +7,7 @@ use std::time::Duration;
 
 use golden::Case;
 use gpu::{AdapterDescription, Gpu};
+use scene::ReflectionModel;
 
 use crate::{conform, unopened, ConformanceReport, Expected, FlipPolicy, GradeError, ShaderPair};
 
@@ -15,6 +16,9 @@ use crate::{conform, unopened, ConformanceReport, Expected, FlipPolicy, GradeErr
 pub struct Plan {
     /// The cases (scene × model) to render.
     pub cases: Vec<Case>,
+    /// The reflection model every case is judged in (the goldens hold the contract's Phong: another
+    /// model is held to the live reference only).
+    pub reflection: ReflectionModel,
     /// The goldens each render is also held to (`None`: the CPU reference only).
     pub golden: Option<PathBuf>,
     /// The WGSL pair judged on every case.
@@ -33,14 +37,21 @@ impl Plan {
     /// The project's own answers over `cases`: the WGSL pair and the GLSL ES answers of both interfaces,
     /// held to the goldens in `golden`, FLIP for failures only, no images, the devices' default draw limit.
     pub fn project(cases: Vec<Case>, golden: Option<PathBuf>) -> Result<Self, String> {
-        let glsl = [glsl::Profile::Book, glsl::Profile::Lights]
-            .into_iter()
-            .map(|p| Ok((p, ShaderPair::glsl(p)?)))
-            .collect::<Result<_, String>>()?;
+        Plan::project_in(cases, golden, ReflectionModel::Phong)
+    }
+
+    /// [`Plan::project`] in reflection model `reflection`: the WGSL model answers in that model
+    /// ([`shaders::model_answer_in`]); the GLSL ES answers are written in the contract's Phong
+    /// reflection only, so another model runs the WGSL pair alone.
+    pub fn project_in(cases: Vec<Case>, golden: Option<PathBuf>, reflection: ReflectionModel) -> Result<Self, String> {
+        let profiles =
+            if reflection == ReflectionModel::Phong { &[glsl::Profile::Book, glsl::Profile::Lights][..] } else { &[] };
+        let glsl = profiles.iter().map(|&p| Ok((p, ShaderPair::glsl(p)?))).collect::<Result<_, String>>()?;
         Ok(Plan {
             cases,
+            reflection,
             golden,
-            shaders: ShaderPair::project(),
+            shaders: ShaderPair::project_in(reflection),
             glsl,
             artifacts: None,
             perceptual: FlipPolicy::OnFailure,
@@ -71,7 +82,7 @@ impl Plan {
             .collect();
         let mut report = ConformanceReport::default();
         for case in &self.cases {
-            let expected = Expected::prepare(vec![case.clone()], self.golden.as_deref())?;
+            let expected = Expected::prepare(vec![case.clone()], self.golden.as_deref(), self.reflection)?;
             let through = std::iter::once(&self.shaders)
                 .chain(self.glsl.iter().filter(|(p, _)| p.expresses(&case.frame).is_ok()).map(|(_, s)| s));
             for pair in through {

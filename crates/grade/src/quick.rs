@@ -12,6 +12,22 @@ pub fn scenes() -> Vec<String> {
     LIST.lines().map(str::trim).filter(|l| !l.is_empty() && !l.starts_with('#')).map(String::from).collect()
 }
 
+/// The quick scenes of an assignment in reflection model `reflection`: the measured list, and for
+/// each mistake it no longer catches with the margin there ([`crate::mistakes::WEAKER_IN`]) the first
+/// scene that still does, so `--quick` catches every known mistake of every reflection model.
+pub fn scenes_in(reflection: scene::ReflectionModel) -> Vec<String> {
+    let mut quick = scenes();
+    for m in crate::mistakes::KNOWN.iter().filter(|m| m.reflections.contains(&reflection)) {
+        let exposing = m.exposed_by_in(reflection);
+        if !exposing.iter().any(|s| quick.iter().any(|q| q == s)) {
+            if let Some(first) = exposing.first() {
+                quick.push(first.to_string());
+            }
+        }
+    }
+    quick
+}
+
 #[cfg(test)]
 mod tests {
     #[test]
@@ -42,6 +58,25 @@ mod tests {
                 m.id,
                 m.exposed_by
             );
+        }
+    }
+
+    /// In the Lambert model squashed-torus no longer exposes phong-not-renormalized with the margin, so
+    /// its quick scenes add the first scene that does; Phong's are the measured list as it is.
+    #[test]
+    fn every_reflection_model_has_a_quick_scene_for_each_mistake() {
+        use scene::ReflectionModel;
+        assert_eq!(super::scenes_in(ReflectionModel::Phong), super::scenes());
+        let lambert = super::scenes_in(ReflectionModel::Lambert);
+        assert_eq!(lambert.len(), super::scenes().len() + 1, "{lambert:?}");
+        assert_eq!(lambert.last().map(String::as_str), Some("tessellation-coarse"));
+        for reflection in ReflectionModel::ALL {
+            let quick = super::scenes_in(reflection);
+            for m in crate::mistakes::KNOWN.iter().filter(|m| m.reflections.contains(&reflection)) {
+                let exposing = m.exposed_by_in(reflection);
+                assert!(exposing.len() >= 2, "{} in {reflection}: exposed by {exposing:?} only", m.id);
+                assert!(exposing.iter().any(|s| quick.iter().any(|q| q == s)), "{} in {reflection}", m.id);
+            }
         }
     }
 }

@@ -17,6 +17,7 @@ mod normal;
 mod normal_matrix;
 mod real;
 mod reflect;
+mod reflection;
 mod shade;
 mod vector;
 
@@ -24,6 +25,7 @@ pub use light::{attenuation, Light, LightSource, Material};
 pub use normal::{face_normal, normalize, normalize_or_zero, vertex_normals, Degenerate, NormalWeighting};
 pub use normal_matrix::{normal_matrix, SingularMatrix, SINGULARITY_THRESHOLD};
 pub use real::Real;
-pub use reflect::{ambient, lambert, phong_specular, reflect_about};
+pub use reflect::{ambient, blinn_phong_specular, lambert, phong_specular, reflect_about};
+pub use reflection::ReflectionModel;
 pub use shade::{robust_length, shade, Terms};
 pub use vector::{Matrix3, Vector3};

@@ -1,6 +1,6 @@
-//! The lecture's terms: reflection, ambient, Lambert diffuse, Phong specular.
+//! The lecture's terms: reflection, ambient, Lambert diffuse, Phong specular (and Blinn's variant of it).
 
-use crate::{Real, Vector3};
+use crate::{normalize_or_zero, Real, Vector3};
 
 fn debug_assert_unit<V: Vector3>(v: V, what: &str) {
     debug_assert!(
@@ -48,6 +48,20 @@ pub fn phong_specular<V: Vector3>(c_l: V, c_m: V, n: V, l: V, e: V, shininess: V
     }
 }
 
+/// Blinn's specular term F_s = C_l ⊙ C_m · max(N·H, 0)ⁿ with the half vector H = normalize(L + E):
+/// the highlight Blinn–Phong courses teach in place of Phong's R·E (for a Phong assignment it is the
+/// known mistake `blinn-half-vector`). Same conventions and the same N·L > 0 guard as
+/// [`phong_specular`]; H is zero (no highlight) where L = −E exactly.
+pub fn blinn_phong_specular<V: Vector3>(c_l: V, c_m: V, n: V, l: V, e: V, shininess: V::Real) -> V {
+    debug_assert_unit(e, "e");
+    if n.dot(l) > V::Real::ZERO {
+        let h = normalize_or_zero(l + e);
+        c_l * c_m * n.dot(h).max(V::Real::ZERO).powf(shininess)
+    } else {
+        V::ZERO
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -90,5 +104,26 @@ mod tests {
         let behind = DVec3::new(0.6, 0.0, -0.8);
         assert!(reflect_about(behind, n).dot(DVec3::new(-0.6, 0.0, -0.8)) > 0.0);
         assert_eq!(phong_specular(DVec3::ONE, DVec3::ONE, n, behind, DVec3::new(-0.6, 0.0, -0.8), 2.0), DVec3::ZERO);
+    }
+
+    #[test]
+    fn blinns_highlight_is_the_half_vectors_cosine_and_is_guarded() {
+        let n = DVec3::Z;
+        let l = DVec3::new(0.6, 0.0, 0.8);
+        // E on the mirror direction: H = normalize(L + E) = N, the highlight's peak, as for Phong.
+        let mirror = DVec3::new(-0.6, 0.0, 0.8);
+        assert_eq!(blinn_phong_specular(DVec3::ONE, DVec3::splat(0.5), n, l, mirror, 40.0), DVec3::splat(0.5));
+        // E = +z: L + E = (0.6, 0, 1.8), |L + E| = √3.6, N·H = 1.8/√3.6 = √0.9; squared at n = 2: 0.9
+        // (Phong's R·E is 0.8 here, 0.64 squared: Blinn's lobe is wider at the same n).
+        let s = blinn_phong_specular(DVec3::ONE, DVec3::ONE, n, l, DVec3::Z, 2.0);
+        assert!((s - DVec3::splat(0.9)).length() < 1e-15, "{s}");
+        let behind = DVec3::new(0.6, 0.0, -0.8);
+        assert_eq!(blinn_phong_specular(DVec3::ONE, DVec3::ONE, n, behind, DVec3::Z, 2.0), DVec3::ZERO);
+        // L = −E: no half vector, no highlight (and no NaN).
+        let grazing = DVec3::new(1.0, 0.0, 0.0);
+        assert_eq!(
+            blinn_phong_specular(DVec3::ONE, DVec3::ONE, DVec3::new(0.6, 0.0, 0.8), grazing, -grazing, 2.0),
+            DVec3::ZERO
+        );
     }
 }

@@ -1,8 +1,11 @@
-//! The Phong reflection model: ambient + Σ (diffuse + specular), the one `shade()` evaluated per vertex
-//! (Gouraud) or per fragment (Phong).
+//! The colour equation: ambient + Σ (diffuse + specular) in the reflection model asked for, the one
+//! `shade()` evaluated per vertex (Gouraud) or per fragment (Phong).
 
 use crate::light::attenuation;
-use crate::{ambient, lambert, normalize_or_zero, phong_specular, Light, LightSource, Material, Real, Vector3};
+use crate::{
+    ambient, blinn_phong_specular, lambert, normalize_or_zero, phong_specular, Light, LightSource, Material, Real,
+    ReflectionModel, Vector3,
+};
 
 /// Which terms of the colour equation to evaluate. Skipping a term is only correct where it is exactly
 /// zero (specular) or exactly one (attenuation) for the scene; then the result is bit-identical to
@@ -26,7 +29,10 @@ impl Terms {
 /// colour = C_a ⊙ I_a + Σ_j att_j (C_m,d ⊙ C_l,d max(n·l, 0) + [n·l > 0] C_m,s ⊙ C_l,s max(r·e, 0)ⁿ)
 /// ```
 ///
-/// with r = 2 (n·l) n − l. `lights` are the lights in use (the contract's `count` first slots).
+/// with r = 2 (n·l) n − l, for the [`ReflectionModel::Phong`] the contract states; `model` replaces the
+/// specular term by none ([`ReflectionModel::Lambert`]) or by Blinn's max(n·h, 0)ⁿ
+/// ([`ReflectionModel::BlinnPhong`], [`blinn_phong_specular`]). `lights` are the lights in use (the
+/// contract's `count` first slots).
 ///
 /// Defined values where the formula has none, so the result is never NaN:
 /// - a degenerate direction (zero `n`, or the light exactly at `p`) is taken as zero, so the terms that
@@ -38,7 +44,15 @@ impl Terms {
 ///   channels zero, instead of 0 · ∞ = NaN.
 ///
 /// For finite results all three agree bit for bit with the plain formula.
-pub fn shade<V: Vector3>(p: V, n: V, ambient_light: V, lights: &[Light<V>], material: &Material<V>, terms: Terms) -> V {
+pub fn shade<V: Vector3>(
+    p: V,
+    n: V,
+    ambient_light: V,
+    lights: &[Light<V>],
+    material: &Material<V>,
+    model: ReflectionModel,
+    terms: Terms,
+) -> V {
     let e = normalize_or_zero(-p);
     let mut colour = ambient(material.ambient, ambient_light);
     for light in lights {
@@ -52,7 +66,12 @@ pub fn shade<V: Vector3>(p: V, n: V, ambient_light: V, lights: &[Light<V>], mate
         };
         let mut reflected = lambert(light.diffuse, material.diffuse, n, l);
         if terms.specular {
-            reflected += phong_specular(light.specular, material.specular, n, l, e, material.shininess);
+            let (c_l, c_m, shininess) = (light.specular, material.specular, material.shininess);
+            match model {
+                ReflectionModel::Lambert => {}
+                ReflectionModel::Phong => reflected += phong_specular(c_l, c_m, n, l, e, shininess),
+                ReflectionModel::BlinnPhong => reflected += blinn_phong_specular(c_l, c_m, n, l, e, shininess),
+            }
         }
         let [r, g, b] = reflected.to_array();
         // 0 · att is 0 even for att = ∞; otherwise exactly reflected · att.
@@ -78,6 +97,8 @@ mod tests {
     use super::*;
     use glam::{DVec3, Vec3};
 
+    const PHONG: ReflectionModel = ReflectionModel::Phong;
+
     fn material() -> Material<DVec3> {
         Material {
             ambient: DVec3::new(1.0, 0.0, 0.0),
@@ -89,7 +110,7 @@ mod tests {
 
     #[test]
     fn ambient_only_is_the_lecture_example() {
-        let c = shade(DVec3::new(0.0, 0.0, -3.0), DVec3::Z, DVec3::splat(0.2), &[], &material(), Terms::ALL);
+        let c = shade(DVec3::new(0.0, 0.0, -3.0), DVec3::Z, DVec3::splat(0.2), &[], &material(), PHONG, Terms::ALL);
         assert_eq!(c, DVec3::new(0.2, 0.0, 0.0));
     }
 
@@ -102,9 +123,35 @@ mod tests {
             diffuse: DVec3::ONE,
             specular: DVec3::ONE,
         };
-        let c = shade(DVec3::new(0.0, 0.0, -3.0), DVec3::Z, DVec3::splat(0.2), &[light], &material(), Terms::ALL);
+        let c =
+            shade(DVec3::new(0.0, 0.0, -3.0), DVec3::Z, DVec3::splat(0.2), &[light], &material(), PHONG, Terms::ALL);
         let expected = DVec3::new(0.2, 0.0, 0.0) + (DVec3::splat(0.5) + DVec3::splat(0.25)) * 0.5;
         assert!((c - expected).length() < 1e-15, "{c} vs {expected}");
+    }
+
+    #[test]
+    fn the_reflection_models_differ_only_in_the_specular_term() {
+        // Eye on the view axis at p = (0, 0, −3): e = +z; n = +z; a directional light travelling along
+        // (−0.6, 0, −0.8), so l = (0.6, 0, 0.8) and n·l = 0.8. Phong: r = (−0.6, 0, 0.8), r·e = 0.8;
+        // Blinn: h = normalize(0.6, 0, 1.8), n·h = √0.9. Shininess 2, C_s = 0.25, C_d = 0.5, C_a ⊙ I_a = (0.2, 0, 0).
+        let light = Light {
+            source: LightSource::Directional { direction: DVec3::new(-0.6, 0.0, -0.8) },
+            diffuse: DVec3::ONE,
+            specular: DVec3::ONE,
+        };
+        let at = |model| {
+            shade(DVec3::new(0.0, 0.0, -3.0), DVec3::Z, DVec3::splat(0.2), &[light], &material(), model, Terms::ALL)
+        };
+        let lambert = DVec3::new(0.2, 0.0, 0.0) + DVec3::splat(0.5 * 0.8);
+        assert!((at(ReflectionModel::Lambert) - lambert).length() < 1e-15, "{}", at(ReflectionModel::Lambert));
+        assert!((at(PHONG) - (lambert + DVec3::splat(0.25 * 0.64))).length() < 1e-15, "{}", at(PHONG));
+        let blinn = at(ReflectionModel::BlinnPhong);
+        assert!((blinn - (lambert + DVec3::splat(0.25 * 0.9))).length() < 1e-15, "{blinn}");
+        // Lambert is Phong with a black specular material, bit for bit.
+        let matte = Material { specular: DVec3::ZERO, ..material() };
+        let phong_matte =
+            shade(DVec3::new(0.0, 0.0, -3.0), DVec3::Z, DVec3::splat(0.2), &[light], &matte, PHONG, Terms::ALL);
+        assert_eq!(at(ReflectionModel::Lambert), phong_matte);
     }
 
     #[test]
@@ -114,7 +161,7 @@ mod tests {
             diffuse: DVec3::ONE,
             specular: DVec3::ZERO,
         };
-        let c = shade(DVec3::new(0.0, 0.0, -3.0), DVec3::Z, DVec3::ZERO, &[light], &material(), Terms::ALL);
+        let c = shade(DVec3::new(0.0, 0.0, -3.0), DVec3::Z, DVec3::ZERO, &[light], &material(), PHONG, Terms::ALL);
         assert_eq!(c, DVec3::splat(0.5));
     }
 
@@ -127,8 +174,9 @@ mod tests {
         };
         let p = DVec3::new(0.1, -0.2, -2.0);
         let n = DVec3::new(0.2, 0.3, 0.9).normalize();
-        let full = shade(p, n, DVec3::splat(0.1), &[light], &material(), Terms::ALL);
-        let lean = shade(p, n, DVec3::splat(0.1), &[light], &material(), Terms { specular: false, attenuation: false });
+        let full = shade(p, n, DVec3::splat(0.1), &[light], &material(), PHONG, Terms::ALL);
+        let lean =
+            shade(p, n, DVec3::splat(0.1), &[light], &material(), PHONG, Terms { specular: false, attenuation: false });
         assert_eq!(full, lean);
     }
 
@@ -141,7 +189,7 @@ mod tests {
             diffuse: DVec3::new(1.0, 0.0, 1.0),
             specular: DVec3::ZERO,
         };
-        let c = shade(p, DVec3::Z, DVec3::splat(0.2), &[at(p)], &material(), Terms::ALL);
+        let c = shade(p, DVec3::Z, DVec3::splat(0.2), &[at(p)], &material(), PHONG, Terms::ALL);
         assert_eq!(c, DVec3::new(0.2, 0.0, 0.0));
         // f32, the light 1e-30 above p: √(d·d) underflowed to 0 (att = ∞, 0 · ∞ = NaN in the green
         // channel); now d = 1e-30 and att = 1e30, finite. (p at the origin, so that p + 1e-30 is not p.)
@@ -156,7 +204,7 @@ mod tests {
             source: LightSource::Positional { position: p32 + Vec3::Z * 1e-30, attenuation: [0.0, 1.0, 0.0] },
             ..light
         };
-        let c = shade(p32, Vec3::Z, Vec3::ZERO, &[above], &m32, Terms::ALL);
+        let c = shade(p32, Vec3::Z, Vec3::ZERO, &[above], &m32, PHONG, Terms::ALL);
         assert_eq!(c.to_array(), [0.5 * (1.0 / 1e-30f32), 0.0, 0.5 * (1.0 / 1e-30f32)]);
         // kq only, the light 1.4e-45 (f32's smallest subnormal) away: d² rounds to 0 in the type, so
         // att = ∞ (the exact 5e89 exceeds f32); the channels the light reaches are +∞, the others 0.
@@ -164,7 +212,7 @@ mod tests {
             source: LightSource::Positional { position: p32 + Vec3::Z * 1e-45, attenuation: [0.0, 0.0, 1.0] },
             ..light
         };
-        let c = shade(p32, Vec3::Z, Vec3::ZERO, &[touching], &m32, Terms::ALL);
+        let c = shade(p32, Vec3::Z, Vec3::ZERO, &[touching], &m32, PHONG, Terms::ALL);
         assert_eq!(c.to_array(), [f32::INFINITY, 0.0, f32::INFINITY]);
     }
 

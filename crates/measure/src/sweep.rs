@@ -199,9 +199,14 @@ pub fn catalog_scenes(config: &Config) -> Result<Vec<(String, Scene)>, MeasureEr
     Ok(named)
 }
 
-/// The known mistakes `config` selects.
+/// The known mistakes `config` selects among those of the contract's reflection model (Phong), which
+/// the sweep measures in.
 pub fn mistakes(config: &Config) -> Vec<&'static Mistake> {
-    KNOWN.iter().filter(|m| config.mistakes.as_ref().is_none_or(|only| only.iter().any(|o| o == m.id))).collect()
+    KNOWN
+        .iter()
+        .filter(|m| m.reflections.contains(&scene::ReflectionModel::Phong))
+        .filter(|m| config.mistakes.as_ref().is_none_or(|only| only.iter().any(|o| o == m.id)))
+        .collect()
 }
 
 /// Runs the sweep on `gpus` (one per adapter), reporting progress through `progress`.

@@ -276,6 +276,10 @@ pub struct Graded {
     pub expected_model: Option<String>,
     /// … and the model the images were judged as (the best match when none was asked for).
     pub judged_model: Option<String>,
+    /// The reflection model the assignment names: `lambert`, `phong` or `blinn-phong` (`phong` in a
+    /// gradebook written before it was a dimension).
+    #[serde(default = "phong_reflection")]
+    pub reflection: String,
     pub status: Status,
     /// The last stage reached.
     pub stage: Stage,
@@ -302,6 +306,11 @@ pub struct Graded {
     /// Catalog scenes not graded because the submission's interface cannot draw them, with why.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub skipped: Vec<Skipped>,
+}
+
+/// The reflection model of a result that does not say: the contract's.
+fn phong_reflection() -> String {
+    "phong".to_string()
 }
 
 /// A scene left out of the grading, and why (its interface has one directional light, …).

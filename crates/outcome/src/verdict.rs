@@ -37,8 +37,12 @@ impl Verdict {
 pub struct CaseResult {
     /// The scene's file stem, e.g. `directional`.
     pub scene: String,
-    /// `gouraud` or `phong`.
+    /// `gouraud` or `phong`: the shading method.
     pub model: String,
+    /// `lambert`, `phong` or `blinn-phong`: the reflection model (`phong` in results written before
+    /// it was a dimension).
+    #[serde(default = "phong_reflection")]
+    pub reflection: String,
     /// The adapter, as `backend/name/driver version`.
     pub adapter: String,
     /// The colour target format the GPU rendered into.
@@ -66,6 +70,11 @@ pub struct CaseResult {
     pub ill_conditioned: Option<String>,
     /// FLIP's heat map, written beside the other artifacts when FLIP was computed for a failure.
     pub flip_map: Option<PathBuf>,
+}
+
+/// The reflection model of a result that does not say: the contract's.
+fn phong_reflection() -> String {
+    "phong".to_string()
 }
 
 /// Every case of a run.
@@ -192,6 +201,7 @@ mod tests {
         CaseResult {
             scene: "directional-one".into(),
             model: "phong".into(),
+            reflection: "phong".into(),
             adapter: "vulkan/llvmpipe".into(),
             format: "rgba32float".into(),
             shader: "shaders/phong.wgsl".into(),

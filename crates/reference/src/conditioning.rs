@@ -359,9 +359,13 @@ fn estimate(inputs: &ShadeInputs<DVec3>, s: &Sample, lights: &[(DVec3, [f64; 3])
 /// more than `max_abs` per colour channel (the tolerance the GPU is held to), or moves edges near the
 /// mask's coverage margin; see the module documentation. Triangles with indices out of range are
 /// skipped; a frame the reference cannot shade is ill-conditioned ([`Cause::Unrenderable`]).
+///
+/// The estimate is the contract's Phong equation's: for a Lambert assignment (the same terms less the
+/// highlight) it is an upper bound, for Blinn–Phong's (a highlight of the same size, a wider lobe) a
+/// close proxy.
 pub fn conditioning(frame: &Frame, max_abs: f32) -> Conditioning {
     let max_abs = f64::from(max_abs);
-    let inputs = match ShadeInputs::<DVec3>::new(frame, &frame.specialisation()) {
+    let inputs = match ShadeInputs::<DVec3>::new(frame, &frame.specialisation(), lighting::ReflectionModel::Phong) {
         Ok(inputs) => inputs,
         Err(e) => {
             return Conditioning {

@@ -1,6 +1,7 @@
 //! What a render is asked to do: the shading model and the reading of the contract it follows, the
 //! precision of the shading arithmetic, and how many threads to use.
 
+use lighting::ReflectionModel;
 use scene::{ShadingModel, Specialisation};
 
 /// Which vertex-stage normal the Phong model interpolates. The contract accepts all three; they agree
@@ -74,8 +75,10 @@ impl Precision {
 /// The options of [`crate::render`]. [`Options::new`] gives the defaults.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Options {
-    /// Gouraud (light per vertex) or Phong (light per fragment).
+    /// Gouraud (light per vertex) or Phong (light per fragment): the shading method.
     pub model: ShadingModel,
+    /// Which terms the colour equation sums: Lambert, Phong (the contract's) or Blinn–Phong.
+    pub reflection: ReflectionModel,
     /// The Phong reading (ignored for Gouraud).
     pub phong_normal: PhongNormal,
     /// The shading arithmetic's precision.
@@ -91,11 +94,12 @@ pub struct Options {
 }
 
 impl Options {
-    /// `model` with the defaults: [`PhongNormal::NormalizedPerVertex`], [`Precision::F64`], specialised
+    /// `model` with the defaults: the Phong reflection model, [`PhongNormal::NormalizedPerVertex`], [`Precision::F64`], specialised
     /// every skip the frame allows, the global thread pool.
     pub fn new(model: ShadingModel) -> Self {
         Options {
             model,
+            reflection: ReflectionModel::default(),
             phong_normal: PhongNormal::default(),
             precision: Precision::default(),
             force: Specialisation::NONE,

@@ -68,7 +68,7 @@ pub(crate) fn run<V: Vector3>(frame: &Frame, options: &Options) -> Result<Render
         return Err(RenderError::NormalCount { positions: mesh.positions.len(), normals: mesh.normals.len() });
     }
     let spec = frame.specialisation().union(options.force);
-    let inputs = ShadeInputs::<V>::new(frame, &spec)?;
+    let inputs = ShadeInputs::<V>::new(frame, &spec, options.reflection)?;
     let (width, height) = (frame.width, frame.height);
     let (verts, varyings) = vertex::run(frame, &inputs, options.model, options.phong_normal);
     validate(frame, &verts)?;

@@ -1,6 +1,6 @@
 //! The f32 uniform blocks converted to `lighting`'s types at the shading precision.
 
-use lighting::{Light, LightSource, Material, Real, Terms, Vector3};
+use lighting::{Light, LightSource, Material, Real, ReflectionModel, Terms, Vector3};
 use scene::{Frame, Specialisation, Uniforms};
 
 use crate::RenderError;
@@ -13,7 +13,9 @@ pub(crate) struct ShadeInputs<V: Vector3> {
     /// The first `Lighting::count` slots only (the rest are decoys a conforming shader never reads).
     pub lights: Vec<Light<V>>,
     pub material: Material<V>,
-    /// The specialisation's colour-equation terms.
+    /// Which terms the colour equation sums (the assignment's reflection model).
+    pub model: ReflectionModel,
+    /// The specialisation's colour-equation terms (no specular for a model without one).
     pub terms: Terms,
     /// Whether the colour depends on n at all (some light is in use): if not, no K·n is computed.
     pub normals: bool,
@@ -55,10 +57,10 @@ fn check_finite(u: &Uniforms) -> Result<(), RenderError> {
 }
 
 impl<V: Vector3> ShadeInputs<V> {
-    /// Converts `frame`'s uniforms. A directional light (w = 0) becomes
+    /// Converts `frame`'s uniforms, to shade in reflection model `model`. A directional light (w = 0) becomes
     /// `LightSource::Directional { direction: xyz }` (its attenuation field ignored), any other w a
     /// `Positional` light at xyz with (kc, kl, kq).
-    pub fn new(frame: &Frame, spec: &Specialisation) -> Result<Self, RenderError> {
+    pub fn new(frame: &Frame, spec: &Specialisation, model: ReflectionModel) -> Result<Self, RenderError> {
         let Uniforms { transforms, lighting, material } = &frame.uniforms;
         if lighting.count > 4 {
             return Err(RenderError::LightCount { count: lighting.count });
@@ -79,7 +81,7 @@ impl<V: Vector3> ShadeInputs<V> {
                 Light { source, diffuse: vec3(l.diffuse), specular: vec3(l.specular) }
             })
             .collect();
-        let terms = Terms { specular: spec.specular, attenuation: spec.attenuation };
+        let terms = Terms { specular: spec.specular && model.has_specular(), attenuation: spec.attenuation };
         Ok(ShadeInputs {
             ambient_light: vec3(lighting.ambient),
             lights,
@@ -89,6 +91,7 @@ impl<V: Vector3> ShadeInputs<V> {
                 specular: vec3(material.specular),
                 shininess: V::Real::from_f64(f64::from(material.shininess)),
             },
+            model,
             terms,
             normals: spec.normals,
             normal_matrix: transforms.normal_matrix.map(vec3),
@@ -104,6 +107,6 @@ impl<V: Vector3> ShadeInputs<V> {
 
     /// `lighting::shade` at eye-space point `p` with unit (or zero) normal `n`.
     pub fn shade(&self, p: V, n: V) -> V {
-        lighting::shade(p, n, self.ambient_light, &self.lights, &self.material, self.terms)
+        lighting::shade(p, n, self.ambient_light, &self.lights, &self.material, self.model, self.terms)
     }
 }

@@ -116,6 +116,7 @@ fn facts(out: &mut String, graded: &Graded, l: &Labels) {
     if let Some(model) = &graded.judged_model {
         rows.push((l.judged_model, model.clone()));
     }
+    rows.push((l.reflection, graded.reflection.clone()));
     if let Some(adapter) = &graded.adapter {
         rows.push((l.adapter, adapter.clone()));
     }

@@ -16,6 +16,8 @@ pub(crate) struct Labels {
     pub file: &'static str,
     pub expected_model: &'static str,
     pub judged_model: &'static str,
+    /// The assignment's reflection model (Lambert, Phong, Blinn–Phong).
+    pub reflection: &'static str,
     pub adapter: &'static str,
     /// The GLSL ES version and interface a submission was written in.
     pub language: &'static str,
@@ -82,6 +84,7 @@ fn build(lang: Lang) -> Labels {
         file: word("file"),
         expected_model: word("expected_model"),
         judged_model: word("judged_model"),
+        reflection: word("reflection"),
         adapter: word("adapter"),
         language: word("language"),
         skipped: word("skipped"),

@@ -45,6 +45,8 @@ pub use error::{ErrorKind, Position, SceneError};
 pub use format::FORMAT_VERSION;
 pub use frame::{Frame, Light, Lighting, Material, MeshData, ShadingModel, Transforms, Uniforms};
 pub use gpu_range::{MAX_DIRECTION_LENGTH, MIN_DIRECTION_LENGTH};
+/// The reflection model an assignment names beside its shading method (defined with the formulas).
+pub use lighting::ReflectionModel;
 pub use memory::catalog_from_memory;
 pub use mesh::{Mesh, MeshSource, MeshSpec, NormalSource, Shape, MAX_VERTICES};
 pub use needs::{Skip, Specialisation};

@@ -20,6 +20,7 @@ mod interface;
 mod lint;
 mod nesting;
 mod pack;
+mod reflection;
 mod source;
 mod specialise;
 mod validate;
@@ -34,6 +35,7 @@ pub use location::Location;
 pub use pack::{
     pack, pack_lighting, pack_material, pack_transforms, UniformBytes, LIGHTING_SIZE, MATERIAL_SIZE, TRANSFORMS_SIZE,
 };
+pub use reflection::{in_reflection_model, model_answer_in, BLINN_SPECULAR, LAMBERT_SPECULAR, PHONG_SPECULAR};
 pub use source::MAX_SOURCE_BYTES;
 pub use specialise::{fold_overrides, override_constants, ATTENUATION, MAX_LIGHTS, NORMALS, SPECULAR};
 pub use validate::{validate, ShaderError, Validated};

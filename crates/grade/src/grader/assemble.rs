@@ -24,6 +24,8 @@ pub struct Header {
     pub student: String,
     pub file: String,
     pub expect: Option<scene::ShadingModel>,
+    /// The reflection model the assignment names.
+    pub reflection: scene::ReflectionModel,
     pub lang: Lang,
     /// The points the catalog is worth, for a submission rejected before any scene was planned.
     pub max_score: f64,
@@ -39,6 +41,7 @@ pub fn assemble(header: &Header, events: &[Event], ending: &Ending, seconds: f64
         file: header.file.clone(),
         expected_model: header.expect.map(|m| m.name().to_string()),
         judged_model: header.expect.map(|m| m.name().to_string()),
+        reflection: header.reflection.name().to_string(),
         status: Status::Passed,
         stage: Stage::Validate,
         problems: Vec::new(),

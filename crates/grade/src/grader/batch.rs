@@ -262,6 +262,7 @@ fn grade_entry(entry: &Entry, options: &GradeOptions, images: Option<PathBuf>) -
             student: entry.student.clone(),
             file: entry.path.display().to_string(),
             expect,
+            reflection: options.reflection,
             lang: options.lang,
             max_score: super::max_score(&GradeOptions { expect, ..options.clone() }),
         };

@@ -5,7 +5,7 @@
 
 use framebuffer::Image;
 use gpu::Gpu;
-use scene::ShadingModel;
+use scene::{ReflectionModel, ShadingModel};
 
 use super::distance::{rms, squared};
 use super::scenes::{GradeScene, References};
@@ -47,12 +47,13 @@ struct Candidate {
     distance: f64,
 }
 
-/// Whether `mistake` could be what the submission shows: a scene the catalog built to expose it that the
-/// submission passes rules it out, without rendering anything.
-fn plausible(mistake: &Mistake, input: &HintInput) -> bool {
-    mistake.applies_to(input.model)
+/// Whether `mistake` could be what the submission shows: it must be one that can be made in the
+/// assignment's reflection model, and a scene the catalog built to expose it that the submission passes
+/// rules it out, without rendering anything.
+fn plausible(mistake: &Mistake, input: &HintInput, reflection: ReflectionModel) -> bool {
+    mistake.applies_in(input.model, reflection)
         && mistake
-            .exposed_by
+            .exposed_by_in(reflection)
             .iter()
             .all(|scene| input.results.iter().find(|r| r.scene == *scene).is_none_or(|r| !r.status.passed()))
 }
@@ -143,7 +144,8 @@ pub fn diagnose(
             equivalent: Vec::new(),
         });
     }
-    let (answer_path, answer) = shaders::model_answer(input.model);
+    let reflection = references.reflection();
+    let (answer_path, answer) = shaders::model_answer_in(input.model, reflection);
     let settled = candidates.iter().any(|c| is_sure(c.distance));
     // The scenes' frame hashes name the cached renders: computed once, not per candidate.
     let frame_hashes: Vec<String> = match input.cache {
@@ -151,7 +153,7 @@ pub fn diagnose(
         None => Vec::new(),
     };
     let adapter = gpu.adapter().to_string();
-    for mistake in KNOWN.iter().filter(|m| !settled && plausible(m, input)) {
+    for mistake in KNOWN.iter().filter(|m| !settled && plausible(m, input, reflection)) {
         let t = std::time::Instant::now();
         let Some(source) = mistake.apply(answer) else { continue };
         let label = format!("{answer_path} with {}", mistake.id);
@@ -159,7 +161,7 @@ pub fn diagnose(
         for (k, &i) in failing.iter().enumerate() {
             let s = &input.scenes[i];
             let cached = input.cache.map(|dir| {
-                let name = format!("{}.{}.{}", mistake.id, s.name, input.model.name());
+                let name = format!("{}.{}.{}.{reflection}", mistake.id, s.name, input.model.name());
                 super::cache::path(dir, &adapter, &source, &frame_hashes[k], &name)
             });
             let image = match cached.as_deref().and_then(super::cache::load) {
@@ -239,6 +241,8 @@ pub fn diagnose(
 /// What the term fit says of the failing scenes: each term's median factor, the worst residual, and
 /// the region where most of the error is.
 struct TermAnalysis {
+    /// The assignment's reflection model, which says what each factor is in a correct image.
+    reflection: ReflectionModel,
     medians: Vec<Option<f64>>,
     residual: f64,
     region: &'static str,
@@ -250,9 +254,10 @@ fn analyse_terms(input: &HintInput, references: &mut References, failing: &[usiz
     let mut regions: Vec<&'static str> = Vec::new();
     for &i in failing {
         let s = &input.scenes[i];
-        let (Some(terms), Ok(full)) =
-            (term_renders(&s.frame, input.model), references.get(input.scenes, i, input.model))
-        else {
+        let (Some(terms), Ok(full)) = (
+            term_renders(&s.frame, input.model, references.reflection()),
+            references.get(input.scenes, i, input.model),
+        ) else {
             continue;
         };
         let f = fit(full, &terms, &input.images[i]);
@@ -267,6 +272,7 @@ fn analyse_terms(input: &HintInput, references: &mut References, failing: &[usiz
         v.get(v.len() / 2).copied()
     };
     TermAnalysis {
+        reflection: references.reflection(),
         medians: factors.iter_mut().map(median).collect(),
         residual: residuals.iter().copied().fold(0.0, f64::max),
         region: most_common(&regions).unwrap_or("lit-side"),
@@ -274,6 +280,11 @@ fn analyse_terms(input: &HintInput, references: &mut References, failing: &[usiz
 }
 
 impl TermAnalysis {
+    /// Each term's factor in a correct image: 1, except the specular term's 0 in a model without one.
+    fn expected(&self) -> [f64; 3] {
+        [1.0, 1.0, if self.reflection.has_specular() { 1.0 } else { 0.0 }]
+    }
+
     /// Only the ambient term is there (what the templates render): the lights are not computed yet.
     fn unfinished(&self, sure: impl Fn(f64) -> bool) -> bool {
         let absent = |f: Option<f64>| f.is_none_or(|f| f.abs() < 0.05);
@@ -289,11 +300,12 @@ fn explain_by_terms(
     reference_distance: f64,
     runners_up: Vec<(String, f64)>,
 ) -> Hint {
-    let (medians, residual) = (&analysis.medians, analysis.residual);
+    let (medians, residual, expected) = (&analysis.medians, analysis.residual, analysis.expected());
+    let off = |t: usize, f: f64| (f - expected[t]).abs();
     let worst_term = (0..3)
         .filter_map(|t| medians[t].map(|f| (t, f)))
-        .filter(|(_, f)| (f - 1.0).abs() > 0.05)
-        .max_by(|a, b| (a.1 - 1.0).abs().total_cmp(&(b.1 - 1.0).abs()));
+        .filter(|&(t, f)| off(t, f) > 0.05)
+        .max_by(|a, b| off(a.0, a.1).total_cmp(&off(b.0, b.1)));
     let region = analysis.region;
     let lang = input.lang;
     match worst_term {
@@ -304,11 +316,20 @@ fn explain_by_terms(
             confidence: "likely".into(),
             scenes,
             region: Some(region.into()),
+            // A term the assignment's model does not have is there, rather than scaled.
             name: Text::new(
-                Message::new("hint-term").arg("term", TERMS[t]).arg("factor", format!("{factor:.2}")),
+                Message::new(if expected[t] == 0.0 { "hint-term-extra" } else { "hint-term" })
+                    .arg("term", TERMS[t])
+                    .arg("factor", format!("{factor:.2}"))
+                    .arg("reflection", analysis.reflection.name()),
                 lang,
             ),
-            advice: Text::new(Message::new("hint-term-advice").arg("term", TERMS[t]), lang),
+            advice: Text::new(
+                Message::new(if expected[t] == 0.0 { "hint-term-extra-advice" } else { "hint-term-advice" })
+                    .arg("term", TERMS[t])
+                    .arg("reflection", analysis.reflection.name()),
+                lang,
+            ),
             runners_up,
             equivalent: Vec::new(),
         },

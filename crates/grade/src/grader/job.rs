@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use framebuffer::Image;
-use scene::ShadingModel;
+use scene::{ReflectionModel, ShadingModel};
 use serde::{Deserialize, Serialize};
 
 use super::hint::{diagnose, HintInput};
@@ -28,6 +28,9 @@ pub struct Job {
     pub glsl: Option<glsl::Sources>,
     /// The model asked for; `None`: judge as whichever the images match.
     pub expect: Option<ShadingModel>,
+    /// The reflection model the assignment names (which terms the colour equation sums).
+    #[serde(default)]
+    pub reflection: ReflectionModel,
     pub scenes: SceneSource,
     /// Only scenes whose name is listed (all when empty).
     pub only_scenes: Vec<String>,
@@ -204,7 +207,7 @@ fn render_and_judge(
         Some(m) => vec![m],
         None => ShadingModel::ALL.to_vec(),
     };
-    let mut references = References::with_cache(job.cache.clone());
+    let mut references = References::new(job.cache.clone(), job.reflection);
     let mut images: Vec<Image> = Vec::with_capacity(scenes.len());
     let mut per_model: Vec<Vec<SceneResult>> = vec![Vec::new(); models.len()];
     for (index, s) in scenes.iter().enumerate() {
@@ -256,7 +259,15 @@ fn render_and_judge(
             let result = &mut results[index];
             {
                 let expected = references.get(&scenes, index, judged)?;
-                result.images = Some(write_images(dir, &result.scene, judged, expected, &images[index], &tolerance)?);
+                result.images = Some(write_images(
+                    dir,
+                    &result.scene,
+                    judged,
+                    job.reflection,
+                    expected,
+                    &images[index],
+                    &tolerance,
+                )?);
             }
         }
     }
@@ -311,11 +322,15 @@ fn write_images(
     dir: &std::path::Path,
     scene: &str,
     model: ShadingModel,
+    reflection: ReflectionModel,
     expected: &reference::Render,
     image: &Image,
     tolerance: &compare::Tolerance,
 ) -> Result<SceneImages, String> {
-    let stem = format!("{scene}.{}", model.name());
+    let stem = match reflection {
+        ReflectionModel::Phong => format!("{scene}.{}", model.name()),
+        other => format!("{scene}.{}.{other}", model.name()),
+    };
     let comparison = compare::compare(&expected.image, image, &expected.mask, tolerance).map_err(|e| e.to_string())?;
     let a = compare::write_failure_artifacts(dir, &stem, &expected.image, image, &expected.mask, &comparison)
         .map_err(|e| e.to_string())?;

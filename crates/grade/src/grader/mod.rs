@@ -56,6 +56,9 @@ pub enum Isolation {
 pub struct GradeOptions {
     /// The shading model the submission must implement; `None`: judge as the model the images match.
     pub expect: Option<scene::ShadingModel>,
+    /// The reflection model the assignment names: which terms the colour equation sums (the contract's
+    /// Phong by default).
+    pub reflection: scene::ReflectionModel,
     pub scenes: SceneSource,
     pub only_scenes: Vec<String>,
     pub adapter: Option<String>,
@@ -79,6 +82,7 @@ impl GradeOptions {
     pub fn new(exe: PathBuf) -> Self {
         GradeOptions {
             expect: None,
+            reflection: scene::ReflectionModel::Phong,
             scenes: SceneSource::Builtin,
             only_scenes: Vec::new(),
             adapter: None,
@@ -102,6 +106,7 @@ pub fn grade_file(path: &Path, student: &str, options: &GradeOptions) -> Graded 
         student: student.to_string(),
         file: path.display().to_string(),
         expect: options.expect,
+        reflection: options.reflection,
         lang: options.lang,
         max_score: max_score(options),
     };
@@ -190,6 +195,7 @@ pub fn grade_source(header: &Header, submission: Submission, options: &GradeOpti
         source: submission.source,
         glsl: submission.glsl,
         expect: options.expect,
+        reflection: options.reflection,
         scenes: options.scenes.clone(),
         only_scenes: options.only_scenes.clone(),
         adapter: options.adapter.clone(),

@@ -5,7 +5,7 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 
 use reference::Render;
-use scene::{Frame, ShadingModel};
+use scene::{Frame, ReflectionModel, ShadingModel};
 use serde::{Deserialize, Serialize};
 
 /// Where the catalog comes from.
@@ -52,12 +52,20 @@ pub fn load_scenes(source: &SceneSource) -> Result<Vec<GradeScene>, String> {
 pub struct References {
     renders: HashMap<(usize, ShadingModel), judge::Expected>,
     cache: Option<std::path::PathBuf>,
+    /// The reflection model of every reference (the assignment's).
+    reflection: ReflectionModel,
 }
 
 impl References {
-    /// References shared through the cache folder `dir` (`None`: rendered in this process only).
-    pub fn with_cache(dir: Option<std::path::PathBuf>) -> Self {
-        References { renders: HashMap::new(), cache: dir }
+    /// References in reflection model `reflection`, shared through the cache folder `dir` (`None`:
+    /// rendered in this process only).
+    pub fn new(dir: Option<std::path::PathBuf>, reflection: ReflectionModel) -> Self {
+        References { renders: HashMap::new(), cache: dir, reflection }
+    }
+
+    /// The reflection model the references are rendered in.
+    pub fn reflection(&self) -> ReflectionModel {
+        self.reflection
     }
 
     /// The reference render of scene `index` of `scenes` with `model` (the project's reading).
@@ -77,11 +85,14 @@ impl References {
             std::collections::hash_map::Entry::Vacant(e) => {
                 let s = &scenes[index];
                 let cached = self.cache.as_deref().map(|dir| {
-                    let name = format!("reference.{}.{}", s.name, model.name());
+                    let name = match self.reflection {
+                        ReflectionModel::Phong => format!("reference.{}.{}", s.name, model.name()),
+                        other => format!("reference.{}.{}.{other}", s.name, model.name()),
+                    };
                     let version = format!("reference v{}", reference::VERSION);
                     super::cache::path(dir, &version, "", &s.frame.content_hash(), &name)
                 });
-                let options = reference::Options::new(model);
+                let options = reference::Options { reflection: self.reflection, ..reference::Options::new(model) };
                 if let Some(render) = cached.as_deref().and_then(super::cache::load_render) {
                     return Ok(e.insert(judge::Expected::new(render, options)));
                 }

@@ -4,7 +4,7 @@
 
 use framebuffer::Image;
 use reference::{Options, Render};
-use scene::{Frame, ShadingModel};
+use scene::{Frame, ReflectionModel, ShadingModel};
 
 /// The terms of the colour equation, in the order of the fit.
 pub const TERMS: [&str; 3] = ["ambient", "diffuse", "specular"];
@@ -28,9 +28,15 @@ fn only(frame: &Frame, term: usize) -> Frame {
     f
 }
 
-/// The three term images of `frame` under `model`.
-pub fn term_renders(frame: &Frame, model: ShadingModel) -> Option<[Render; 3]> {
-    let render = |t| reference::render(&only(frame, t), &Options::new(model)).ok();
+/// The three term images of `frame` under shading method `model` for an assignment in reflection
+/// model `reflection`. The specular image is Blinn's lobe for Blinn–Phong and Phong's otherwise:
+/// Lambert has no specular term, and the one a Lambert submission shows is most likely the contract's.
+pub fn term_renders(frame: &Frame, model: ShadingModel, reflection: ReflectionModel) -> Option<[Render; 3]> {
+    let lobe = match reflection {
+        ReflectionModel::BlinnPhong => ReflectionModel::BlinnPhong,
+        ReflectionModel::Lambert | ReflectionModel::Phong => ReflectionModel::Phong,
+    };
+    let render = |t| reference::render(&only(frame, t), &Options { reflection: lobe, ..Options::new(model) }).ok();
     Some([render(0)?, render(1)?, render(2)?])
 }
 
@@ -167,7 +173,7 @@ mod tests {
     fn the_terms_add_up_to_the_reference_and_the_fit_recovers_a_scaled_term() {
         let frame = scene("low-shininess");
         let full = reference::render(&frame, &Options::new(ShadingModel::Phong)).unwrap();
-        let terms = term_renders(&frame, ShadingModel::Phong).unwrap();
+        let terms = term_renders(&frame, ShadingModel::Phong, ReflectionModel::Phong).unwrap();
         let f = fit(&full, &terms, &full.image);
         for t in f.factors {
             assert!((t.unwrap() - 1.0).abs() < 1e-4, "{f:?}");

@@ -69,8 +69,9 @@ use std::fmt::Debug;
 
 use glam::{DMat3, DVec3, Mat3, Vec3};
 use lighting::{
-    attenuation, face_normal, lambert, normal_matrix, normalize, phong_specular, reflect_about, shade, Degenerate,
-    Light, LightSource, Material, Matrix3, Real, Terms, Vector3, SINGULARITY_THRESHOLD,
+    attenuation, blinn_phong_specular, face_normal, lambert, normal_matrix, normalize, phong_specular, reflect_about,
+    shade, Degenerate, Light, LightSource, Material, Matrix3, Real, ReflectionModel, Terms, Vector3,
+    SINGULARITY_THRESHOLD,
 };
 use proptest::prelude::*;
 use proptest::test_runner::{Config, FileFailurePersistence, TestCaseError, TestRunner};
@@ -82,6 +83,7 @@ const FACE_NORMAL_BOUND: f64 = 10.0;
 const REFLECT_BOUND: f64 = 5.0;
 const LAMBERT_BOUND: f64 = 3.0;
 const PHONG_BOUND: f64 = 10.0;
+const BLINN_BOUND: f64 = 6.0;
 const ATTENUATION_BOUND: f64 = 3.0;
 const SHADE_BOUND: f64 = 35.0;
 
@@ -112,6 +114,9 @@ impl X3 {
         let ([ax, ay, az], [bx, by, bz]) = (self.0, o.0);
         X3([ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx])
     }
+    fn add(self, o: X3) -> X3 {
+        X3([self.0[0] + o.0[0], self.0[1] + o.0[1], self.0[2] + o.0[2]])
+    }
     fn sub(self, o: X3) -> X3 {
         X3([self.0[0] - o.0[0], self.0[1] - o.0[1], self.0[2] - o.0[2]])
     }
@@ -121,15 +126,27 @@ impl X3 {
     fn norm(self) -> Dd {
         self.dot(self).sqrt()
     }
-    /// v / |v|, or zero for the zero vector (as `normalize_or_zero`).
+    /// v / |v|, or zero for the zero vector (as `normalize_or_zero`). v is first scaled by the power of
+    /// two that brings its largest component into [1, 2) (exact), so that v·v cannot underflow: l + e is
+    /// as short as 2⁻¹⁰²¹ when l = (1, 0, 2⁻¹⁰²²) and e = (−1, 0, 2⁻¹⁰²²).
     fn unit(self) -> X3 {
-        let n = self.norm();
-        if n == 0.0 {
-            self
-        } else {
-            self.scale(Dd::from(1.0) / n)
+        let m = self.0.iter().fold(0.0f64, |m, x| m.max(x.hi().abs()));
+        if m == 0.0 {
+            return self;
         }
+        let k = -m.exponent();
+        let scaled = X3(self.0.map(|x| Dd::new_add(x.hi().scale_pow2(k), x.lo().scale_pow2(k))));
+        scaled.scale(div(Dd::from(1.0), scaled.norm()))
     }
+}
+
+/// a / b to ~2⁻¹⁰⁴. twofloat's `TwoFloat / TwoFloat` forms the residual 1 − b_hi · (1/b_hi) without
+/// an FMA, so its quotient is only as accurate as f64's (1 / 1.4507730601339013 comes back with a zero
+/// low word): one Newton step, the residual a − q b in double-double, restores the precision. (It
+/// matters where a cancellation amplifies the oracle's own error: h = (l + e)/|l + e| for l ≈ −e.)
+fn div(a: Dd, b: Dd) -> Dd {
+    let q = a / b;
+    q + (a - q * b) / b.hi()
 }
 
 /// xⁿ for x ≥ 0, n ≥ 1, to a few 2⁻¹⁰⁶ relative: `powi` (repeated squaring) for the integer part of n,
@@ -414,7 +431,7 @@ fn normal_matrix_case<M: Matrix3>(cols: &[[f64; 3]; 3]) -> Outcome {
             let mut ulps = 0.0f64;
             for j in 0..3 {
                 let (b, c) = (x[(j + 1) % 3], x[(j + 2) % 3]);
-                let exact = b.cross(c).scale(Dd::from(1.0) / det);
+                let exact = b.cross(c).scale(div(Dd::from(1.0), det));
                 let s = (norms[(j + 1) % 3] * norms[(j + 2) % 3] / det.abs()).hi();
                 ulps = ulps.max(abs_err(k.col(j), exact) / (eps::<M::Vector>() * s));
             }
@@ -530,17 +547,24 @@ type PhongCase = ([f64; 3], [f64; 3], [f64; 3], [f64; 3], [f64; 3], f64);
 fn phong_case<V: Vector3>(&(c_l, c_m, n, l, e, shininess): &PhongCase) -> Outcome {
     let [c_l, c_m, n, l, e] = [c_l, c_m, n, l, e].map(V::from_f64s);
     let sh = V::Real::from_f64(shininess);
-    let got = phong_specular(c_l, c_m, n, l, e, sh).to_array();
+    let got = phong_specular(c_l, c_m, n, l, e, sh);
     let (xn, xl, xe) = (X3::of(n), X3::of(l), X3::of(e));
     let nl = xn.dot(xl);
     let r = xn.scale(Dd::from(2.0) * nl).sub(xl);
-    let x = r.dot(xe).max(Dd::from(0.0));
-    let sh = sh.to_f64();
+    specular_outcome(got, c_l, c_m, nl, r.dot(xe), sh.to_f64(), PHONG_BOUND)
+}
+
+/// The verdict on a specular term `got` = [n·l > 0] C_l ⊙ C_m · max(x, 0)ⁿ, given the exact n·l and x
+/// (r·e or n·h): its error in ulps of S = C_l C_m (n x₊'ⁿ⁻¹ + x₊ⁿ), x₊' = x₊ + `bound` ε (x̂'s own
+/// error is below `bound` ε, so ξ ≤ x₊' in the mean value theorem), either side of the guard where
+/// |n·l| ≤ 2ε, and the type's smallest normal number allowed on top where x̂ⁿ underflows.
+fn specular_outcome<V: Vector3>(got: V, c_l: V, c_m: V, nl: Dd, x: Dd, sh: f64, bound: f64) -> Outcome {
+    let x = x.max(Dd::from(0.0));
     let lit = pow(x, sh);
     let ambiguous = nl.abs().hi() <= 2.0 * eps::<V>();
-    let slope = sh * (x.hi() + 10.0 * eps::<V>()).powf(sh - 1.0) + lit.hi();
+    let slope = sh * (x.hi() + bound * eps::<V>()).powf(sh - 1.0) + lit.hi();
     let mut ulps = 0.0f64;
-    for (ch, &g) in got.iter().enumerate() {
+    for (ch, &g) in got.to_array().iter().enumerate() {
         let c = Dd::from(c_l.to_array()[ch].to_f64()) * Dd::from(c_m.to_array()[ch].to_f64());
         let g = Dd::from(g.to_f64());
         let on = (g - c * lit).abs().hi();
@@ -560,7 +584,7 @@ fn phong_case<V: Vector3>(&(c_l, c_m, n, l, e, shininess): &PhongCase) -> Outcom
             ulps = ulps.max(err / (eps::<V>() * c.hi() * slope));
         }
     }
-    Ok(Some((ulps, PHONG_BOUND)))
+    Ok(Some((ulps, bound)))
 }
 
 /// Geometry for the specular term: random; n·l at and near 0 (the guard); r·e at and near 0 (the
@@ -611,6 +635,95 @@ fn phong_specular_is_within_its_bound() {
     });
 }
 
+fn blinn_case<V: Vector3>(&(c_l, c_m, n, l, e, shininess): &PhongCase) -> Outcome {
+    let [c_l, c_m, n, l, e] = [c_l, c_m, n, l, e].map(V::from_f64s);
+    let sh = V::Real::from_f64(shininess);
+    let got = blinn_phong_specular(c_l, c_m, n, l, e, sh);
+    let (xn, xl, xe) = (X3::of(n), X3::of(l), X3::of(e));
+    // h = (l + e) / |l + e| exactly, zero where l = −e exactly (as `normalize_or_zero`).
+    let h = xl.add(xe).unit();
+    specular_outcome(got, c_l, c_m, xn.dot(xl), xn.dot(h), sh.to_f64(), BLINN_BOUND)
+}
+
+/// l and e = its mirror image about the unit h at l·h = c > 0: l + e = 2c h, so the half vector is h
+/// (to the rounding of e).
+fn about_half_vector(h: DVec3, side: DVec3, c: f64) -> ([f64; 3], [f64; 3]) {
+    let l = at_dot(h, side, c);
+    (l.to_array(), reflect_about(l, h).to_array())
+}
+
+/// Geometry for Blinn's term: random; n·l at and near 0 (the guard); n·h at and near 0 (the clamp);
+/// n·h = 1 − 10^−k (h nearly n, the peak, where a high exponent amplifies x's error n-fold); and e → −l
+/// (|l + e| ≈ √2 · 10^(−k/2) down to exactly 0, where h degenerates), with l lit.
+fn blinn_geometry() -> impl Strategy<Value = ([f64; 3], [f64; 3], [f64; 3])> {
+    let at = prop::sample::select(AT_ZERO.to_vec());
+    prop_oneof![
+        (unit(), unit(), unit()),
+        (unit(), unit(), unit(), at.clone()).prop_map(|(n, side, e, t)| (n, at_dot(v(n), v(side), t).to_array(), e)),
+        (unit(), unit(), unit(), at, 0.05..1.0f64).prop_map(|(n, side, side2, t, c)| {
+            let (l, e) = about_half_vector(at_dot(v(n), v(side), t), v(side2), c);
+            (n, l, e)
+        }),
+        (unit(), unit(), unit(), 1.0..16.0f64, 0.05..1.0f64).prop_map(|(n, side, side2, k, c)| {
+            let (l, e) = about_half_vector(at_dot(v(n), v(side), 1.0 - 10f64.powf(-k)), v(side2), c);
+            (n, l, e)
+        }),
+        (unit(), unit(), unit(), 0.0..17.0f64, 0.02..1.0f64).prop_map(|(n, side, side2, k, t)| {
+            let l = at_dot(v(n), v(side), t);
+            (n, l.to_array(), at_dot(-l, v(side2), 1.0 - 10f64.powf(-k)).to_array())
+        }),
+    ]
+}
+
+fn blinn_adversarial() -> Vec<PhongCase> {
+    let (c, n) = ([1.0, 0.5, 0.25], DVec3::Z);
+    let l = at_dot(n, DVec3::X, 0.6);
+    // e = −l, and e an ulp (of f64, then of f32: 2⁻⁵³ and 2⁻²⁴ for l's components 0.8 and 0.6) from −l
+    // in one component or in both: l + e is then one ulp along an axis, or along a diagonal.
+    let mut near_minus_l = vec![-l];
+    for ulp in [2f64.powi(-53), 2f64.powi(-24)] {
+        for (dx, dz) in [(1.0, 0.0), (0.0, -1.0), (1.0, 1.0)] {
+            near_minus_l.push(-l + DVec3::new(dx, 0.0, dz) * ulp);
+        }
+    }
+    let mut cases = vec![];
+    for sh in [1.0, 2.0, 40.0, 200.0, 1e3, 1e4, 9999.5] {
+        let mut push = |l: DVec3, e: [f64; 3]| cases.push((c, c, n.to_array(), l.to_array(), e, sh));
+        for t in AT_ZERO.iter().chain(&[1.0 - 1e-12, 1.0 - 1e-6, 1.0 - f64::EPSILON]) {
+            // The clamp and the peak: h at n·h = t, in the plane of n and l (l·h = 0.8 √(1 − t²)) and
+            // across it (l·h = 0.6 t: as t → 0, e → −l and h degenerates too).
+            for side in [DVec3::X, DVec3::Y] {
+                let h = at_dot(n, side, *t);
+                push(l, reflect_about(l, h).to_array());
+            }
+        }
+        for t in AT_ZERO {
+            // The guard: l at n·l = t, e its mirror image (h = n, the peak) and e = n.
+            let l = at_dot(n, DVec3::X, t);
+            push(l, reflect_about(l, n).to_array());
+            push(l, n.to_array());
+        }
+        for k in [0.0, 2.0, 4.0, 8.0, 12.0, 14.0, 15.0, 16.0, 17.0] {
+            // Grazing: e → −l, |l + e| ≈ √2 · 10^(−k/2), exactly 0 at k = 17 (1 − 10⁻¹⁷ rounds to 1).
+            push(l, at_dot(-l, DVec3::Y, 1.0 - 10f64.powf(-k)).to_array());
+        }
+        for &e in &near_minus_l {
+            push(l, e.to_array());
+        }
+    }
+    cases
+}
+
+#[test]
+fn blinn_phong_specular_is_within_its_bound() {
+    let strategy =
+        (colour(), colour(), blinn_geometry(), shininess()).prop_map(|(cl, cm, (n, l, e), sh)| (cl, cm, n, l, e, sh));
+    check("blinn_phong", CASES, strategy, &blinn_adversarial(), |c, p| match p {
+        Precision::F64 => blinn_case::<DVec3>(c),
+        Precision::F32 => blinn_case::<Vec3>(c),
+    });
+}
+
 /// Whether a non-zero exact intermediate value is a normal number of `V`'s type (the bounds assume no
 /// underflow or overflow).
 fn in_range<V: Vector3>(x: f64) -> bool {
@@ -626,7 +739,7 @@ fn attenuation_case<V: Vector3>(&(k, d): &([f64; 3], f64)) -> Outcome {
     let xd = Dd::from(d.to_f64());
     let terms = [kl * xd, xd * xd, kq * xd * xd];
     let denominator = kc + terms[0] + terms[2];
-    let exact = Dd::from(1.0) / denominator;
+    let exact = div(Dd::from(1.0), denominator);
     let valid = terms.iter().chain([&denominator, &exact]).all(|t| in_range::<V>(t.hi()));
     if !valid || denominator == 0.0 {
         return if got.is_nan() || got < 0.0 { Err(format!("attenuation {got} outside its domain")) } else { Ok(None) };
@@ -669,8 +782,10 @@ fn attenuation_of_a_light_on_the_surface_is_infinite_and_shade_then_adds_nothing
         specular: Vec3::ONE,
     };
     let m = Material { ambient: Vec3::splat(0.5), diffuse: Vec3::ONE, specular: Vec3::ONE, shininess: 1e4 };
-    let c = shade(Vec3::new(1e6, -1e6, -1e6), Vec3::Z, Vec3::splat(0.1), &[light], &m, Terms::ALL);
-    assert_eq!(c, Vec3::splat(0.05));
+    for model in ReflectionModel::ALL {
+        let c = shade(Vec3::new(1e6, -1e6, -1e6), Vec3::Z, Vec3::splat(0.1), &[light], &m, model, Terms::ALL);
+        assert_eq!(c, Vec3::splat(0.05), "{model}");
+    }
 }
 
 /// One light of a shade case: positional (Some(k)) at `at`, or directional along `at`.
@@ -678,7 +793,7 @@ type ShadeLight = ([f64; 3], Option<[f64; 3]>, [f64; 3], [f64; 3]);
 /// (p, n, I_a, lights, [C_a, C_d, C_s], shininess).
 type ShadeCase = ([f64; 3], [f64; 3], [f64; 3], Vec<ShadeLight>, [[f64; 3]; 3], f64);
 
-fn shade_case<V: Vector3>(case: &ShadeCase) -> Outcome {
+fn shade_case<V: Vector3>(case: &ShadeCase, model: ReflectionModel) -> Outcome {
     let (p, n, i_a, lights, [c_a, c_d, c_s], sh) = case;
     let (p, n, i_a) = (V::from_f64s(*p), V::from_f64s(*n), V::from_f64s(*i_a));
     let material = Material {
@@ -700,7 +815,7 @@ fn shade_case<V: Vector3>(case: &ShadeCase) -> Outcome {
             specular: V::from_f64s(specular),
         })
         .collect();
-    let got = shade(p, n, i_a, &lights, &material, Terms::ALL);
+    let got = shade(p, n, i_a, &lights, &material, model, Terms::ALL);
     let sh = material.shininess.to_f64();
     let eps = eps::<V>();
     // The exact colour, per channel, with every combination of guard sides for ambiguous lights; and S.
@@ -725,8 +840,9 @@ fn shade_case<V: Vector3>(case: &ShadeCase) -> Outcome {
                 let d = t.norm();
                 let [kc, kl, kq] = k.map(|k| Dd::from(k.to_f64()));
                 let denominator = kc + kl * d + kq * d * d;
-                let terms = [kl * d, d * d, kq * d * d, denominator, Dd::from(1.0) / denominator];
-                (t.unit(), Dd::from(1.0) / denominator, terms.iter().all(|t| in_range::<V>(t.hi())))
+                let att = div(Dd::from(1.0), denominator);
+                let terms = [kl * d, d * d, kq * d * d, denominator, att];
+                (t.unit(), att, terms.iter().all(|t| in_range::<V>(t.hi())))
             }
         };
         if !att_ok {
@@ -734,10 +850,28 @@ fn shade_case<V: Vector3>(case: &ShadeCase) -> Outcome {
             return if got.to_array().iter().any(|c| c.to_f64().is_nan()) { Err("NaN".into()) } else { Ok(None) };
         }
         let nl = xn.dot(l);
-        let x = xn.scale(Dd::from(2.0) * nl).sub(l).dot(e).max(Dd::from(0.0));
+        // The specular's x (r·e or n·h) and the bound δ on x̂'s error (module documentation): the slope
+        // term of S is n x₊'ⁿ⁻¹ · δ/32ε, x₊' = x₊ + δ, so that 32ε times it bounds x̂'s contribution.
+        let (x, delta, reach) = match model {
+            ReflectionModel::Lambert => (Dd::from(0.0), 0.0, 0.0),
+            ReflectionModel::Phong => (xn.scale(Dd::from(2.0) * nl).sub(l).dot(e), 32.0 * eps, f64::INFINITY),
+            ReflectionModel::BlinnPhong => {
+                // |l̂ + ê − (l + e)| ≤ 10.6ε moves h by ≤ 21.2ε / |l + e|: unbounded as l → −e, where no
+                // bound beyond |x̂ − x| ≤ 2.1 holds (then x₊' reaches the cap, x̂ ≤ 1 + 8ε).
+                let w = l.add(e);
+                (xn.dot(w.unit()), ((8.0 + 22.0 / w.norm().hi()) * eps).min(2.1), 1.0 + 8.0 * eps)
+            }
+        };
+        let x = x.max(Dd::from(0.0));
         let lit = pow(x, sh);
-        let slope = sh * (x.hi() + 32.0 * eps).powf(sh - 1.0) + lit.hi();
-        let sides: &[bool] = if nl.abs().hi() <= 8.0 * eps {
+        let slope = if model.has_specular() {
+            sh * (x.hi() + delta).min(reach).powf(sh - 1.0) * (delta / (32.0 * eps)) + lit.hi()
+        } else {
+            0.0
+        };
+        let sides: &[bool] = if !model.has_specular() {
+            &[false]
+        } else if nl.abs().hi() <= 8.0 * eps {
             &[false, true]
         } else if nl > 0.0 {
             &[true]
@@ -758,7 +892,7 @@ fn shade_case<V: Vector3>(case: &ShadeCase) -> Outcome {
         options = next;
         for (i, s) in scale.iter_mut().enumerate() {
             let cd = (ch(light.diffuse, i) * ch(material.diffuse, i)).hi();
-            let cs = (ch(light.specular, i) * ch(material.specular, i)).hi();
+            let cs = if model.has_specular() { (ch(light.specular, i) * ch(material.specular, i)).hi() } else { 0.0 };
             *s += att.hi() * (cd + cs * slope);
             allowance[i] += tiny::<V>() * att.hi() * (cd + cs);
         }
@@ -836,27 +970,47 @@ fn shade_adversarial() -> Vec<ShadeCase> {
             cases.push((p, n.to_array(), [0.1; 3], vec![(dir.to_array(), None, white, white)], m, 1e4));
         }
     }
+    // l → −e, Blinn's half vector degenerating: the eye (e = +z) sees the back of a face lit from behind
+    // (n·l ≈ 0.6), the light directional or 2 away, |l + e| ≈ √2 · 10^(−k/2) down to exactly 0.
+    let (p, n) = ([0.0, 0.0, -5.0], at_dot(-DVec3::Z, DVec3::X, 0.6));
+    for k in [0.0, 4.0, 8.0, 12.0, 14.0, 16.0, 17.0] {
+        let l = at_dot(-DVec3::Z, DVec3::Y, 1.0 - 10f64.powf(-k));
+        for sh in [1.0, 40.0, 1e4] {
+            let at = (v(p) + l * 2.0).to_array();
+            cases.push((p, n.to_array(), [0.1; 3], vec![((-l).to_array(), None, white, white)], m, sh));
+            cases.push((p, n.to_array(), [0.1; 3], vec![(at, Some([1.0, 0.0, 0.0]), white, white)], m, sh));
+        }
+    }
     cases
 }
 
+/// Each reflection model on the same cases, so each gets its own worst error.
 #[test]
 fn shade_is_within_its_bound() {
-    check("shade", CASES, shade_strategy(), &shade_adversarial(), |c, p| match p {
-        Precision::F64 => shade_case::<DVec3>(c),
-        Precision::F32 => shade_case::<Vec3>(c),
-    });
+    for model in ReflectionModel::ALL {
+        check(&format!("shade {model}"), CASES, shade_strategy(), &shade_adversarial(), |c, p| match p {
+            Precision::F64 => shade_case::<DVec3>(c, model),
+            Precision::F32 => shade_case::<Vec3>(c, model),
+        });
+    }
 }
 
-/// The oracle's own accuracy: √a squares back to a, and xⁿ for a dyadic n = k/2^m raised to 2^m by
-/// repeated squaring gives x^k by `powi`, both to ~2⁻¹⁰⁰ — far below the f64 ulps measured above
-/// (2⁻⁵²), so every error reported is the instantiation's.
+/// The oracle's own accuracy: √a squares back to a, a quotient multiplies back to its dividend, and xⁿ
+/// for a dyadic n = k/2^m raised to 2^m by repeated squaring gives x^k by `powi`, all to ~2⁻¹⁰⁰ — far
+/// below the f64 ulps measured above (2⁻⁵²), so every error reported is the instantiation's.
 #[test]
 fn the_double_double_oracle_is_accurate_enough() {
+    // twofloat's own quotient here is 1/b rounded to f64 (see `div`).
+    let b = Dd::from(1.4507730601339013);
+    assert!((div(Dd::from(1.0), b) * b - Dd::from(1.0)).abs().hi() < 1e-30);
     let mut runner = TestRunner::deterministic();
     runner
         .run(&(1e-30..1e30f64, 0.7..1.0f64, 1u32..1000, 0u32..12), |(a, x, k, m)| {
             let s = Dd::from(a).sqrt();
             prop_assert!(((s * s - Dd::from(a)) / Dd::from(a)).abs().hi() < 1e-30);
+            // s has a non-zero low word: a double-double divisor.
+            let q = div(Dd::from(x), s);
+            prop_assert!(((q * s - Dd::from(x)) / Dd::from(x)).abs().hi() < 1e-30);
             let n = f64::from(k) / f64::from(1u32 << m);
             prop_assume!(n >= 1.0);
             let mut p = pow(Dd::from(x), n);
@@ -904,8 +1058,16 @@ fn heavy_every_function_is_within_its_bound() {
         Precision::F64 => phong_case::<DVec3>(c),
         Precision::F32 => phong_case::<Vec3>(c),
     });
-    check("shade", n, shade_strategy(), &[], |c, p| match p {
-        Precision::F64 => shade_case::<DVec3>(c),
-        Precision::F32 => shade_case::<Vec3>(c),
+    let strategy =
+        (colour(), colour(), blinn_geometry(), shininess()).prop_map(|(cl, cm, (n, l, e), sh)| (cl, cm, n, l, e, sh));
+    check("blinn_phong", n, strategy, &[], |c, p| match p {
+        Precision::F64 => blinn_case::<DVec3>(c),
+        Precision::F32 => blinn_case::<Vec3>(c),
     });
+    for model in ReflectionModel::ALL {
+        check(&format!("shade {model}"), n, shade_strategy(), &[], |c, p| match p {
+            Precision::F64 => shade_case::<DVec3>(c, model),
+            Precision::F32 => shade_case::<Vec3>(c, model),
+        });
+    }
 }

@@ -68,7 +68,7 @@ proptest! {
             Light { source: LightSource::Directional { direction: dir }, diffuse: c, specular: c },
         ];
         let material = Material { ambient: c, diffuse: c, specular: c, shininess };
-        let out = shade(p, n, c, &lights, &material, Terms::ALL);
+        let out = shade(p, n, c, &lights, &material, lighting::ReflectionModel::Phong, Terms::ALL);
         prop_assert!(out.is_finite(), "{out}");
         let f = |v: DVec3| v.as_vec3();
         let lights32 = [
@@ -76,7 +76,7 @@ proptest! {
             Light { source: LightSource::Directional { direction: f(dir) }, diffuse: f(c), specular: f(c) },
         ];
         let material32 = Material { ambient: f(c), diffuse: f(c), specular: f(c), shininess: shininess as f32 };
-        let out32 = shade(f(p), f(n), f(c), &lights32, &material32, Terms::ALL);
+        let out32 = shade(f(p), f(n), f(c), &lights32, &material32, lighting::ReflectionModel::Phong, Terms::ALL);
         prop_assert!(out32.is_finite(), "{out32}");
         // f32 and f64 agree to f32 rounding of the inputs (a few ulps, amplified by the exponent).
         prop_assert!((out32.as_dvec3() - out).abs().max_element() < 1e-3, "{out32} vs {out}");

@@ -124,8 +124,13 @@ hint-term = no known mistake explains the images; the { $term } term looks scale
 hint-term-advice = { $term ->
     [ambient] check the ambient term C_a * I_a (material.ambient times lighting.ambient)
     [diffuse] check the Lambert term C_m,d * C_l,d * max(n·l, 0): the normal, the light vector l and the colours
-   *[specular] check the Phong specular term C_m,s * C_l,s * max(r·e, 0)^n with r = 2(n·l)n − l, e = normalize(−p)
+   *[specular] { $reflection ->
+        [blinn-phong] check Blinn's specular term C_m,s * C_l,s * max(n·h, 0)^n with h = normalize(l + e), e = normalize(−p)
+       *[other] check the Phong specular term C_m,s * C_l,s * max(r·e, 0)^n with r = 2(n·l)n − l, e = normalize(−p)
+    }
   }
+hint-term-extra = no known mistake explains the images; they hold a { $term } term (×{ $factor } of the contract's) that the { $reflection } model does not have
+hint-term-extra-advice = the assignment's model has no { $term } term: remove it from your colour equation
 hint-unexplained = no known mistake explains the images; the error is largest on the { $region }
 hint-unexplained-advice = compare your colour equation with the contract's term by term, on the scene { $scene }
 region-lit-side = lit side

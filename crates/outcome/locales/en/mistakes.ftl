@@ -23,6 +23,13 @@ mistake-eye-vector-sign-hint = in eye space the camera sits at the origin, so th
 mistake-blinn-half-vector-name = Blinn's half vector used instead of the reflection vector R
 mistake-blinn-half-vector-hint = the lecture's Phong specular term is max(R·E, 0)ⁿ with R = 2(L·N)N − L; (N·H)ⁿ with H = normalize(L + E) is the Blinn-Phong model, whose highlight is wider
 
+## The reflection model: another model's specular term
+
+mistake-specular-in-lambert-name = a specular highlight in a Lambert assignment
+mistake-specular-in-lambert-hint = the Lambert model is ambient + diffuse only: colour = C_a·I_a + Σ att·C_d·I_d·max(N·L, 0); a matte surface has no highlight, so remove the specular term (and its pow)
+mistake-phong-for-blinn-name = Phong's reflection vector R used instead of Blinn's half vector H
+mistake-phong-for-blinn-hint = the assignment is Blinn-Phong: the specular term is max(N·H, 0)ⁿ with H = normalize(L + E), the direction halfway between the light and the eye; max(R·E, 0)ⁿ is Phong's, whose highlight is narrower
+
 ## Clamping and guards
 
 mistake-specular-unclamped-name = specular cosine not clamped: pow(r·e, n) without max(r·e, 0)

@@ -8,6 +8,7 @@ label-scenes-passed = Scenes passed
 label-file = File
 label-expected-model = Expected model
 label-judged-model = Judged as
+label-reflection = Reflection model
 label-adapter = Adapter
 label-language = Language
 label-skipped = Scenes not graded

@@ -147,8 +147,23 @@ hint-term = nenhum erro conhecido explica as imagens; a componente { $term ->
 hint-term-advice = { $term ->
     [ambient] confira a componente ambiente C_a * I_a (material.ambient vezes lighting.ambient)
     [diffuse] confira a reflexão difusa de Lambert C_m,d * C_l,d * max(n·l, 0): o vetor normal, o vetor da luz l e as cores
-   *[specular] confira a componente especular de Phong C_m,s * C_l,s * max(r·e, 0)^n com r = 2(n·l)n − l, e = normalize(−p)
+   *[specular] { $reflection ->
+        [blinn-phong] confira a componente especular de Blinn C_m,s * C_l,s * max(n·h, 0)^n com h = normalize(l + e), e = normalize(−p)
+       *[other] confira a componente especular de Phong C_m,s * C_l,s * max(r·e, 0)^n com r = 2(n·l)n − l, e = normalize(−p)
+    }
   }
+hint-term-extra = nenhum erro conhecido explica as imagens; elas têm uma componente { $term ->
+    [ambient] ambiente
+    [diffuse] difusa
+    [specular] especular
+   *[other] { $term }
+  } (×{ $factor } da do contrato) que o modelo { $reflection } não tem
+hint-term-extra-advice = o modelo do exercício não tem a componente { $term ->
+    [ambient] ambiente
+    [diffuse] difusa
+    [specular] especular
+   *[other] { $term }
+  }: retire-a da sua equação da cor
 hint-unexplained = nenhum erro conhecido explica as imagens; o erro é maior nesta região: { $region }
 hint-unexplained-advice = compare sua equação da cor com a do contrato, termo a termo, na cena { $scene }
 region-lit-side = lado iluminado

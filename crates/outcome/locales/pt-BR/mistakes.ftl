@@ -23,6 +23,13 @@ mistake-eye-vector-sign-hint = no espaço do olho a câmera fica na origem, ent�
 mistake-blinn-half-vector-name = vetor intermediário H de Blinn usado em vez do vetor de reflexão R
 mistake-blinn-half-vector-hint = a componente especular de Phong da aula é max(R·E, 0)ⁿ com R = 2(L·N)N − L; (N·H)ⁿ com H = normalize(L + E) é o modelo de Blinn-Phong, cujo realce especular é mais largo
 
+## O modelo de reflexão: a componente especular de outro modelo
+
+mistake-specular-in-lambert-name = um realce especular num exercício de Lambert
+mistake-specular-in-lambert-hint = o modelo de Lambert é só ambiente + difusa: cor = C_a·I_a + Σ att·C_d·I_d·max(N·L, 0); uma superfície fosca não tem realce, então retire a componente especular (e o seu pow)
+mistake-phong-for-blinn-name = vetor de reflexão R de Phong usado em vez do vetor intermediário H de Blinn
+mistake-phong-for-blinn-hint = o exercício é de Blinn-Phong: a componente especular é max(N·H, 0)ⁿ com H = normalize(L + E), a direção a meio caminho entre a luz e o olho; max(R·E, 0)ⁿ é a de Phong, cujo realce é mais estreito
+
 ## Limites (max) e condições
 
 mistake-specular-unclamped-name = cosseno especular sem limite: pow(r·e, n) sem max(r·e, 0)

@@ -7,6 +7,7 @@ label-scenes-passed = Cenas aprovadas
 label-file = Arquivo
 label-expected-model = Sombreamento pedido
 label-judged-model = Avaliado como
+label-reflection = Modelo de reflexão
 label-adapter = Adaptador
 label-language = Linguagem
 label-skipped = Cenas não avaliadas

@@ -6,6 +6,7 @@ mod adversarial;
 mod common;
 mod mask;
 mod raster;
+mod reflection;
 mod shading;
 mod specialisation;
 mod threads;

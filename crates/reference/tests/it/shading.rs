@@ -197,7 +197,9 @@ fn both_models_match_a_ray_cast_through_the_pixel_centre() {
         specular: d3(u.material.specular),
         shininess: 20.0,
     };
-    let lit = |p: DVec3, n: DVec3| shade(p, n, d3(u.lighting.ambient), &lights, &material, Terms::ALL);
+    let lit = |p: DVec3, n: DVec3| {
+        shade(p, n, d3(u.lighting.ambient), &lights, &material, lighting::ReflectionModel::Phong, Terms::ALL)
+    };
     let vertex_colours = [0, 1, 2].map(|i| lit(eye[i], unit_normals[i]));
     let p00 = f64::from(u.transforms.projection[0][0]);
     let p11 = f64::from(u.transforms.projection[1][1]);

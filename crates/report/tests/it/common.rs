@@ -101,6 +101,7 @@ fn base(student: &str, status: Status) -> Graded {
         file: format!("submissions/{student}/phong.wgsl"),
         expected_model: Some("phong".to_string()),
         judged_model: Some("phong".to_string()),
+        reflection: "phong".to_string(),
         status,
         stage: Stage::Render,
         problems: Vec::new(),
