@@ -30,6 +30,16 @@ uniform vec4 uLightSpecular;      // C_l of the specular term
 // Graded on the scenes with one directional light (a scene without lights is drawn with this light
 // black); every other scene is listed as skipped, with the reason.
 
+// ---- Interfaces "book-point" and "book-point-object": one positional light, as in chapter 3 ----
+// uniform vec3 uLightPosition;   // book-point: eye space, the book's `vLightRay = vertex.xyz - uLightPosition`;
+//                                // book-point-object: object space, the book's
+//                                // `vec4 light = uMVMatrix * vec4(uLightPosition, 1.0)` (the grader sets M^-1 * p)
+// uniform vec4 uLightDiffuse;    // C_l of the diffuse term
+// uniform vec4 uLightSpecular;   // C_l of the specular term
+// No attenuation: the light is graded unattenuated (kc = 1, kl = kq = 0). Graded on the scenes with
+// one positional light, and those without lights. Both interfaces declare the same names, so the
+// grader never guesses which: the instructor names it (`shadecheck grade --interface book-point`).
+
 // ---- Interface "lights": up to four lights, directional or positional (instead of the book's three) ----
 // const int MAX_LIGHTS = 4;      // loops must be bounded by a constant (WebGL 1, GLSL ES 1.00 Appendix A):
 //                                // for (int i = 0; i < MAX_LIGHTS; i++) { if (i >= uNumLights) break; ... }
@@ -41,7 +51,14 @@ uniform vec4 uLightSpecular;      // C_l of the specular term
 // uniform vec3 uLightAttenuation[MAX_LIGHTS];  // (kc, kl, kq): positional lights are scaled by
 //                                              // 1 / (kc + kl*d + kq*d*d); directional ones by 1
 // Graded on the whole catalog. The interface is recognised from the declarations: any of these names
-// (or an array uLightDiffuse/uLightSpecular) makes it "lights", else it is "book".
+// (or an array uLightDiffuse/uLightSpecular) makes it "lights"; `vec3 uLightPosition` needs
+// --interface (above); else it is "book". --interface NAME always decides.
+
+// ---- What an interface leaves out ----
+// A colour your shaders declare in neither stage is graded as: uMaterialAmbient, uMaterialDiffuse,
+// uMaterialSpecular = 1; uLightDiffuse, uLightSpecular = white; uLightAmbient = none (I_a = 0). The
+// report names each one it applied. A one-light interface with no light colour declared cannot turn
+// its light off, so scenes without lights are then skipped.
 
 // ---- Output ----
 // Vertex stage: gl_Position = uPMatrix * (eye-space position). Fragment stage: gl_FragColor (GLSL ES 1.00)

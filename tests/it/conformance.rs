@@ -72,9 +72,20 @@ fn project_shaders_conform_on_every_adapter() {
     plan.artifacts = Some(artifacts().join("conform"));
     let report = plan.run(&adapters).expect("the reference renders the catalog and its goldens load");
     assert_eq!(report.results.len(), plan.rows_per_adapter() * adapters.len(), "one row per case, pair and adapter");
+    // The book's positional interfaces draw their light unattenuated (glsl::defaults): a scene set so
+    // differs from its golden, and is held to the live reference alone.
+    let substituted = |shader: &str| {
+        glsl::profile::INTERFACES
+            .iter()
+            .any(|p| !p.draws_attenuation() && shader.starts_with(&format!("shaders/glsl/{}/", p.name())))
+    };
+    assert!(report.results.iter().any(|r| substituted(&r.shader)), "the book-point answers are judged");
     assert!(
         // A render judged by another of the contract's readings is not: the golden records the project's.
-        report.results.iter().all(|r| r.golden.is_some() || r.reading.is_some() || !r.verdict.passed()),
+        report
+            .results
+            .iter()
+            .all(|r| { r.golden.is_some() || r.reading.is_some() || !r.verdict.passed() || substituted(&r.shader) }),
         "every case is held to its golden (run `cargo run --release -- bless`)"
     );
     print!("{}", report.table());
@@ -309,7 +320,7 @@ fn the_other_phong_readings_are_accepted() {
     }
 }
 
-/// The project's GLSL ES answers (both interfaces), translated into the contract, cover exactly the
+/// The project's GLSL ES answers (every interface), translated into the contract, cover exactly the
 /// pixels the WGSL answers cover, at the depths they have: the GL clip-space remap after the student's
 /// vertex stage (z' = (z + w) / 2 of the GL matrix D⁻¹·P) gives back the contract's coverage and
 /// occlusion. (That they conform, on every scene their interface can draw, is the plan's, above.)
@@ -318,11 +329,18 @@ fn glsl_model_answers_cover_what_the_wgsl_ones_cover() {
     let Some(adapters) = adapters() else { return };
     for adapter in &adapters {
         let gpu = gpu::Gpu::open(adapter).unwrap_or_else(|e| panic!("{adapter}: cannot open: {e}"));
-        for profile in [glsl::Profile::Book, glsl::Profile::Lights] {
+        for profile in glsl::profile::INTERFACES {
             let pair = ShaderPair::glsl(profile).unwrap_or_else(|e| panic!("{e}"));
             let cases: Vec<Expected> =
                 expected().iter().filter(|e| profile.expresses(&e.case.frame).is_ok()).cloned().collect();
-            assert_eq!(cases.len(), if profile == glsl::Profile::Book { 20 } else { 42 }, "{profile:?}");
+            // Book: 9 scenes with one directional light and ambient-only; book-point: 6 with one
+            // positional light and ambient-only; lights: all 21; each in both models.
+            let drawn = match profile {
+                glsl::Profile::Book => 20,
+                glsl::Profile::BookPoint | glsl::Profile::BookPointObject => 14,
+                glsl::Profile::Lights => 42,
+            };
+            assert_eq!(cases.len(), drawn, "{profile:?}");
             for e in &cases {
                 let (path, glsl_wgsl) = pair.for_model(e.case.model);
                 let (wgsl_path, wgsl) = shaders::model_answer(e.case.model);

@@ -25,6 +25,9 @@ struct Expectation {
     /// The assignment's reflection model (`grade --reflection`); Phong, the contract's, when absent.
     #[serde(default)]
     reflection: Option<String>,
+    /// The GLSL ES interface named (`grade --interface`); recognised from the declarations when absent.
+    #[serde(default)]
+    interface: Option<String>,
 }
 
 /// `(folder, file, contents)` of every example generated from a mistake.
@@ -199,9 +202,15 @@ fn grade_one(folder: &str, e: &Expectation, model: ShadingModel) -> Option<Strin
     let Some(reflection) = reflection else {
         return Some(format!("[{folder}]: no reflection model {:?}", e.reflection));
     };
+    let interface = match e.interface.as_deref().map(|n| glsl::Profile::from_name(n).ok_or(n)) {
+        None => None,
+        Some(Ok(p)) => Some(p),
+        Some(Err(n)) => return Some(format!("[{folder}]: no interface {n:?}")),
+    };
     let options = GradeOptions {
         expect: Some(model),
         reflection,
+        interface,
         only_scenes,
         // The verdicts and hints are what this test checks; writing every failing scene's images would
         // cost more than grading.

@@ -23,7 +23,12 @@ fn a_book_page_with_the_light_the_wrong_way_fails_with_the_hint() {
     let run = shadecheck(&["grade", page.to_str().unwrap(), "--expect", "phong"]);
     let out = text(&run);
     assert_eq!(run.status.code(), Some(1), "{out}");
-    assert!(out.contains("GLSL ES 1.00, book interface (one directional light): 10 of 21 scenes"), "{out}");
+    assert!(
+        out.contains(
+            "GLSL ES 1.00, book interface (one directional light), recognised from the declarations: 10 of 21 scenes"
+        ),
+        "{out}"
+    );
     assert!(out.contains("four-lights") && out.contains("SKIPPED  needs 4 lights; this interface has one"), "{out}");
     assert!(out.contains("directional light taken as pointing towards the light"), "{out}");
 }

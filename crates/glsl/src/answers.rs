@@ -1,5 +1,6 @@
-//! The project's GLSL ES model answers (`shaders/glsl/`), compiled in: both profiles, both models,
-//! written in the WebGL Beginner's Guide's conventions.
+//! The project's GLSL ES model answers (`shaders/glsl/`), compiled in: every interface, both models,
+//! written in the WebGL Beginner's Guide's conventions. Each declares every uniform of its interface,
+//! so the only substitution it is graded with is its interface's own ([`crate::defaults`]).
 
 use scene::ShadingModel;
 
@@ -17,7 +18,7 @@ pub struct Answer {
 }
 
 /// Every model answer.
-pub const ANSWERS: [Answer; 4] = [
+pub const ANSWERS: [Answer; 8] = [
     Answer {
         profile: Profile::Book,
         model: ShadingModel::Gouraud,
@@ -46,8 +47,35 @@ pub const ANSWERS: [Answer; 4] = [
         vertex: include_str!("../../../shaders/glsl/lights/phong.vert"),
         fragment: include_str!("../../../shaders/glsl/lights/phong.frag"),
     },
+    Answer {
+        profile: Profile::BookPoint,
+        model: ShadingModel::Gouraud,
+        name: "book-point/gouraud",
+        vertex: include_str!("../../../shaders/glsl/book-point/gouraud.vert"),
+        fragment: include_str!("../../../shaders/glsl/book-point/gouraud.frag"),
+    },
+    Answer {
+        profile: Profile::BookPoint,
+        model: ShadingModel::Phong,
+        name: "book-point/phong",
+        vertex: include_str!("../../../shaders/glsl/book-point/phong.vert"),
+        fragment: include_str!("../../../shaders/glsl/book-point/phong.frag"),
+    },
+    Answer {
+        profile: Profile::BookPointObject,
+        model: ShadingModel::Gouraud,
+        name: "book-point-object/gouraud",
+        vertex: include_str!("../../../shaders/glsl/book-point-object/gouraud.vert"),
+        fragment: include_str!("../../../shaders/glsl/book-point-object/gouraud.frag"),
+    },
+    Answer {
+        profile: Profile::BookPointObject,
+        model: ShadingModel::Phong,
+        name: "book-point-object/phong",
+        vertex: include_str!("../../../shaders/glsl/book-point-object/phong.vert"),
+        fragment: include_str!("../../../shaders/glsl/book-point-object/phong.frag"),
+    },
 ];
-
 /// The model answer of `profile` and `model`.
 pub fn answer(profile: Profile, model: ShadingModel) -> &'static Answer {
     ANSWERS.iter().find(|a| a.profile == profile && a.model == model).expect("every profile has both models")

@@ -1,15 +1,19 @@
 //! GLSL ES submissions, graded like WGSL ones: the shaders a WebGL course's students write, in the
 //! WebGL Beginner's Guide's names (Cantor & Jones, 2012, chapter 3), taken from a `.vert`/`.frag` pair
 //! or an HTML page's `<script type="x-shader/…">` elements, validated as a browser would (glslang under
-//! WebGL's limits), held to one of two profiles ([`Profile::Book`], [`Profile::Lights`]), lowered to
-//! GLSL 4.50 and through naga into one WGSL module of the student contract. Every diagnostic points at
-//! the student's file, line and column.
+//! WebGL's limits), held to one of its interfaces ([`Profile`]: the book's chapter 3 with a
+//! directional or a positional light, or the lights profile), lowered to GLSL 4.50 and through naga
+//! into one WGSL module of the student contract. What the interface leaves out (an undeclared colour,
+//! attenuation) is set by one rule ([`defaults`]) that the grader applies to every scene. Every
+//! diagnostic points at the student's file, line and column.
 //!
 //! The stages, in order: [`html::extract`] or [`pair`] → [`front_end`] (= [`es::validate`] →
-//! [`profile::recognise`] → [`lower::lower`] → [`translate::translate`]).
+//! [`profile::recognise`] → [`lower::lower`] → [`translate::translate`]), then
+//! [`defaults::substitutions`].
 
 pub mod answers;
 pub mod declarations;
+pub mod defaults;
 pub mod es;
 pub mod html;
 pub mod lower;
@@ -37,14 +41,26 @@ pub struct Translated {
     /// One WGSL module with `vs_main` and `fs_main` and the contract's bindings.
     pub wgsl: String,
     pub profile: Profile,
+    /// Whether the instructor named the profile (`--interface`), rather than the declarations.
+    pub named: bool,
+    /// What the grader sets because the interface leaves it out ([`defaults`]): apply to every scene.
+    pub substitutions: Vec<defaults::Substitution>,
     /// The versions of the vertex and fragment stages.
     pub versions: [&'static str; 2],
-    /// Remarks that do not reject the submission (`mediump` in the fragment stage), as problems.
+    /// Remarks that do not reject the submission (`mediump` in the fragment stage, each
+    /// substitution), as problems.
     pub notes: Vec<GlslProblem>,
 }
 
-/// Validates, checks and translates `sources`: every problem found, or the translation.
+/// Validates, checks and translates `sources` in the interface its declarations show: every problem
+/// found, or the translation.
 pub fn front_end(sources: &Sources) -> Result<Translated, Vec<GlslProblem>> {
+    front_end_as(sources, None)
+}
+
+/// [`front_end`] in the interface `named` (`None`: recognised from the declarations, where a bare
+/// `vec3 uLightPosition` is the [`profile::AMBIGUOUS`] problem).
+pub fn front_end_as(sources: &Sources, named: Option<Profile>) -> Result<Translated, Vec<GlslProblem>> {
     let g = [globals(&sources.vertex.text), globals(&sources.fragment.text)];
     let mut problems = Vec::new();
     let mut versions = [Version::Es100; 2];
@@ -79,7 +95,7 @@ pub fn front_end(sources: &Sources) -> Result<Translated, Vec<GlslProblem>> {
     if !problems.is_empty() {
         return Err(problems);
     }
-    let profile = profile::recognise(sources, [&g[0], &g[1]])?;
+    let profile = profile::recognise(sources, [&g[0], &g[1]], named)?;
     let version = versions[0];
     let varyings = lower::varying_locations(&g[0], version);
     let mut problems = Vec::new();
@@ -122,5 +138,15 @@ pub fn front_end(sources: &Sources) -> Result<Translated, Vec<GlslProblem>> {
     {
         notes.push(GlslProblem::new("mediump", sources.fragment.place(t.start)));
     }
-    Ok(Translated { wgsl, profile, versions: [versions[0].name(), versions[1].name()], notes })
+    let declared = g.iter().flat_map(|g| g.declarations.iter()).filter(|d| d.storage == Storage::Uniform);
+    let substitutions = defaults::substitutions(profile, declared.map(|d| d.name.as_str()));
+    notes.extend(substitutions.iter().map(|s| GlslProblem::whole(s.note_id(), sources.file())));
+    Ok(Translated {
+        wgsl,
+        profile,
+        named: named.is_some(),
+        substitutions,
+        versions: [versions[0].name(), versions[1].name()],
+        notes,
+    })
 }

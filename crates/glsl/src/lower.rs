@@ -128,8 +128,20 @@ fn fill_uniforms(globals: &Globals, profile: Profile) -> String {
             ("uShininess", _) => one("shadecheck_material.shininess".into()),
             // A scene without lights is the book's light, black (its direction only has to be a unit).
             ("uLightDirection", Profile::Book) => one(first_light("#.position.xyz", "vec3(0.0, 0.0, -1.0)")),
-            ("uLightDiffuse", Profile::Book) => one(first_light(&colour(ty, "#.diffuse"), &colour(ty, "vec3(0.0)"))),
-            ("uLightSpecular", Profile::Book) => one(first_light(&colour(ty, "#.specular"), &colour(ty, "vec3(0.0)"))),
+            // The light's position where the interface gives it: eye space as the contract holds it, or
+            // object space, M⁻¹·p, which the shader carries back with uMVMatrix. M is affine, [A | t], so
+            // M⁻¹·p = A⁻¹·(p − t) with A⁻¹ = Kᵀ: no `inverse` (GLSL 4.50 has one; naga does not).
+            ("uLightPosition", Profile::BookPoint) => one(first_light("#.position.xyz", "vec3(0.0)")),
+            ("uLightPosition", Profile::BookPointObject) => one(first_light(
+                "(transpose(shadecheck_transforms.normal_matrix) * (#.position.xyz - shadecheck_transforms.model_view[3].xyz))",
+                "vec3(0.0)",
+            )),
+            ("uLightDiffuse", Profile::Book | Profile::BookPoint | Profile::BookPointObject) => {
+                one(first_light(&colour(ty, "#.diffuse"), &colour(ty, "vec3(0.0)")))
+            }
+            ("uLightSpecular", Profile::Book | Profile::BookPoint | Profile::BookPointObject) => {
+                one(first_light(&colour(ty, "#.specular"), &colour(ty, "vec3(0.0)")))
+            }
             ("uNumLights", Profile::Lights) => one("int(shadecheck_lighting.count)".into()),
             ("uLightPosition", Profile::Lights) => each(&|i| format!("shadecheck_lighting.lights[{i}].position")),
             ("uLightDiffuse", Profile::Lights) => {

@@ -1,7 +1,11 @@
-//! The two interfaces a GLSL ES submission may follow, in the WebGL Beginner's Guide's names:
-//! **book** (chapter 3 exactly: one directional light, `uLightDirection`) and **lights** (the book's
-//! naming extended to the full model the catalog needs: up to four lights, directional or positional,
-//! with attenuation). The profile is recognised from the declarations; every name is then held to it.
+//! The interfaces a GLSL ES submission may follow, in the WebGL Beginner's Guide's names: chapter 3
+//! as the book writes it — **book** (one directional light, `uLightDirection`), **book-point** (one
+//! positional light, `uniform vec3 uLightPosition` in eye space) and **book-point-object** (the same
+//! name in object space, carried into eye space by `uMVMatrix` in the shader) — and **lights** (the
+//! book's naming extended to the full model the catalog needs: up to four lights, directional or
+//! positional, with attenuation). The interface is recognised from the declarations, or named by the
+//! instructor (`--interface`); every name is then held to it. The book's two positional interfaces
+//! declare the same names, so a bare `vec3 uLightPosition` is never guessed: it must be named.
 
 use serde::{Deserialize, Serialize};
 
@@ -20,7 +24,17 @@ pub enum Profile {
     /// travels; w = 1: positional at xyz), `uLightDiffuse[4]`, `uLightSpecular[4]`,
     /// `uLightAttenuation[4]` (kc, kl, kq), and one `uLightAmbient`.
     Lights,
+    /// One positional light: `uLightPosition` (vec3, eye space: the book's
+    /// `vLightRay = vertex.xyz - uLightPosition`), `uLightAmbient`, `uLightDiffuse`, `uLightSpecular`;
+    /// no attenuation.
+    BookPoint,
+    /// As [`Profile::BookPoint`], with `uLightPosition` in object space: the shader carries it into eye
+    /// space itself (`uMVMatrix * vec4(uLightPosition, 1.0)`), so the grader sets it to M⁻¹·p.
+    BookPointObject,
 }
+
+/// Every interface, in the order `--interface` lists them.
+pub const INTERFACES: [Profile; 4] = [Profile::Book, Profile::BookPoint, Profile::BookPointObject, Profile::Lights];
 
 /// The largest light count of the lights profile (its arrays' length).
 pub const MAX_LIGHTS: u32 = 4;
@@ -69,6 +83,18 @@ const BOOK: [Name; 3] = [
     name("uLightSpecular", COLOUR, "C_l of the specular term"),
 ];
 
+const BOOK_POINT: [Name; 3] = [
+    name("uLightPosition", &["vec3"], "the light's position, eye space"),
+    name("uLightDiffuse", COLOUR, "C_l of the diffuse term"),
+    name("uLightSpecular", COLOUR, "C_l of the specular term"),
+];
+
+const BOOK_POINT_OBJECT: [Name; 3] = [
+    name("uLightPosition", &["vec3"], "the light's position, object space (the shader multiplies it by uMVMatrix)"),
+    name("uLightDiffuse", COLOUR, "C_l of the diffuse term"),
+    name("uLightSpecular", COLOUR, "C_l of the specular term"),
+];
+
 const LIGHTS: [Name; 5] = [
     name("uNumLights", &["int"], "the lights in use, 0 to 4"),
     array("uLightPosition", &["vec4"], "eye space; w = 0: directional (xyz the way it travels), w = 1: positional"),
@@ -78,12 +104,26 @@ const LIGHTS: [Name; 5] = [
 ];
 
 impl Profile {
-    /// `book` or `lights`.
+    /// `book`, `book-point`, `book-point-object` or `lights`.
     pub fn name(self) -> &'static str {
         match self {
             Profile::Book => "book",
             Profile::Lights => "lights",
+            Profile::BookPoint => "book-point",
+            Profile::BookPointObject => "book-point-object",
         }
+    }
+
+    /// The interface named `name` ([`Profile::name`]).
+    pub fn from_name(name: &str) -> Option<Profile> {
+        INTERFACES.into_iter().find(|p| p.name() == name)
+    }
+
+    /// Whether a scene's attenuation reaches the shader: the lights interface passes it; the book's
+    /// directional one draws only lights that have none; the book's positional ones have no uniform for
+    /// it (see [`crate::defaults`]).
+    pub fn draws_attenuation(self) -> bool {
+        !matches!(self, Profile::BookPoint | Profile::BookPointObject)
     }
 
     /// Every uniform the profile defines.
@@ -91,6 +131,8 @@ impl Profile {
         let own: &'static [Name] = match self {
             Profile::Book => &BOOK,
             Profile::Lights => &LIGHTS,
+            Profile::BookPoint => &BOOK_POINT,
+            Profile::BookPointObject => &BOOK_POINT_OBJECT,
         };
         COMMON.iter().chain(own)
     }
@@ -100,18 +142,46 @@ impl Profile {
         self.uniforms().find(|n| n.name == name)
     }
 
-    /// Whether a scene can be drawn through this interface: the book's has one directional light (a
-    /// scene without lights is drawn with that light black); the lights profile takes every scene.
+    /// Whether a scene can be drawn through this interface: the book's have one light, directional or
+    /// positional (a scene without lights is drawn with that light black); the lights profile takes
+    /// every scene.
     pub fn expresses(self, frame: &scene::Frame) -> Result<(), Unexpressible> {
         let lighting = &frame.uniforms.lighting;
+        let positional = lighting.count == 1 && lighting.lights[0].position[3] != 0.0;
+        let directional = lighting.count == 1 && lighting.lights[0].position[3] == 0.0;
         match self {
             Profile::Lights => Ok(()),
-            Profile::Book if lighting.count > 1 => Err(Unexpressible::Lights(lighting.count)),
-            Profile::Book if lighting.count == 1 && lighting.lights[0].position[3] != 0.0 => {
-                Err(Unexpressible::Positional)
-            }
-            Profile::Book => Ok(()),
+            _ if lighting.count > 1 => Err(Unexpressible::Lights(lighting.count)),
+            Profile::Book if positional => Err(Unexpressible::Positional),
+            Profile::BookPoint | Profile::BookPointObject if directional => Err(Unexpressible::Directional),
+            _ => Ok(()),
         }
+    }
+
+    /// [`Profile::expresses`] for a submission graded with `substitutions` ([`crate::defaults`]) in
+    /// reflection model `reflection`: a one-light interface turns its light off on a scene without
+    /// lights by its colours, so a submission that does not declare a light colour its colour
+    /// equation uses (the specular one only where the model has a specular term) cannot draw such a
+    /// scene.
+    pub fn expresses_with(
+        self,
+        frame: &scene::Frame,
+        substitutions: &[crate::defaults::Substitution],
+        reflection: scene::ReflectionModel,
+    ) -> Result<(), Unexpressible> {
+        use crate::defaults::Substitution;
+        self.expresses(frame)?;
+        let unlit = frame.uniforms.lighting.count == 0;
+        let specular = reflection != scene::ReflectionModel::Lambert;
+        let colour_missing = substitutions.iter().any(|s| match s {
+            Substitution::LightDiffuse => true,
+            Substitution::LightSpecular => specular,
+            _ => false,
+        });
+        if self != Profile::Lights && unlit && colour_missing {
+            return Err(Unexpressible::Unlit);
+        }
+        Ok(())
     }
 }
 
@@ -120,22 +190,50 @@ impl Profile {
 pub enum Unexpressible {
     /// The scene has this many lights; the book's interface has one.
     Lights(u32),
-    /// The scene's light is positional; the book's is directional.
+    /// The scene's light is positional; the interface's is directional.
     Positional,
+    /// The scene's light is directional; the interface's is positional.
+    Directional,
+    /// The scene has no light, and the interface's one light cannot be turned off (no light colour
+    /// is declared).
+    Unlit,
 }
+
+/// The id of the problem that says an interface cannot be recognised without being named.
+pub const AMBIGUOUS: &str = "interface-ambiguous";
 
 /// The uniforms `globals` declares that only the lights profile has (its arrays, `uNumLights`).
 fn lights_only(globals: &Globals) -> bool {
     globals.declarations.iter().any(|d| {
         d.storage == Storage::Uniform
-            && (matches!(d.name.as_str(), "uNumLights" | "uLightPosition" | "uLightAttenuation") || d.array.is_some())
+            && (matches!(d.name.as_str(), "uNumLights" | "uLightAttenuation")
+                || d.array.is_some()
+                || (d.name == "uLightPosition" && !is_book_point(d)))
     })
 }
 
-/// The profile the two stages follow — the lights profile when either declares one of its own names,
-/// else the book's — or every declaration that fits neither.
-pub fn recognise(sources: &Sources, globals: [&Globals; 2]) -> Result<Profile, Vec<GlslProblem>> {
-    let profile = if globals.iter().any(|g| lights_only(g)) { Profile::Lights } else { Profile::Book };
+/// Whether `d` is the book's positional light, `uniform vec3 uLightPosition` (one, no array).
+fn is_book_point(d: &crate::declarations::Declaration) -> bool {
+    d.storage == Storage::Uniform && d.name == "uLightPosition" && d.array.is_none() && d.base_type == "vec3"
+}
+
+/// The profile the two stages follow — `named` when the instructor names it; else the lights profile
+/// when either stage declares one of its own names, the book's otherwise — or every declaration that
+/// fits it. The book's positional light (`vec3 uLightPosition`) is in eye or object space by how the
+/// shader uses it, so it is never guessed: without `named` it is the [`AMBIGUOUS`] problem.
+pub fn recognise(
+    sources: &Sources,
+    globals: [&Globals; 2],
+    named: Option<Profile>,
+) -> Result<Profile, Vec<GlslProblem>> {
+    let profile = match named {
+        Some(p) => p,
+        None if globals.iter().any(|g| lights_only(g)) => Profile::Lights,
+        None if globals.iter().any(|g| g.declarations.iter().any(is_book_point)) => {
+            return Err(vec![GlslProblem::whole(AMBIGUOUS, sources.file()).arg("name", "uLightPosition")]);
+        }
+        None => Profile::Book,
+    };
     let mut problems = Vec::new();
     for (stage, g) in [Stage::Vertex, Stage::Fragment].into_iter().zip(globals) {
         let source = sources.stage(stage);

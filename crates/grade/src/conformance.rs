@@ -114,7 +114,7 @@ impl ShaderPair {
     pub fn glsl(profile: glsl::Profile) -> Result<Self, String> {
         let translate = |model| {
             let answer = glsl::answers::answer(profile, model);
-            let translated = glsl::front_end(&answer.sources())
+            let translated = glsl::front_end_as(&answer.sources(), Some(profile))
                 .map_err(|problems| format!("shaders/glsl/{} does not translate: {problems:?}", answer.name))?;
             Ok::<_, String>((format!("shaders/glsl/{}.vert", answer.name), translated.wgsl))
         };

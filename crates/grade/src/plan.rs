@@ -23,7 +23,8 @@ pub struct Plan {
     pub golden: Option<PathBuf>,
     /// The WGSL pair judged on every case.
     pub shaders: ShaderPair,
-    /// The GLSL ES pairs judged beside it, each on the cases its interface can draw.
+    /// The GLSL ES pairs judged beside it, each on the cases its interface can draw, set as its
+    /// interface's rule for what it leaves out says ([`glsl::defaults`]).
     pub glsl: Vec<(glsl::Profile, ShaderPair)>,
     /// Where failures leave their images (`None`: none written).
     pub artifacts: Option<PathBuf>,
@@ -34,7 +35,7 @@ pub struct Plan {
 }
 
 impl Plan {
-    /// The project's own answers over `cases`: the WGSL pair and the GLSL ES answers of both interfaces,
+    /// The project's own answers over `cases`: the WGSL pair and the GLSL ES answers of every interface,
     /// held to the goldens in `golden`, FLIP for failures only, no images, the devices' default draw limit.
     pub fn project(cases: Vec<Case>, golden: Option<PathBuf>) -> Result<Self, String> {
         Plan::project_in(cases, golden, ReflectionModel::Phong)
@@ -44,8 +45,7 @@ impl Plan {
     /// ([`shaders::model_answer_in`]); the GLSL ES answers are written in the contract's Phong
     /// reflection only, so another model runs the WGSL pair alone.
     pub fn project_in(cases: Vec<Case>, golden: Option<PathBuf>, reflection: ReflectionModel) -> Result<Self, String> {
-        let profiles =
-            if reflection == ReflectionModel::Phong { &[glsl::Profile::Book, glsl::Profile::Lights][..] } else { &[] };
+        let profiles = if reflection == ReflectionModel::Phong { &glsl::profile::INTERFACES[..] } else { &[] };
         let glsl = profiles.iter().map(|&p| Ok((p, ShaderPair::glsl(p)?))).collect::<Result<_, String>>()?;
         Ok(Plan {
             cases,
@@ -83,17 +83,32 @@ impl Plan {
         let mut report = ConformanceReport::default();
         for case in &self.cases {
             let expected = Expected::prepare(vec![case.clone()], self.golden.as_deref(), self.reflection)?;
-            let through = std::iter::once(&self.shaders)
-                .chain(self.glsl.iter().filter(|(p, _)| p.expresses(&case.frame).is_ok()).map(|(_, s)| s));
-            for pair in through {
+            let mut through = vec![(&self.shaders, expected)];
+            for (profile, pair) in self.glsl.iter().filter(|(p, _)| p.expresses(&case.frame).is_ok()) {
+                match interface_case(*profile, case) {
+                    None => through.push((pair, through[0].1.clone())),
+                    // The golden holds the scene as written: this case is held to the live reference.
+                    Some(set) => through.push((pair, Expected::prepare(vec![set], None, self.reflection)?)),
+                }
+            }
+            for (pair, expected) in &through {
                 for (adapter, device) in &devices {
                     report.results.extend(match device {
-                        Ok(g) => conform(&expected, g, pair, self.artifacts.as_deref(), self.perceptual),
-                        Err(e) => unopened(&expected, adapter, e),
+                        Ok(g) => conform(expected, g, pair, self.artifacts.as_deref(), self.perceptual),
+                        Err(e) => unopened(expected, adapter, e),
                     });
                 }
             }
         }
         Ok(report)
     }
+}
+
+/// `case` as a GLSL answer of `profile` is graded on it: with the substitutions of its interface (the
+/// answers declare every uniform of theirs, so only the interface's own apply), or `None` when they
+/// change nothing.
+fn interface_case(profile: glsl::Profile, case: &Case) -> Option<Case> {
+    let all = profile.uniforms().map(|n| n.name);
+    let frame = glsl::defaults::apply(&glsl::defaults::substitutions(profile, all), &case.frame);
+    (frame != case.frame).then(|| Case { frame, ..case.clone() })
 }

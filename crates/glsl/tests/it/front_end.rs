@@ -72,8 +72,18 @@ fn webgl2_with_layout_locations_and_an_ambient_only_shader_translate() {
              void main() { gl_FragColor = uLightAmbient * uMaterialAmbient; }\n";
     let t = translates(&pair(v, f));
     assert_eq!(t.profile, Profile::Book);
-    // `mediump` is noted at its place, not rejected.
-    assert_eq!(t.notes.len(), 1);
+    // `mediump` is noted at its place, not rejected; then what the interface leaves out.
+    let ids: Vec<&str> = t.notes.iter().map(|n| n.id.as_str()).collect();
+    assert_eq!(
+        ids,
+        [
+            "mediump",
+            "default-material-diffuse",
+            "default-material-specular",
+            "default-light-diffuse",
+            "default-light-specular"
+        ]
+    );
     let at = t.notes[0].at.as_ref().unwrap();
     assert_eq!((t.notes[0].id.as_str(), at.line, at.column), ("mediump", 1, 11));
 }

@@ -3,5 +3,6 @@
 //! built and linked instead of one per file).
 
 mod front_end;
+mod interfaces;
 mod model_answers;
 mod places;

@@ -2,7 +2,8 @@
 
 use std::path::Path;
 
-use glsl::{front_end, Profile, Sources, Stage, StageSource};
+use glsl::defaults::Substitution;
+use glsl::{front_end_as, Profile, Sources, Stage, StageSource};
 
 fn pair(dir: &str, model: &str) -> Sources {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shaders/glsl").join(dir);
@@ -15,11 +16,17 @@ fn pair(dir: &str, model: &str) -> Sources {
 
 #[test]
 fn every_model_answer_translates_into_the_contract() {
-    for (dir, profile) in [("book", Profile::Book), ("lights", Profile::Lights)] {
+    for profile in glsl::profile::INTERFACES {
+        let dir = profile.name();
         for model in ["gouraud", "phong"] {
             let sources = pair(dir, model);
-            let translated = front_end(&sources).unwrap_or_else(|p| panic!("{dir}/{model}: {p:#?}"));
+            // The book's positional interfaces are never recognised: they must be named.
+            let named = matches!(profile, Profile::BookPoint | Profile::BookPointObject).then_some(profile);
+            let translated = front_end_as(&sources, named).unwrap_or_else(|p| panic!("{dir}/{model}: {p:#?}"));
             assert_eq!(translated.profile, profile, "{dir}/{model}");
+            // Each declares every uniform of its interface: graded with its interface's own rule only.
+            let own: &[_] = if profile.draws_attenuation() { &[] } else { &[Substitution::Attenuation] };
+            assert_eq!(translated.substitutions, own, "{dir}/{model}");
             let validated = shaders::validate(&translated.wgsl, "translated.wgsl")
                 .unwrap_or_else(|e| panic!("{dir}/{model}: {e}\n{}", translated.wgsl));
             let problems = shaders::check_interface(&shaders::interface(&validated.module));
@@ -40,12 +47,11 @@ fn the_glsl_contract_names_exactly_the_profiles_uniforms() {
         let mut words = rest.split_whitespace();
         let (ty, name) = (words.next().unwrap(), words.next().unwrap());
         let name = name.trim_end_matches(';').split('[').next().unwrap();
-        let in_some =
-            [Profile::Book, Profile::Lights].iter().any(|p| p.uniform(name).is_some_and(|n| n.types.contains(&ty)));
+        let in_some = glsl::profile::INTERFACES.iter().any(|p| p.uniform(name).is_some_and(|n| n.types.contains(&ty)));
         assert!(in_some, "contract.glsl declares `{ty} {name}`, which no profile accepts");
         named.insert(name.to_string());
     }
-    for p in [Profile::Book, Profile::Lights] {
+    for p in glsl::profile::INTERFACES {
         for n in p.uniforms() {
             assert!(named.contains(n.name), "contract.glsl does not document {} of the {} profile", n.name, p.name());
         }

@@ -31,6 +31,9 @@ pub struct Job {
     /// The reflection model the assignment names (which terms the colour equation sums).
     #[serde(default)]
     pub reflection: ReflectionModel,
+    /// The GLSL ES interface the instructor names (`None`: recognised from the declarations).
+    #[serde(default)]
+    pub interface: Option<glsl::Profile>,
     pub scenes: SceneSource,
     /// Only scenes whose name is listed (all when empty).
     pub only_scenes: Vec<String>,
@@ -135,10 +138,18 @@ pub fn run(job: &Job, emit: &mut dyn FnMut(Event)) {
     let started = Instant::now();
     let translated = match &job.glsl {
         None => None,
-        Some(sources) => match glsl::front_end(sources) {
+        Some(sources) => match glsl::front_end_as(sources, job.interface) {
             Ok(t) => {
                 trace("glsl validated and translated", started);
                 Some(t)
+            }
+            // Which interface the shaders follow is the instructor's to say, not the student's fault.
+            Err(problems) if problems.iter().any(|p| p.id == glsl::profile::AMBIGUOUS) => {
+                let ambiguous = problems.iter().find(|p| p.id == glsl::profile::AMBIGUOUS).expect("found");
+                let what = super::read_glsl::problem(ambiguous, job.lang).message.text;
+                emit(Event::ToolError { what });
+                emit(Event::Done);
+                return;
             }
             Err(problems) => {
                 let problems = problems.iter().map(|p| super::read_glsl::problem(p, job.lang)).collect();
@@ -190,7 +201,7 @@ fn render_and_judge(
         scenes.retain(|s| job.only_scenes.contains(&s.name));
     }
     if let Some(t) = translated {
-        emit(glsl_event(t, &mut scenes, job.lang));
+        emit(glsl_event(t, &mut scenes, job.reflection, job.lang));
     }
     if scenes.is_empty() {
         return Err("no scene to grade on (the catalog is empty, or --scenes names no scene of it)".into());
@@ -292,17 +303,29 @@ fn render_and_judge(
 }
 
 /// The GLSL event of `translated`: its language, notes, and the scenes its interface cannot draw,
-/// which are taken out of `scenes`.
-fn glsl_event(translated: &glsl::Translated, scenes: &mut Vec<super::scenes::GradeScene>, lang: crate::Lang) -> Event {
+/// which are taken out of `scenes`. Every scene kept is set as the interface's rule for what it leaves
+/// out says ([`glsl::defaults`]), so the reference, the render and the hints all see one lighting.
+fn glsl_event(
+    translated: &glsl::Translated,
+    scenes: &mut Vec<super::scenes::GradeScene>,
+    reflection: ReflectionModel,
+    lang: crate::Lang,
+) -> Event {
+    use glsl::profile::Unexpressible;
     use outcome::message::Message;
     let total = scenes.len();
     let mut skipped = Vec::new();
-    scenes.retain(|s| match translated.profile.expresses(&s.frame) {
-        Ok(()) => true,
+    scenes.retain_mut(|s| match translated.profile.expresses_with(&s.frame, &translated.substitutions, reflection) {
+        Ok(()) => {
+            s.frame = glsl::defaults::apply(&translated.substitutions, &s.frame);
+            true
+        }
         Err(why) => {
             let reason = match why {
-                glsl::profile::Unexpressible::Lights(n) => Message::new("glsl-skip-lights").arg("count", n),
-                glsl::profile::Unexpressible::Positional => Message::new("glsl-skip-positional"),
+                Unexpressible::Lights(n) => Message::new("glsl-skip-lights").arg("count", n),
+                Unexpressible::Positional => Message::new("glsl-skip-positional"),
+                Unexpressible::Directional => Message::new("glsl-skip-directional"),
+                Unexpressible::Unlit => Message::new("glsl-skip-unlit"),
             };
             skipped.push(Skipped { scene: s.name.clone(), reason: Text::new(reason, lang) });
             false
@@ -311,6 +334,7 @@ fn glsl_event(translated: &glsl::Translated, scenes: &mut Vec<super::scenes::Gra
     let language = Message::new("glsl-language")
         .arg("version", translated.versions[0])
         .arg("profile", translated.profile.name())
+        .arg("named", if translated.named { "yes" } else { "no" })
         .arg("graded", scenes.len())
         .arg("total", total);
     let notes = translated.notes.iter().map(|n| super::read_glsl::problem(n, lang)).collect();

@@ -59,6 +59,9 @@ pub struct GradeOptions {
     /// The reflection model the assignment names: which terms the colour equation sums (the contract's
     /// Phong by default).
     pub reflection: scene::ReflectionModel,
+    /// The GLSL ES interface of the starter code (`None`: recognised from each submission's
+    /// declarations; the book's positional interfaces must be named).
+    pub interface: Option<glsl::Profile>,
     pub scenes: SceneSource,
     pub only_scenes: Vec<String>,
     pub adapter: Option<String>,
@@ -83,6 +86,7 @@ impl GradeOptions {
         GradeOptions {
             expect: None,
             reflection: scene::ReflectionModel::Phong,
+            interface: None,
             scenes: SceneSource::Builtin,
             only_scenes: Vec::new(),
             adapter: None,
@@ -196,6 +200,7 @@ pub fn grade_source(header: &Header, submission: Submission, options: &GradeOpti
         glsl: submission.glsl,
         expect: options.expect,
         reflection: options.reflection,
+        interface: options.interface,
         scenes: options.scenes.clone(),
         only_scenes: options.only_scenes.clone(),
         adapter: options.adapter.clone(),

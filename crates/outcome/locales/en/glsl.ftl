@@ -67,8 +67,23 @@ glsl-translate-internal = { $file }: the grader failed to translate the { $stage
 glsl-mediump = { $file }:{ $line }:{ $column }: note: `mediump` is 32-bit here, but on many phones it is 16-bit, and a sharp highlight shows bands; use `precision highp float;` in fragment shaders that light
 glsl-language = { $version }, { $profile ->
     [book] book interface (one directional light)
+    [book-point] book-point interface (one positional light, eye space)
+    [book-point-object] book-point-object interface (one positional light, object space)
    *[other] lights interface (up to four lights)
+  }, { $named ->
+    [yes] as --interface names it
+   *[other] recognised from the declarations
   }: { $graded } of { $total } scenes can be drawn through it
 glsl-skip-lights = needs { $count } lights; this interface has one
 glsl-skip-positional = needs a positional light; this interface has one directional light
+glsl-skip-directional = needs a directional light; this interface has one positional light
+glsl-skip-unlit = has no light, and your shaders declare no light colour that could turn this interface's one light off
+glsl-interface-ambiguous = { $file }: `uniform vec3 { $name };` is the book's positional light, but the book writes it two ways, and the declarations do not say which: in eye space (`vertex.xyz - uLightPosition`) or in object space (`uMVMatrix * vec4(uLightPosition, 1.0)`); the grader does not guess: grade with --interface book-point (eye space) or --interface book-point-object (object space)
+glsl-default-material-ambient = { $file }: note: your shaders declare no `uMaterialAmbient`: graded with C_a = 1 (the ambient term is I_a alone)
+glsl-default-material-diffuse = { $file }: note: your shaders declare no `uMaterialDiffuse`: graded with a diffuse material colour of 1
+glsl-default-material-specular = { $file }: note: your shaders declare no `uMaterialSpecular`: graded with a specular material colour of 1
+glsl-default-light-ambient = { $file }: note: your shaders declare no `uLightAmbient`: graded with no ambient light (I_a = 0)
+glsl-default-light-diffuse = { $file }: note: your shaders declare no `uLightDiffuse`: graded with a white light in the diffuse term
+glsl-default-light-specular = { $file }: note: your shaders declare no `uLightSpecular`: graded with a white light in the specular term
+glsl-default-attenuation = { $file }: note: this interface has no attenuation: its positional light is graded unattenuated (kc = 1, kl = kq = 0)
 glsl-translation-too-large = { $file }: your shader becomes { $bytes } bytes of WGSL, more than the { $limit } the grader checks; make it shorter (a loop instead of copies of the same lines, a function for what repeats)

@@ -67,8 +67,23 @@ glsl-translate-internal = { $file }: o avaliador falhou ao traduzir o shader de 
 glsl-mediump = { $file }:{ $line }:{ $column }: observação: `mediump` tem 32 bits aqui, mas em muitos celulares tem 16, e um brilho especular concentrado aparece em faixas; use `precision highp float;` em shaders de fragmento que iluminam
 glsl-language = { $version }, { $profile ->
     [book] interface do livro (uma luz direcional)
+    [book-point] interface book-point (uma luz pontual, espaço do olho)
+    [book-point-object] interface book-point-object (uma luz pontual, espaço do objeto)
    *[other] interface lights (até quatro luzes)
+  }, { $named ->
+    [yes] como --interface a nomeia
+   *[other] reconhecida pelas declarações
   }: { $graded } de { $total } cenas podem ser desenhadas por ela
 glsl-skip-lights = precisa de { $count } luzes; esta interface tem uma
 glsl-skip-positional = precisa de uma luz pontual; esta interface tem uma luz direcional
+glsl-skip-directional = precisa de uma luz direcional; esta interface tem uma luz pontual
+glsl-skip-unlit = não tem luz, e seus shaders não declaram cor de luz que pudesse apagar a única luz desta interface
+glsl-interface-ambiguous = { $file }: `uniform vec3 { $name };` é a luz pontual do livro, mas o livro a escreve de dois jeitos e as declarações não dizem qual: no espaço do olho (`vertex.xyz - uLightPosition`) ou no espaço do objeto (`uMVMatrix * vec4(uLightPosition, 1.0)`); o avaliador não adivinha: avalie com --interface book-point (espaço do olho) ou --interface book-point-object (espaço do objeto)
+glsl-default-material-ambient = { $file }: observação: seus shaders não declaram `uMaterialAmbient`: avaliado com C_a = 1 (o termo ambiente é só I_a)
+glsl-default-material-diffuse = { $file }: observação: seus shaders não declaram `uMaterialDiffuse`: avaliado com cor difusa do material 1
+glsl-default-material-specular = { $file }: observação: seus shaders não declaram `uMaterialSpecular`: avaliado com cor especular do material 1
+glsl-default-light-ambient = { $file }: observação: seus shaders não declaram `uLightAmbient`: avaliado sem luz ambiente (I_a = 0)
+glsl-default-light-diffuse = { $file }: observação: seus shaders não declaram `uLightDiffuse`: avaliado com luz branca no termo difuso
+glsl-default-light-specular = { $file }: observação: seus shaders não declaram `uLightSpecular`: avaliado com luz branca no termo especular
+glsl-default-attenuation = { $file }: observação: esta interface não tem atenuação: sua luz pontual é avaliada sem atenuação (kc = 1, kl = kq = 0)
 glsl-translation-too-large = { $file }: seu shader vira { $bytes } bytes de WGSL, mais do que os { $limit } que o corretor verifica; deixe-o mais curto (um laço em vez de cópias das mesmas linhas, uma função para o que se repete)
