@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 use anyhow::{bail, Result};
+use grade::assignment::Assignment;
 use grade::grader::{self, GradeOptions, Isolation, Limits, Rubric, SceneSource};
 use grade::{Graded, Lang};
 
@@ -63,6 +64,11 @@ impl From<Interface> for glsl::Profile {
 pub(crate) struct GradeArgs {
     /// The submission: a .wgsl file, or a folder with one file or one folder per student.
     pub(crate) path: PathBuf,
+    /// The assignment, in one file (docs/GRADING.md): shading method, reflection model, GLSL ES
+    /// interface, scenes, rubric, language and hints. Not with the options it sets; --lang still
+    /// chooses the language of this run.
+    #[arg(long, conflicts_with_all = ["expect", "reflection", "interface", "scenes", "only", "rubric", "no_hints"])]
+    pub(crate) assignment: Option<PathBuf>,
     /// The shading model the submission must implement (omitted: the report says which it matches).
     #[arg(long, value_enum)]
     pub(crate) expect: Option<Model>,
@@ -182,13 +188,26 @@ fn options(args: &GradeArgs) -> Result<GradeOptions> {
         Some(path) => Rubric::load(path).map_err(anyhow::Error::msg)?,
         None => Rubric::default(),
     };
+    let assignment = args.assignment.as_deref().map(Assignment::load).transpose().map_err(anyhow::Error::msg)?;
     let limits = Limits { wall: Duration::from_secs_f64(args.timeout), memory_bytes: args.memory_mb << 20 };
-    let options = GradeOptions {
+    let reflection = assignment.as_ref().map_or(args.reflection.into(), |a| a.reflection);
+    let quick = || grade::quick::scenes_in(reflection);
+    let only_scenes = match &assignment {
+        Some(a) if args.quick && (a.scenes != SceneSource::Builtin || !a.only.is_empty()) => bail!(
+            "--quick grades the built-in catalog's quick subset, but {} names its own scenes: grade without --quick",
+            args.assignment.as_deref().unwrap_or(std::path::Path::new("")).display()
+        ),
+        Some(a) if !args.quick => a.only.clone(),
+        _ if args.quick => quick(),
+        _ => args.only.clone(),
+    };
+    let mut options = GradeOptions {
         expect: args.expect.map(Into::into),
-        reflection: args.reflection.into(),
+        reflection,
         interface: args.interface.map(Into::into),
+        assignment: None,
         scenes: args.scenes.clone().map_or(SceneSource::Builtin, SceneSource::Dir),
-        only_scenes: if args.quick { grade::quick::scenes_in(args.reflection.into()) } else { args.only.clone() },
+        only_scenes,
         adapter: args.adapter.clone(),
         images: Some(args.artifacts.clone()),
         all_images: false,
@@ -200,6 +219,17 @@ fn options(args: &GradeArgs) -> Result<GradeOptions> {
         max_bytes: args.max_bytes,
         isolation: if args.in_process { Isolation::InProcess } else { Isolation::Worker { exe, limits } },
     };
+    if let Some(a) = assignment {
+        options.expect = a.shading;
+        options.interface = a.interface;
+        options.assignment = Some(a.name);
+        options.scenes = a.scenes;
+        options.rubric = a.rubric;
+        options.hints = a.hints;
+        if args.lang.is_none() {
+            options.lang = a.lang.unwrap_or(options.lang);
+        }
+    }
     options.check().map_err(anyhow::Error::msg)?;
     Ok(options)
 }
@@ -212,6 +242,7 @@ pub(crate) fn grade(args: GradeArgs) -> Result<Exit> {
         .collect();
     let mut inputs = vec![args.path.as_path()];
     inputs.extend(args.rubric.as_deref());
+    inputs.extend(args.assignment.as_deref());
     files::check_outputs(&inputs, &outputs)?;
     for (_, path) in &outputs {
         files::check_writable(path)?;

@@ -97,6 +97,25 @@ pub(crate) struct ConformArgs {
     pub(crate) timeout: f64,
 }
 
+/// `shadecheck assignment …`.
+#[derive(Subcommand)]
+enum AssignmentCommand {
+    /// Write a commented assignment file from a preset (omit --preset to list them).
+    Init {
+        /// `wgsl-phong`, `wgsl-gouraud`, `book-lambert` or `book-point`.
+        #[arg(long)]
+        preset: Option<String>,
+        /// The file to write (refused if it exists); omitted: stdout.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Read an assignment file and say what it grades, or the first thing wrong in it (exit 3).
+    Check {
+        /// The assignment file.
+        file: PathBuf,
+    },
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Render one scene (or the whole catalog) with the CPU reference, or with `--gpu` on an adapter.
@@ -156,6 +175,10 @@ enum Command {
     /// Measure time against error (image size × tessellation × model × f32/f64 reference × adapter), the
     /// mutation matrix and the quick subset; write docs/benchmarks.md and its plot.
     Measure(measure::MeasureArgs),
+    /// Write an assignment file to start from: `assignment init --preset book-lambert --out lab3.toml`
+    /// (`grade --assignment lab3.toml` then grades by it).
+    #[command(subcommand)]
+    Assignment(AssignmentCommand),
     /// Join the gradebooks of `grade DIR --shard I/N` runs into one folder.
     Merge {
         /// The folder to write the joined gradebook, class page and reports into.
@@ -190,6 +213,7 @@ pub fn run(args: Args) -> Result<Exit> {
         Command::Grade(args) => grade::grade(args),
         Command::Measure(args) => measure::measure(args),
         Command::Merge { out, shards } => grade::merge(&out, &shards),
+        Command::Assignment(command) => assignment(command),
         Command::Template { which, lang } => {
             if which == "contract" {
                 print!("{}", shaders::CONTRACT_WGSL);
@@ -243,4 +267,48 @@ pub(crate) fn filter_note() -> String {
 pub(crate) fn first_gpu() -> Result<std::sync::Arc<gpu::Gpu>> {
     let Some(adapter) = gpu::adapters().into_iter().next() else { bail!("no GPU adapter found{}", filter_note()) };
     Ok(gpu::Gpu::open(&adapter)?)
+}
+
+fn assignment(command: AssignmentCommand) -> Result<Exit> {
+    use ::grade::assignment::{preset, Assignment, PRESETS};
+    match command {
+        AssignmentCommand::Init { preset: None, .. } => {
+            for (name, what, _) in PRESETS {
+                println!("{name:14} {what}");
+            }
+            Ok(Exit::Passed)
+        }
+        AssignmentCommand::Init { preset: Some(name), out } => {
+            let text = preset(&name).map_err(anyhow::Error::msg)?;
+            match out {
+                None => print!("{text}"),
+                Some(path) => {
+                    if path.exists() {
+                        bail!("{}: exists; name a new file (an assignment is never overwritten)", path.display());
+                    }
+                    files::write_atomic(&path, text.as_bytes())?;
+                    eprintln!(
+                        "wrote {}: edit it, then `shadecheck grade SUBMISSIONS --assignment {}`",
+                        path.display(),
+                        path.display()
+                    );
+                }
+            }
+            Ok(Exit::Passed)
+        }
+        AssignmentCommand::Check { file } => {
+            let a = Assignment::load(&file).map_err(anyhow::Error::msg)?;
+            let shading = a.shading.map_or("any (the method the images match)", |m| m.name());
+            let interface = a.interface.map_or("recognised from each submission", |p| p.name());
+            let scenes = match &a.scenes {
+                ::grade::grader::SceneSource::Builtin => "the built-in catalog".to_string(),
+                ::grade::grader::SceneSource::Dir(d) => d.display().to_string(),
+            };
+            println!("{}: {}", file.display(), a.name);
+            println!("  shading {shading}, reflection {}, GLSL ES interface {interface}", a.reflection);
+            let only = if a.only.is_empty() { String::new() } else { format!(" (only {})", a.only.join(", ")) };
+            println!("  scenes: {scenes}{only}; hints {}", if a.hints { "on" } else { "off" });
+            Ok(Exit::Passed)
+        }
+    }
 }

@@ -4,6 +4,7 @@
 
 mod adversarial_gpu;
 mod architecture;
+mod assignment;
 mod catalog_traps;
 mod cli;
 mod common;

@@ -7,6 +7,7 @@
 //! student-facing text a [`Message`]. The front stages (read, validate, lint, contract) are the
 //! `intake` crate's.
 
+pub mod assignment;
 mod conformance;
 pub mod grader;
 pub mod mistakes;

@@ -280,6 +280,9 @@ pub struct Graded {
     /// gradebook written before it was a dimension).
     #[serde(default = "phong_reflection")]
     pub reflection: String,
+    /// The name of the assignment graded (`grade --assignment FILE`), if one was.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub assignment: Option<String>,
     pub status: Status,
     /// The last stage reached.
     pub stage: Stage,

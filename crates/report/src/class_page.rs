@@ -27,6 +27,13 @@ pub(crate) fn class_page(graded: &[Graded], links: &[String]) -> String {
     };
     let max = graded.iter().map(|g| crate::text::finite(g.max_score)).fold(0.0, f64::max);
     out.push_str("<dl class=\"facts\">\n");
+    // The assignment graded by, when the rows say one (a merge of several lists each).
+    let mut assignments: Vec<&str> = graded.iter().filter_map(|g| g.assignment.as_deref()).collect();
+    assignments.sort_unstable();
+    assignments.dedup();
+    if !assignments.is_empty() {
+        let _ = writeln!(out, "<dt>{}</dt><dd>{}</dd>", l.assignment, escape(&assignments.join(" · ")));
+    }
     let _ = writeln!(out, "<dt>{}</dt><dd>{}</dd>", l.submissions, graded.len());
     for status in [Status::Passed, Status::Failed, Status::Rejected, Status::ToolError] {
         let _ = writeln!(out, "<dt>{}</dt><dd>{}</dd>", escape(&status_word(status, lang)), count(status));

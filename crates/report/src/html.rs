@@ -117,6 +117,9 @@ fn facts(out: &mut String, graded: &Graded, l: &Labels) {
         rows.push((l.judged_model, model.clone()));
     }
     rows.push((l.reflection, graded.reflection.clone()));
+    if let Some(name) = &graded.assignment {
+        rows.push((l.assignment, name.clone()));
+    }
     if let Some(adapter) = &graded.adapter {
         rows.push((l.adapter, adapter.clone()));
     }

@@ -18,6 +18,8 @@ pub(crate) struct Labels {
     pub judged_model: &'static str,
     /// The assignment's reflection model (Lambert, Phong, Blinn–Phong).
     pub reflection: &'static str,
+    /// The assignment's name (`grade --assignment`).
+    pub assignment: &'static str,
     pub adapter: &'static str,
     /// The GLSL ES version and interface a submission was written in.
     pub language: &'static str,
@@ -85,6 +87,7 @@ fn build(lang: Lang) -> Labels {
         expected_model: word("expected_model"),
         judged_model: word("judged_model"),
         reflection: word("reflection"),
+        assignment: word("assignment"),
         adapter: word("adapter"),
         language: word("language"),
         skipped: word("skipped"),

@@ -38,6 +38,9 @@ pub fn terminal(g: &Graded) -> String {
             Message::new("term-graded-as").arg("file", g.file.as_str()).arg("model", model).arg("adapter", a.as_str());
         out += &format!("{}\n", l.render(&line));
     }
+    if let Some(name) = &g.assignment {
+        out += &format!("  {}: {}\n", l.render(&Message::new("label-assignment")), printable(name));
+    }
     if let Some(language) = &g.language {
         out += &format!("  {}\n", language.text);
     }

@@ -26,6 +26,8 @@ pub struct Header {
     pub expect: Option<scene::ShadingModel>,
     /// The reflection model the assignment names.
     pub reflection: scene::ReflectionModel,
+    /// The name of the assignment (`grade --assignment`), if one was given.
+    pub assignment: Option<String>,
     pub lang: Lang,
     /// The points the catalog is worth, for a submission rejected before any scene was planned.
     pub max_score: f64,
@@ -42,6 +44,7 @@ pub fn assemble(header: &Header, events: &[Event], ending: &Ending, seconds: f64
         expected_model: header.expect.map(|m| m.name().to_string()),
         judged_model: header.expect.map(|m| m.name().to_string()),
         reflection: header.reflection.name().to_string(),
+        assignment: header.assignment.clone(),
         status: Status::Passed,
         stage: Stage::Validate,
         problems: Vec::new(),

@@ -263,6 +263,7 @@ fn grade_entry(entry: &Entry, options: &GradeOptions, images: Option<PathBuf>) -
             file: entry.path.display().to_string(),
             expect,
             reflection: options.reflection,
+            assignment: options.assignment.clone(),
             lang: options.lang,
             max_score: super::max_score(&GradeOptions { expect, ..options.clone() }),
         };

@@ -62,6 +62,8 @@ pub struct GradeOptions {
     /// The GLSL ES interface of the starter code (`None`: recognised from each submission's
     /// declarations; the book's positional interfaces must be named).
     pub interface: Option<glsl::Profile>,
+    /// The name of the assignment these options come from ([`crate::assignment`]), for the reports.
+    pub assignment: Option<String>,
     pub scenes: SceneSource,
     pub only_scenes: Vec<String>,
     pub adapter: Option<String>,
@@ -87,6 +89,7 @@ impl GradeOptions {
             expect: None,
             reflection: scene::ReflectionModel::Phong,
             interface: None,
+            assignment: None,
             scenes: SceneSource::Builtin,
             only_scenes: Vec::new(),
             adapter: None,
@@ -111,6 +114,7 @@ pub fn grade_file(path: &Path, student: &str, options: &GradeOptions) -> Graded 
         file: path.display().to_string(),
         expect: options.expect,
         reflection: options.reflection,
+        assignment: options.assignment.clone(),
         lang: options.lang,
         max_score: max_score(options),
     };

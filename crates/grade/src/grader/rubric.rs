@@ -73,16 +73,22 @@ impl Rubric {
             let at = line.map_or(String::new(), |l| format!(":{l}"));
             format!("{}{at}: {} (see the rubric format in docs/GRADING.md)", path.display(), e.message())
         })?;
-        let all = [rubric.default]
+        rubric.check().map_err(|e| format!("{}: {e}", path.display()))?;
+        Ok(rubric)
+    }
+
+    /// Whether every value is a number of points the reports can sum: between 0 and [`MAX_POINTS`].
+    pub fn check(&self) -> Result<(), String> {
+        let all = [self.default]
             .into_iter()
-            .chain(rubric.scenes.values().copied())
-            .chain(rubric.gouraud.values().copied())
-            .chain(rubric.phong.values().copied());
+            .chain(self.scenes.values().copied())
+            .chain(self.gouraud.values().copied())
+            .chain(self.phong.values().copied());
         if let Some(bad) = all.into_iter().find(|p| !(0.0..=MAX_POINTS).contains(p)) {
             let bad = if bad.abs() < MAX_POINTS { bad.to_string() } else { format!("{bad:e}") };
-            return Err(format!("{}: points must be between 0 and {MAX_POINTS:e}, found {bad}", path.display()));
+            return Err(format!("points must be between 0 and {MAX_POINTS:e}, found {bad}"));
         }
-        Ok(rubric)
+        Ok(())
     }
 
     /// The scenes the rubric names that are not in `catalog` (a typo would otherwise be ignored

@@ -71,7 +71,7 @@ glsl-language = { $version }, { $profile ->
     [book-point-object] book-point-object interface (one positional light, object space)
    *[other] lights interface (up to four lights)
   }, { $named ->
-    [yes] as --interface names it
+    [yes] as the instructor names it (--interface or the assignment)
    *[other] recognised from the declarations
   }: { $graded } of { $total } scenes can be drawn through it
 glsl-skip-lights = needs { $count } lights; this interface has one

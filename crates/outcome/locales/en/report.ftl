@@ -9,6 +9,7 @@ label-file = File
 label-expected-model = Expected model
 label-judged-model = Judged as
 label-reflection = Reflection model
+label-assignment = Assignment
 label-adapter = Adapter
 label-language = Language
 label-skipped = Scenes not graded

@@ -71,7 +71,7 @@ glsl-language = { $version }, { $profile ->
     [book-point-object] interface book-point-object (uma luz pontual, espaço do objeto)
    *[other] interface lights (até quatro luzes)
   }, { $named ->
-    [yes] como --interface a nomeia
+    [yes] como o professor a nomeia (--interface ou a tarefa)
    *[other] reconhecida pelas declarações
   }: { $graded } de { $total } cenas podem ser desenhadas por ela
 glsl-skip-lights = precisa de { $count } luzes; esta interface tem uma

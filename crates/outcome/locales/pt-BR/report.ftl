@@ -8,6 +8,7 @@ label-file = Arquivo
 label-expected-model = Sombreamento pedido
 label-judged-model = Avaliado como
 label-reflection = Modelo de reflexão
+label-assignment = Tarefa
 label-adapter = Adaptador
 label-language = Linguagem
 label-skipped = Cenas não avaliadas

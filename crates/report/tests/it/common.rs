@@ -102,6 +102,7 @@ fn base(student: &str, status: Status) -> Graded {
         expected_model: Some("phong".to_string()),
         judged_model: Some("phong".to_string()),
         reflection: "phong".to_string(),
+        assignment: None,
         status,
         stage: Stage::Render,
         problems: Vec::new(),

@@ -156,3 +156,22 @@ fn a_folder_of_someone_else_s_files_is_refused() {
     assert!(!dir.join("index.html").exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The assignment graded by (`grade --assignment`) is named on the student's page, in the terminal
+/// text, on the class page and in the JSON, escaped like every other text.
+#[test]
+fn the_assignment_graded_by_is_named_everywhere() {
+    let dir = scratch("html-assignment");
+    let mut g = passing("ann");
+    g.assignment = Some("Lab 3 <Lambert>".into());
+    let page = report::write_html_report(&g, &dir.join("report")).unwrap();
+    let html = std::fs::read_to_string(page).unwrap();
+    assert!(html.contains("<dt>Assignment</dt><dd>Lab 3 &lt;Lambert&gt;</dd>"), "the student's page");
+    assert!(report::terminal(&g).contains("  Assignment: Lab 3 <Lambert>\n"));
+    let book = report::write_gradebook(&[g.clone(), passing("bo")], &dir.join("class")).unwrap();
+    let index = std::fs::read_to_string(book.index).unwrap();
+    assert!(index.contains("<dt>Assignment</dt><dd>Lab 3 &lt;Lambert&gt;</dd>"), "the class page");
+    let json = serde_json::to_value(&g).unwrap();
+    assert_eq!(json["assignment"], "Lab 3 <Lambert>");
+    assert!(serde_json::to_value(passing("bo")).unwrap().get("assignment").is_none(), "absent without one");
+}

@@ -1,0 +1,330 @@
+//! The assignment, in one file: what an instructor states once and every submission is held to — the
+//! shading method, the reflection model, the starter code's GLSL ES interface, the scenes, the rubric,
+//! the students' language and whether hints are shown. `shadecheck grade --assignment FILE` reads it;
+//! `shadecheck assignment init --preset NAME` writes a commented one to start from ([`PRESETS`]).
+//!
+//! ```toml
+//! format = 1
+//! name = "Lab 3: Gouraud shading, Lambert's model"
+//! shading = "gouraud"        # gouraud | phong | any (judged as the method the images match)
+//! reflection = "lambert"     # lambert | phong | blinn-phong
+//! interface = "book"         # GLSL ES: book | book-point | book-point-object | lights (omitted: recognised)
+//! scenes = "my-scenes"       # a folder of scene files, beside this file (omitted: the built-in catalog)
+//! only = ["cube", "torus"]   # a subset of them (omitted: all)
+//! language = "pt-BR"         # en | pt-BR (omitted: from the environment)
+//! hints = true
+//! [rubric]                   # or: rubric = "rubric.toml", beside this file
+//! default = 1.0
+//! ```
+//!
+//! Every error names the file, the line and what to write instead.
+
+use std::path::{Path, PathBuf};
+
+use scene::{ReflectionModel, ShadingModel};
+use serde::Deserialize;
+use toml::Spanned;
+
+use crate::grader::{Rubric, SceneSource};
+use crate::Lang;
+
+/// The assignment file's format version this build reads.
+pub const FORMAT: u32 = 1;
+
+/// The largest assignment file read (a few lines; a FIFO or a device is refused before reading).
+const MAX_BYTES: u64 = 1 << 20;
+
+/// An assignment, read and checked.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Assignment {
+    /// The instructor's name for it, shown in every report.
+    pub name: String,
+    /// The shading method asked for (`None`: `any`, judged as the one the images match).
+    pub shading: Option<ShadingModel>,
+    pub reflection: ReflectionModel,
+    /// The GLSL ES interface of the starter code (`None`: recognised from each submission).
+    pub interface: Option<glsl::Profile>,
+    pub scenes: SceneSource,
+    /// Only these scenes (all when empty).
+    pub only: Vec<String>,
+    pub rubric: Rubric,
+    /// The rubric's own file, when it is not written inline.
+    pub rubric_file: Option<PathBuf>,
+    /// `None`: the language of the environment.
+    pub lang: Option<Lang>,
+    pub hints: bool,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct AssignmentFile {
+    format: Spanned<u32>,
+    name: Spanned<String>,
+    #[serde(default)]
+    shading: Option<Spanned<String>>,
+    #[serde(default)]
+    reflection: Option<Spanned<String>>,
+    #[serde(default)]
+    interface: Option<Spanned<String>>,
+    #[serde(default)]
+    scenes: Option<Spanned<String>>,
+    #[serde(default)]
+    only: Vec<Spanned<String>>,
+    #[serde(default)]
+    rubric: Option<RubricEntry>,
+    #[serde(default)]
+    language: Option<Spanned<String>>,
+    #[serde(default = "yes")]
+    hints: bool,
+}
+
+fn yes() -> bool {
+    true
+}
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum RubricEntry {
+    File(Spanned<String>),
+    Inline(Rubric),
+}
+
+impl Assignment {
+    /// Reads the assignment at `path`; a relative `scenes` folder or `rubric` file is beside it.
+    pub fn load(path: &Path) -> Result<Assignment, String> {
+        let meta =
+            std::fs::metadata(path).map_err(|e| format!("{}: cannot read the assignment: {e}", path.display()))?;
+        if !meta.is_file() || meta.len() > MAX_BYTES {
+            return Err(format!(
+                "{}: an assignment must be a regular file of at most {MAX_BYTES} bytes (see docs/GRADING.md)",
+                path.display()
+            ));
+        }
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("{}: cannot read the assignment: {e}", path.display()))?;
+        Assignment::parse(path, &text)
+    }
+
+    /// The assignment written `text`, read from `path` (which errors name, and relative paths start at).
+    pub fn parse(path: &Path, text: &str) -> Result<Assignment, String> {
+        let line = |offset: usize| text[..offset.min(text.len())].matches('\n').count() + 1;
+        let at =
+            |span: std::ops::Range<usize>, what: String| format!("{}:{}: {what}", path.display(), line(span.start));
+        let file: AssignmentFile = toml::from_str(text).map_err(|e| {
+            let place = e.span().map_or(String::new(), |s| format!(":{}", line(s.start)));
+            format!("{}{place}: {} (see the assignment format in docs/GRADING.md)", path.display(), e.message())
+        })?;
+        if *file.format.get_ref() != FORMAT {
+            return Err(at(
+                file.format.span(),
+                format!("format {} is not one this shadecheck reads; write `format = {FORMAT}`", file.format.get_ref()),
+            ));
+        }
+        let name = file.name.get_ref().trim().to_string();
+        if name.is_empty() || name.chars().any(char::is_control) || name.len() > 200 {
+            return Err(at(file.name.span(), "the name must be one line of at most 200 bytes, not empty".into()));
+        }
+        let choice = |value: &Spanned<String>, what: &str, names: &[&str]| {
+            at(value.span(), format!("{what} {:?} is not one of {}", value.get_ref(), names.join(", ")))
+        };
+        let shading = match &file.shading {
+            None => None,
+            Some(s) if s.get_ref() == "any" => None,
+            Some(s) => Some(
+                ShadingModel::from_name(s.get_ref())
+                    .ok_or_else(|| choice(s, "shading", &["gouraud", "phong", "any"]))?,
+            ),
+        };
+        let reflection = match &file.reflection {
+            None => ReflectionModel::Phong,
+            Some(r) => ReflectionModel::from_name(r.get_ref()).ok_or_else(|| {
+                let names: Vec<&str> = ReflectionModel::ALL.iter().map(|m| m.name()).collect();
+                choice(r, "reflection", &names)
+            })?,
+        };
+        let interface = match &file.interface {
+            None => None,
+            Some(i) => Some(glsl::Profile::from_name(i.get_ref()).ok_or_else(|| {
+                let names: Vec<&str> = glsl::profile::INTERFACES.iter().map(|p| p.name()).collect();
+                choice(i, "interface", &names)
+            })?),
+        };
+        let beside = |p: &str| path.parent().unwrap_or(Path::new("")).join(p);
+        let scenes = match &file.scenes {
+            None => SceneSource::Builtin,
+            Some(dir) => {
+                let folder = beside(dir.get_ref());
+                if !folder.is_dir() {
+                    return Err(at(
+                        dir.span(),
+                        format!(
+                            "scenes: {} is not a folder of scene files; omit `scenes` for the built-in catalog",
+                            folder.display()
+                        ),
+                    ));
+                }
+                SceneSource::Dir(folder)
+            }
+        };
+        let lang = match &file.language {
+            None => None,
+            Some(l) => Some(Lang::parse(l.get_ref()).ok_or_else(|| {
+                let names: Vec<&str> = Lang::ALL.iter().map(|l| l.tag()).collect();
+                choice(l, "language", &names)
+            })?),
+        };
+        let (rubric, rubric_file) = match file.rubric {
+            None => (Rubric::default(), None),
+            Some(RubricEntry::File(f)) => {
+                let p = beside(f.get_ref());
+                (Rubric::load(&p).map_err(|e| at(f.span(), format!("rubric: {e}")))?, Some(p))
+            }
+            Some(RubricEntry::Inline(r)) => {
+                r.check().map_err(|e| format!("{}: [rubric]: {e}", path.display()))?;
+                (r, None)
+            }
+        };
+        // A scene named in `only` or the rubric that the catalog lacks would be silently ignored.
+        let catalog: Vec<String> = crate::grader::load_scenes(&scenes)?.into_iter().map(|s| s.name).collect();
+        if let Some(unknown) = file.only.iter().find(|s| !catalog.contains(s.get_ref())) {
+            return Err(at(
+                unknown.span(),
+                format!("only: no scene {:?} in the catalog; its scenes are {}", unknown.get_ref(), catalog.join(", ")),
+            ));
+        }
+        let unknown = rubric.unknown_scenes(&catalog);
+        if !unknown.is_empty() {
+            return Err(format!(
+                "{}: the rubric names scenes the catalog does not have: {}; its scenes are {}",
+                path.display(),
+                unknown.join(", "),
+                catalog.join(", ")
+            ));
+        }
+        Ok(Assignment {
+            name,
+            shading,
+            reflection,
+            interface,
+            scenes,
+            only: file.only.into_iter().map(Spanned::into_inner).collect(),
+            rubric,
+            rubric_file,
+            lang,
+            hints: file.hints,
+        })
+    }
+}
+
+/// A commented assignment to start from: `(name, what it is, the file)`.
+pub const PRESETS: &[(&str, &str, &str)] = &[
+    (
+        "wgsl-phong",
+        "WGSL, Phong shading, Phong's reflection model: the student contract as written",
+        include_str!("presets/wgsl-phong.toml"),
+    ),
+    ("wgsl-gouraud", "WGSL, Gouraud shading, Phong's reflection model", include_str!("presets/wgsl-gouraud.toml")),
+    (
+        "book-lambert",
+        "GLSL ES in the WebGL Beginner's Guide's names: Gouraud shading, Lambert's model, one directional light",
+        include_str!("presets/book-lambert.toml"),
+    ),
+    (
+        "book-point",
+        "GLSL ES in the book's names: Phong shading and reflection, one positional light in eye space",
+        include_str!("presets/book-point.toml"),
+    ),
+];
+
+/// The preset named `name`, or why not (listing the presets).
+pub fn preset(name: &str) -> Result<&'static str, String> {
+    PRESETS.iter().find(|(n, _, _)| *n == name).map(|(_, _, text)| *text).ok_or_else(|| {
+        let names: Vec<&str> = PRESETS.iter().map(|(n, _, _)| *n).collect();
+        format!("no preset {name:?}; the presets are {}", names.join(", "))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(text: &str) -> Result<Assignment, String> {
+        Assignment::parse(Path::new("lab.toml"), text)
+    }
+
+    #[test]
+    fn every_preset_reads_as_what_it_says() {
+        for (name, _, text) in PRESETS {
+            let a =
+                Assignment::parse(Path::new(&format!("{name}.toml")), text).unwrap_or_else(|e| panic!("{name}: {e}"));
+            assert_eq!(a.scenes, SceneSource::Builtin, "{name}");
+            assert!(a.hints, "{name}");
+        }
+        let lambert = parse(preset("book-lambert").unwrap()).unwrap();
+        assert_eq!(
+            (lambert.shading, lambert.reflection, lambert.interface),
+            (Some(ShadingModel::Gouraud), ReflectionModel::Lambert, Some(glsl::Profile::Book))
+        );
+        let point = parse(preset("book-point").unwrap()).unwrap();
+        assert_eq!(point.interface, Some(glsl::Profile::BookPoint));
+        assert!(preset("book").unwrap_err().contains("wgsl-phong, wgsl-gouraud, book-lambert, book-point"));
+    }
+
+    #[test]
+    fn the_minimal_assignment_is_the_contract() {
+        let a = parse("format = 1\nname = \"Lab 1\"\n").unwrap();
+        assert_eq!(
+            a,
+            Assignment {
+                name: "Lab 1".into(),
+                shading: None,
+                reflection: ReflectionModel::Phong,
+                interface: None,
+                scenes: SceneSource::Builtin,
+                only: Vec::new(),
+                rubric: Rubric::default(),
+                rubric_file: None,
+                lang: None,
+                hints: true,
+            }
+        );
+        let inline =
+            parse("format = 1\nname = \"x\"\nonly = [\"cube\"]\n[rubric]\ndefault = 2\n[rubric.scenes]\ncube = 5\n")
+                .unwrap();
+        assert_eq!(inline.only, ["cube"]);
+        assert_eq!(inline.rubric.points("cube", ShadingModel::Phong), 5.0);
+    }
+
+    #[test]
+    fn each_mistake_in_the_file_names_its_line_and_the_choices() {
+        let cases = [
+            ("format = 2\nname = \"x\"\n", "lab.toml:1: format 2", "write `format = 1`"),
+            (
+                "format = 1\nname = \"x\"\nreflection = \"lambertian\"\n",
+                "lab.toml:3: reflection \"lambertian\"",
+                "lambert, phong, blinn-phong",
+            ),
+            ("format = 1\nname = \"x\"\n\nshading = \"flat\"\n", "lab.toml:4: shading \"flat\"", "gouraud, phong, any"),
+            (
+                "format = 1\nname = \"x\"\ninterface = \"webgl\"\n",
+                "lab.toml:3: interface",
+                "book, book-point, book-point-object, lights",
+            ),
+            ("format = 1\nname = \"x\"\nlanguage = \"fr\"\n", "lab.toml:3: language \"fr\"", "en, pt-BR"),
+            (
+                "format = 1\nname = \"x\"\nonly = [\"cube\",\n  \"torsu\"]\n",
+                "lab.toml:4: only: no scene \"torsu\"",
+                "torus",
+            ),
+            ("format = 1\nname = \"x\"\nshadign = \"phong\"\n", "lab.toml:3:", "unknown field `shadign`"),
+            ("format = 1\nname = \"\"\n", "lab.toml:2: the name", "not empty"),
+            ("format = 1\nname = \"x\"\n[rubric]\ndefault = -1\n", "lab.toml: [rubric]", "between 0 and 1e6"),
+            ("format = 1\nname = \"x\"\n[rubric.phong]\ntorsu = 2\n", "lab.toml: the rubric names scenes", "torsu"),
+            ("format = 1\nname = \"x\"\nscenes = \"nowhere\"\n", "lab.toml:3: scenes", "not a folder"),
+        ];
+        for (text, place, advice) in cases {
+            let e = parse(text).expect_err(text);
+            assert!(e.starts_with(place) && e.contains(advice), "{text:?}: {e}");
+        }
+    }
+}
