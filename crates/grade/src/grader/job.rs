@@ -266,20 +266,35 @@ fn render_and_judge(
             (0..results.len()).filter(|&i| job.all_images || !results[i].status.passed()).collect();
         order.sort_by(|&a, &b| badness(&results[b]).total_cmp(&badness(&results[a])).then(a.cmp(&b)));
         order.truncate(job.max_images.unwrap_or(usize::MAX));
-        for index in order {
-            let result = &mut results[index];
-            {
-                let expected = references.get(&scenes, index, judged)?;
-                result.images = Some(write_images(
-                    dir,
-                    &result.scene,
-                    judged,
-                    job.reflection,
-                    expected,
-                    &images[index],
-                    &tolerance,
-                )?);
-            }
+        // The expected images first (each rendered on first use), and the folder claimed once; then
+        // the PNGs — most of a failing submission's time here — encoded on every core at once.
+        for &index in &order {
+            references.get(&scenes, index, judged)?;
+        }
+        if !order.is_empty() {
+            compare::Artifacts::claim(dir).map_err(|e| e.to_string())?;
+        }
+        let references = &references;
+        let write = |index: usize| {
+            let expected = references.rendered(index, judged).ok_or("the reference was rendered above")?;
+            write_images(dir, &results[index].scene, judged, job.reflection, expected, &images[index], &tolerance)
+        };
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(order.len().max(1));
+        let written: Vec<(usize, Result<SceneImages, String>)> = std::thread::scope(|s| {
+            let workers: Vec<_> = (0..threads)
+                .map(|t| {
+                    let mine: Vec<usize> = order.iter().copied().skip(t).step_by(threads).collect();
+                    let write = &write;
+                    s.spawn(move || mine.into_iter().map(|i| (i, write(i))).collect::<Vec<_>>())
+                })
+                .collect();
+            workers.into_iter().flat_map(|w| w.join().unwrap_or_default()).collect()
+        });
+        if written.len() != order.len() {
+            return Err("a thread writing the failure images stopped".into());
+        }
+        for (index, images) in written {
+            results[index].images = Some(images?);
         }
     }
     trace("images written", t0);

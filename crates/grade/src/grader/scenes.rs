@@ -73,6 +73,11 @@ impl References {
         Ok(&self.expected(scenes, index, model)?.reference)
     }
 
+    /// The reference render of scene `index` with `model`, if [`References::get`] rendered it.
+    pub fn rendered(&self, index: usize, model: ShadingModel) -> Option<&Render> {
+        self.renders.get(&(index, model)).map(|e| &e.reference)
+    }
+
     /// What scene `index` of `scenes` must look like with `model`.
     pub fn expected(
         &mut self,
