@@ -269,3 +269,28 @@ fn the_tools_own_failures_exit_3_and_a_rejection_2() {
     assert_eq!(rejected.status.code(), Some(2), "{}", text(&rejected));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A Lambert shader graded in the Phong model is its specular term × 0, which the term fit explains
+/// better than any known mistake: the hint says so, and never names the reflection vector's sign (the
+/// nearest known mistake, which explains the images only in part).
+#[test]
+fn a_missing_term_is_named_before_a_mistake_that_only_looks_alike() {
+    if !have_gpu() {
+        return;
+    }
+    let dir = scratch("missing-term");
+    for submission in ["correct-lambert/gouraud.wgsl", "glsl-book-lambert/gouraud.vert"] {
+        let run = shadecheck(&[
+            "grade",
+            &repo(&format!("examples/submissions/{submission}")),
+            "--expect",
+            "gouraud",
+            "--artifacts",
+            dir.to_str().unwrap(),
+        ]);
+        let out = text(&run);
+        assert_eq!(run.status.code(), Some(1), "{out}");
+        assert!(out.contains("hint: no known mistake explains the images; they have no specular term"), "{out}");
+        assert!(!out.contains("reflection vector"), "{out}");
+    }
+}

@@ -205,7 +205,14 @@ pub fn diagnose(
     };
     if let Some(best) = candidates.into_iter().next() {
         let sure = is_sure(best.distance);
-        if sure || best.distance <= LIKELY * reference_distance {
+        // A known mistake that only looks most like the images is never named when one term, scaled,
+        // explains them better (a Lambert shader graded in the Phong model is its specular term × 0,
+        // not a reflection vector of the wrong sign).
+        let terms_explain_better = !sure
+            && analysis.off_term().is_some()
+            && analysis.residual <= LIKELY * reference_distance
+            && analysis.residual < best.distance;
+        if !terms_explain_better && (sure || best.distance <= LIKELY * reference_distance) {
             let lang = input.lang;
             let mut name = Localizer::get(lang).render(&best.name);
             for (_, other) in &equivalent {
@@ -285,6 +292,17 @@ impl TermAnalysis {
         [1.0, 1.0, if self.reflection.has_specular() { 1.0 } else { 0.0 }]
     }
 
+    /// The term furthest from its factor in a correct image, with its factor, if one is off by more than
+    /// 0.05.
+    fn off_term(&self) -> Option<(usize, f64)> {
+        let expected = self.expected();
+        let off = |t: usize, f: f64| (f - expected[t]).abs();
+        (0..3)
+            .filter_map(|t| self.medians[t].map(|f| (t, f)))
+            .filter(|&(t, f)| off(t, f) > 0.05)
+            .max_by(|a, b| off(a.0, a.1).total_cmp(&off(b.0, b.1)))
+    }
+
     /// Only the ambient term is there (what the templates render): the lights are not computed yet.
     fn unfinished(&self, sure: impl Fn(f64) -> bool) -> bool {
         let absent = |f: Option<f64>| f.is_none_or(|f| f.abs() < 0.05);
@@ -300,12 +318,8 @@ fn explain_by_terms(
     reference_distance: f64,
     runners_up: Vec<(String, f64)>,
 ) -> Hint {
-    let (medians, residual, expected) = (&analysis.medians, analysis.residual, analysis.expected());
-    let off = |t: usize, f: f64| (f - expected[t]).abs();
-    let worst_term = (0..3)
-        .filter_map(|t| medians[t].map(|f| (t, f)))
-        .filter(|&(t, f)| off(t, f) > 0.05)
-        .max_by(|a, b| off(a.0, a.1).total_cmp(&off(b.0, b.1)));
+    let (residual, expected) = (analysis.residual, analysis.expected());
+    let worst_term = analysis.off_term();
     let region = analysis.region;
     let lang = input.lang;
     match worst_term {
@@ -317,11 +331,16 @@ fn explain_by_terms(
             scenes,
             region: Some(region.into()),
             // A term the assignment's model does not have is there, rather than scaled.
+            // A term the assignment's model has is missing (factor about 0), or scaled.
             name: Text::new(
-                Message::new(if expected[t] == 0.0 { "hint-term-extra" } else { "hint-term" })
-                    .arg("term", TERMS[t])
-                    .arg("factor", format!("{factor:.2}"))
-                    .arg("reflection", analysis.reflection.name()),
+                Message::new(match (expected[t], factor.abs() < 0.05) {
+                    (0.0, _) => "hint-term-extra",
+                    (_, true) => "hint-term-missing",
+                    _ => "hint-term",
+                })
+                .arg("term", TERMS[t])
+                .arg("factor", format!("{factor:.2}"))
+                .arg("reflection", analysis.reflection.name()),
                 lang,
             ),
             advice: Text::new(

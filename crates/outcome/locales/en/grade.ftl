@@ -129,6 +129,7 @@ hint-term-advice = { $term ->
        *[other] check the Phong specular term C_m,s * C_l,s * max(r·e, 0)^n with r = 2(n·l)n − l, e = normalize(−p)
     }
   }
+hint-term-missing = no known mistake explains the images; they have no { $term } term (the rest fits), which the { $reflection } model has
 hint-term-extra = no known mistake explains the images; they hold a { $term } term (×{ $factor } of the contract's) that the { $reflection } model does not have
 hint-term-extra-advice = the assignment's model has no { $term } term: remove it from your colour equation
 hint-unexplained = no known mistake explains the images; the error is largest on the { $region }

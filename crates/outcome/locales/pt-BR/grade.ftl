@@ -152,6 +152,12 @@ hint-term-advice = { $term ->
        *[other] confira a componente especular de Phong C_m,s * C_l,s * max(r·e, 0)^n com r = 2(n·l)n − l, e = normalize(−p)
     }
   }
+hint-term-missing = nenhum erro conhecido explica as imagens; falta nelas a componente { $term ->
+    [ambient] ambiente
+    [diffuse] difusa
+    [specular] especular
+   *[other] { $term }
+  } (o resto confere), que o modelo { $reflection } tem
 hint-term-extra = nenhum erro conhecido explica as imagens; elas têm uma componente { $term ->
     [ambient] ambiente
     [diffuse] difusa
