@@ -83,7 +83,8 @@ pub fn judge(
     let mut judgement =
         Judgement { tolerance, comparison, reading, golden, non_finite: non_finite(image), conditioning: None };
     if !judgement.passed() {
-        judgement.conditioning = Some(crate::conditioning(frame, judgement.tolerance.max_abs));
+        judgement.conditioning =
+            Some(crate::conditioning(frame, judgement.tolerance.max_abs, expected.options.reflection));
     }
     Ok(judgement)
 }

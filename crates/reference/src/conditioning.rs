@@ -360,12 +360,22 @@ fn estimate(inputs: &ShadeInputs<DVec3>, s: &Sample, lights: &[(DVec3, [f64; 3])
 /// mask's coverage margin; see the module documentation. Triangles with indices out of range are
 /// skipped; a frame the reference cannot shade is ill-conditioned ([`Cause::Unrenderable`]).
 ///
-/// The estimate is the contract's Phong equation's: for a Lambert assignment (the same terms less the
-/// highlight) it is an upper bound, for Blinn–Phong's (a highlight of the same size, a wider lobe) a
-/// close proxy.
+/// The estimate is the contract's Phong equation's; [`conditioning_in`] gives another reflection
+/// model's.
 pub fn conditioning(frame: &Frame, max_abs: f32) -> Conditioning {
+    conditioning_in(frame, max_abs, lighting::ReflectionModel::Phong)
+}
+
+/// [`conditioning`] of the colour equation of `reflection`: Lambert's has no highlight, so neither the
+/// shininess nor the guard of a light in a surface's plane makes it ill-conditioned; for Blinn–Phong's
+/// (a highlight of the same size, a wider lobe) Phong's estimate is a close proxy.
+pub fn conditioning_in(frame: &Frame, max_abs: f32, reflection: lighting::ReflectionModel) -> Conditioning {
     let max_abs = f64::from(max_abs);
-    let inputs = match ShadeInputs::<DVec3>::new(frame, &frame.specialisation(), lighting::ReflectionModel::Phong) {
+    let reflection = match reflection {
+        lighting::ReflectionModel::Lambert => lighting::ReflectionModel::Lambert,
+        _ => lighting::ReflectionModel::Phong,
+    };
+    let inputs = match ShadeInputs::<DVec3>::new(frame, &frame.specialisation(), reflection) {
         Ok(inputs) => inputs,
         Err(e) => {
             return Conditioning {

@@ -65,7 +65,9 @@ mod visibility;
 use glam::{DVec3, Vec3};
 use scene::Frame;
 
-pub use conditioning::{conditioning, Cause, Conditioning, CONDITIONING_SAFETY, COVERAGE_MARGIN_PIXELS};
+pub use conditioning::{
+    conditioning, conditioning_in, Cause, Conditioning, CONDITIONING_SAFETY, COVERAGE_MARGIN_PIXELS,
+};
 pub use error::RenderError;
 pub use mask::DEPTH_MARGIN_ULPS;
 pub use options::{readings, Options, PhongNormal, Precision};
