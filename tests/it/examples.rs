@@ -172,6 +172,8 @@ fn every_example_gets_its_expected_verdict_and_hint() {
             });
         }
     });
+    // ~0.8 GB of renders: worth nothing once every example is graded.
+    let _ = std::fs::remove_dir_all(mistake_cache());
     let failures = failures.into_inner().unwrap();
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
