@@ -15,7 +15,9 @@ const KEPT: usize = 512;
 /// milliseconds at 256²), and a batch or a conformance run asks it of the same scenes for every
 /// failing submission or mistake.
 pub fn conditioning(frame: &Frame, max_abs: f32, reflection: scene::ReflectionModel) -> Conditioning {
-    static KNOWN: OnceLock<Mutex<HashMap<(String, u32, scene::ReflectionModel), Conditioning>>> = OnceLock::new();
+    /// (frame content hash, tolerance bits, reflection model).
+    type Key = (String, u32, scene::ReflectionModel);
+    static KNOWN: OnceLock<Mutex<HashMap<Key, Conditioning>>> = OnceLock::new();
     let known = KNOWN.get_or_init(Mutex::default);
     let key = (frame.content_hash(), max_abs.to_bits(), reflection);
     if let Some(c) = known.lock().unwrap_or_else(|p| p.into_inner()).get(&key) {

@@ -77,7 +77,7 @@ impl Rubric {
         Ok(rubric)
     }
 
-    /// Whether every value is a number of points the reports can sum: between 0 and [`MAX_POINTS`].
+    /// Whether every value is a number of points the reports can sum: between 0 and `MAX_POINTS` (1e6).
     pub fn check(&self) -> Result<(), String> {
         let all = [self.default]
             .into_iter()
