@@ -17,65 +17,31 @@ pub struct Answer {
     pub fragment: &'static str,
 }
 
+/// The answer of `$profile` and `$model` in `shaders/glsl/$dir/`.
+macro_rules! answer {
+    ($profile:ident, $model:ident, $dir:literal, $file:literal) => {
+        Answer {
+            profile: Profile::$profile,
+            model: ShadingModel::$model,
+            name: concat!($dir, "/", $file),
+            vertex: include_str!(concat!("../../../shaders/glsl/", $dir, "/", $file, ".vert")),
+            fragment: include_str!(concat!("../../../shaders/glsl/", $dir, "/", $file, ".frag")),
+        }
+    };
+}
+
 /// Every model answer.
 pub const ANSWERS: [Answer; 8] = [
-    Answer {
-        profile: Profile::Book,
-        model: ShadingModel::Gouraud,
-        name: "book/gouraud",
-        vertex: include_str!("../../../shaders/glsl/book/gouraud.vert"),
-        fragment: include_str!("../../../shaders/glsl/book/gouraud.frag"),
-    },
-    Answer {
-        profile: Profile::Book,
-        model: ShadingModel::Phong,
-        name: "book/phong",
-        vertex: include_str!("../../../shaders/glsl/book/phong.vert"),
-        fragment: include_str!("../../../shaders/glsl/book/phong.frag"),
-    },
-    Answer {
-        profile: Profile::Lights,
-        model: ShadingModel::Gouraud,
-        name: "lights/gouraud",
-        vertex: include_str!("../../../shaders/glsl/lights/gouraud.vert"),
-        fragment: include_str!("../../../shaders/glsl/lights/gouraud.frag"),
-    },
-    Answer {
-        profile: Profile::Lights,
-        model: ShadingModel::Phong,
-        name: "lights/phong",
-        vertex: include_str!("../../../shaders/glsl/lights/phong.vert"),
-        fragment: include_str!("../../../shaders/glsl/lights/phong.frag"),
-    },
-    Answer {
-        profile: Profile::BookPoint,
-        model: ShadingModel::Gouraud,
-        name: "book-point/gouraud",
-        vertex: include_str!("../../../shaders/glsl/book-point/gouraud.vert"),
-        fragment: include_str!("../../../shaders/glsl/book-point/gouraud.frag"),
-    },
-    Answer {
-        profile: Profile::BookPoint,
-        model: ShadingModel::Phong,
-        name: "book-point/phong",
-        vertex: include_str!("../../../shaders/glsl/book-point/phong.vert"),
-        fragment: include_str!("../../../shaders/glsl/book-point/phong.frag"),
-    },
-    Answer {
-        profile: Profile::BookPointObject,
-        model: ShadingModel::Gouraud,
-        name: "book-point-object/gouraud",
-        vertex: include_str!("../../../shaders/glsl/book-point-object/gouraud.vert"),
-        fragment: include_str!("../../../shaders/glsl/book-point-object/gouraud.frag"),
-    },
-    Answer {
-        profile: Profile::BookPointObject,
-        model: ShadingModel::Phong,
-        name: "book-point-object/phong",
-        vertex: include_str!("../../../shaders/glsl/book-point-object/phong.vert"),
-        fragment: include_str!("../../../shaders/glsl/book-point-object/phong.frag"),
-    },
+    answer!(Book, Gouraud, "book", "gouraud"),
+    answer!(Book, Phong, "book", "phong"),
+    answer!(Lights, Gouraud, "lights", "gouraud"),
+    answer!(Lights, Phong, "lights", "phong"),
+    answer!(BookPoint, Gouraud, "book-point", "gouraud"),
+    answer!(BookPoint, Phong, "book-point", "phong"),
+    answer!(BookPointObject, Gouraud, "book-point-object", "gouraud"),
+    answer!(BookPointObject, Phong, "book-point-object", "phong"),
 ];
+
 /// The model answer of `profile` and `model`.
 pub fn answer(profile: Profile, model: ShadingModel) -> &'static Answer {
     ANSWERS.iter().find(|a| a.profile == profile && a.model == model).expect("every profile has both models")
