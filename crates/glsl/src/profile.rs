@@ -47,7 +47,8 @@ pub struct Name {
     pub types: &'static [&'static str],
     /// `Some(4)`: an array of that length.
     pub array: Option<u32>,
-    /// What it holds, in the lecture's words (for messages).
+    /// What it holds, in the lecture's words: the id of its message, `glsl-meaning-<id>` in every
+    /// language (the grader renders it into the problem's `meaning`).
     pub meaning: &'static str,
 }
 
@@ -62,45 +63,45 @@ const fn array(name: &'static str, types: &'static [&'static str], meaning: &'st
 
 /// The vertex inputs of both profiles, with their locations in the contract's vertex buffers.
 pub const ATTRIBUTES: [(Name, u32); 2] = [
-    (name("aVertexPosition", &["vec3", "vec4"], "the vertex position, object space"), 0),
-    (name("aVertexNormal", &["vec3"], "the vertex normal, object space, unit length"), 1),
+    (name("aVertexPosition", &["vec3", "vec4"], "vertex-position"), 0),
+    (name("aVertexNormal", &["vec3"], "vertex-normal"), 1),
 ];
 
 const COMMON: [Name; 8] = [
-    name("uMVMatrix", &["mat4"], "M, the modelview matrix: object space to eye space"),
-    name("uPMatrix", &["mat4"], "the perspective matrix, OpenGL conventions (z in [-w, w])"),
-    name("uNMatrix", &["mat4", "mat3"], "K = (M^-1)^T, the normal matrix"),
-    name("uLightAmbient", COLOUR, "I_a, the scene's ambient light"),
-    name("uMaterialAmbient", COLOUR, "C of the ambient term"),
-    name("uMaterialDiffuse", COLOUR, "C_m of the diffuse term"),
-    name("uMaterialSpecular", COLOUR, "C_m of the specular term"),
-    name("uShininess", &["float"], "n, the shininess"),
+    name("uMVMatrix", &["mat4"], "model-view"),
+    name("uPMatrix", &["mat4"], "projection-gl"),
+    name("uNMatrix", &["mat4", "mat3"], "normal-matrix"),
+    name("uLightAmbient", COLOUR, "ambient-light"),
+    name("uMaterialAmbient", COLOUR, "material-ambient"),
+    name("uMaterialDiffuse", COLOUR, "material-diffuse"),
+    name("uMaterialSpecular", COLOUR, "material-specular"),
+    name("uShininess", &["float"], "shininess"),
 ];
 
 const BOOK: [Name; 3] = [
-    name("uLightDirection", &["vec3"], "the way the light travels, eye space"),
-    name("uLightDiffuse", COLOUR, "C_l of the diffuse term"),
-    name("uLightSpecular", COLOUR, "C_l of the specular term"),
+    name("uLightDirection", &["vec3"], "light-direction-eye"),
+    name("uLightDiffuse", COLOUR, "light-diffuse"),
+    name("uLightSpecular", COLOUR, "light-specular"),
 ];
 
 const BOOK_POINT: [Name; 3] = [
-    name("uLightPosition", &["vec3"], "the light's position, eye space"),
-    name("uLightDiffuse", COLOUR, "C_l of the diffuse term"),
-    name("uLightSpecular", COLOUR, "C_l of the specular term"),
+    name("uLightPosition", &["vec3"], "light-position-eye"),
+    name("uLightDiffuse", COLOUR, "light-diffuse"),
+    name("uLightSpecular", COLOUR, "light-specular"),
 ];
 
 const BOOK_POINT_OBJECT: [Name; 3] = [
-    name("uLightPosition", &["vec3"], "the light's position, object space (the shader multiplies it by uMVMatrix)"),
-    name("uLightDiffuse", COLOUR, "C_l of the diffuse term"),
-    name("uLightSpecular", COLOUR, "C_l of the specular term"),
+    name("uLightPosition", &["vec3"], "light-position-object"),
+    name("uLightDiffuse", COLOUR, "light-diffuse"),
+    name("uLightSpecular", COLOUR, "light-specular"),
 ];
 
 const LIGHTS: [Name; 5] = [
-    name("uNumLights", &["int"], "the lights in use, 0 to 4"),
-    array("uLightPosition", &["vec4"], "eye space; w = 0: directional (xyz the way it travels), w = 1: positional"),
-    array("uLightDiffuse", COLOUR, "C_l of the diffuse term, per light"),
-    array("uLightSpecular", COLOUR, "C_l of the specular term, per light"),
-    array("uLightAttenuation", &["vec3"], "(kc, kl, kq): positional lights are scaled by 1 / (kc + kl d + kq d^2)"),
+    name("uNumLights", &["int"], "light-count"),
+    array("uLightPosition", &["vec4"], "light-positions"),
+    array("uLightDiffuse", COLOUR, "light-diffuse-each"),
+    array("uLightSpecular", COLOUR, "light-specular-each"),
+    array("uLightAttenuation", &["vec3"], "light-attenuation-each"),
 ];
 
 impl Profile {

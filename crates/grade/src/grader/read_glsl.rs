@@ -26,6 +26,10 @@ pub fn problem(p: &glsl::GlslProblem, lang: Lang) -> Problem {
     for (name, value) in &p.args {
         message = match (name.as_str(), value.parse::<f64>()) {
             ("line" | "column" | "count", Ok(n)) => message.arg(name, n),
+            // What an interface's name holds, in the student's language.
+            ("meaning", _) => {
+                message.arg(name, outcome::Localizer::get(lang).render(&Message::new(format!("glsl-meaning-{value}"))))
+            }
             _ => message.arg(name, value.as_str()),
         };
     }
@@ -84,5 +88,37 @@ pub fn read_glsl(path: &Path, max_bytes: u64, model: &str, lang: Lang) -> Result
                 .arg("stage", "fragment");
             Err(vec![problem(&p, lang)])
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every name of every interface says what it holds in every language, and a problem about it says
+    /// so in the student's (the meanings were English text in every language before).
+    #[test]
+    fn every_name_of_every_interface_has_its_meaning_in_every_language() {
+        let names = glsl::profile::INTERFACES
+            .iter()
+            .flat_map(|p| p.uniforms())
+            .chain(glsl::profile::ATTRIBUTES.iter().map(|(a, _)| a));
+        for n in names {
+            let id = format!("glsl-meaning-{}", n.meaning);
+            for lang in Lang::ALL {
+                let l = outcome::Localizer::get(lang);
+                assert!(l.has(&id), "{id} is missing in {}", lang.tag());
+            }
+        }
+        let p = glsl::GlslProblem::whole("uniform-type", "s.vert")
+            .arg("name", "uMVMatrix")
+            .arg("declared", "mat3")
+            .arg("expected", "mat4")
+            .arg("meaning", "model-view")
+            .arg("profile", "book")
+            .arg("line", "3")
+            .arg("column", "14");
+        let text = problem(&p, Lang::PtBr).message.text;
+        assert!(text.contains("(M, a matriz modelview: do espaço do objeto ao espaço do olho)"), "{text}");
     }
 }

@@ -87,3 +87,25 @@ glsl-default-light-diffuse = { $file }: note: your shaders declare no `uLightDif
 glsl-default-light-specular = { $file }: note: your shaders declare no `uLightSpecular`: graded with a white light in the specular term
 glsl-default-attenuation = { $file }: note: this interface has no attenuation: its positional light is graded unattenuated (kc = 1, kl = kq = 0)
 glsl-translation-too-large = { $file }: your shader becomes { $bytes } bytes of WGSL, more than the { $limit } the grader checks; make it shorter (a loop instead of copies of the same lines, a function for what repeats)
+
+## What each name of an interface holds (the `meaning` of glsl-uniform-type and glsl-attribute-type)
+glsl-meaning-vertex-position = the vertex position, object space
+glsl-meaning-vertex-normal = the vertex normal, object space, unit length
+glsl-meaning-model-view = M, the modelview matrix: object space to eye space
+glsl-meaning-projection-gl = the perspective matrix, OpenGL conventions (z in [-w, w])
+glsl-meaning-normal-matrix = K = (M^-1)^T, the normal matrix
+glsl-meaning-ambient-light = I_a, the scene's ambient light
+glsl-meaning-material-ambient = C of the ambient term
+glsl-meaning-material-diffuse = C_m of the diffuse term
+glsl-meaning-material-specular = C_m of the specular term
+glsl-meaning-shininess = n, the shininess
+glsl-meaning-light-direction-eye = the way the light travels, eye space
+glsl-meaning-light-diffuse = C_l of the diffuse term
+glsl-meaning-light-specular = C_l of the specular term
+glsl-meaning-light-position-eye = the light's position, eye space
+glsl-meaning-light-position-object = the light's position, object space (the shader multiplies it by uMVMatrix)
+glsl-meaning-light-count = the lights in use, 0 to 4
+glsl-meaning-light-positions = eye space; w = 0: directional (xyz the way it travels), w = 1: positional
+glsl-meaning-light-diffuse-each = C_l of the diffuse term, per light
+glsl-meaning-light-specular-each = C_l of the specular term, per light
+glsl-meaning-light-attenuation-each = (kc, kl, kq): positional lights are scaled by 1 / (kc + kl d + kq d^2)

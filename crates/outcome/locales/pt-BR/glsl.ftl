@@ -87,3 +87,25 @@ glsl-default-light-diffuse = { $file }: observação: seus shaders não declaram
 glsl-default-light-specular = { $file }: observação: seus shaders não declaram `uLightSpecular`: avaliado com luz branca no termo especular
 glsl-default-attenuation = { $file }: observação: esta interface não tem atenuação: sua luz pontual é avaliada sem atenuação (kc = 1, kl = kq = 0)
 glsl-translation-too-large = { $file }: seu shader vira { $bytes } bytes de WGSL, mais do que os { $limit } que o corretor verifica; deixe-o mais curto (um laço em vez de cópias das mesmas linhas, uma função para o que se repete)
+
+## O que cada nome de uma interface guarda (o `meaning` de glsl-uniform-type e glsl-attribute-type)
+glsl-meaning-vertex-position = a posição do vértice, espaço do objeto
+glsl-meaning-vertex-normal = a normal do vértice, espaço do objeto, de comprimento 1
+glsl-meaning-model-view = M, a matriz modelview: do espaço do objeto ao espaço do olho
+glsl-meaning-projection-gl = a matriz de perspectiva, convenções do OpenGL (z em [-w, w])
+glsl-meaning-normal-matrix = K = (M^-1)^T, a matriz normal
+glsl-meaning-ambient-light = I_a, a luz ambiente da cena
+glsl-meaning-material-ambient = C do termo ambiente
+glsl-meaning-material-diffuse = C_m do termo difuso
+glsl-meaning-material-specular = C_m do termo especular
+glsl-meaning-shininess = n, o brilho
+glsl-meaning-light-direction-eye = o sentido em que a luz viaja, espaço do olho
+glsl-meaning-light-diffuse = C_l do termo difuso
+glsl-meaning-light-specular = C_l do termo especular
+glsl-meaning-light-position-eye = a posição da luz, espaço do olho
+glsl-meaning-light-position-object = a posição da luz, espaço do objeto (o shader a multiplica por uMVMatrix)
+glsl-meaning-light-count = as luzes em uso, de 0 a 4
+glsl-meaning-light-positions = espaço do olho; w = 0: direcional (xyz o sentido em que viaja), w = 1: pontual
+glsl-meaning-light-diffuse-each = C_l do termo difuso, por luz
+glsl-meaning-light-specular-each = C_l do termo especular, por luz
+glsl-meaning-light-attenuation-each = (kc, kl, kq): luzes pontuais são multiplicadas por 1 / (kc + kl d + kq d^2)
