@@ -96,3 +96,20 @@ fn a_class_mixing_wgsl_and_glsl_grades_every_row() {
     let _ = std::fs::remove_dir_all(&class);
     let _ = std::fs::remove_dir_all(&out);
 }
+
+/// The book's positional light is in eye or object space by how the shader uses it: graded without
+/// `--interface` it is the tool's error (exit 3) naming both choices, never a guess or the student's fault.
+#[test]
+fn the_books_positional_light_is_never_guessed() {
+    if !have_gpu() {
+        return;
+    }
+    let vert = repo("examples/submissions/glsl-book-point/phong.vert");
+    let vert = vert.to_str().unwrap();
+    let run = shadecheck(&["grade", vert, "--expect", "phong"]);
+    let out = text(&run);
+    assert_eq!(run.status.code(), Some(3), "{out}");
+    assert!(out.contains("--interface book-point (eye space) or --interface book-point-object"), "{out}");
+    let named = shadecheck(&["grade", vert, "--expect", "phong", "--interface", "book-point"]);
+    assert_eq!(named.status.code(), Some(0), "{}", text(&named));
+}

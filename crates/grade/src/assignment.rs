@@ -185,7 +185,7 @@ impl Assignment {
             }
         };
         // A scene named in `only` or the rubric that the catalog lacks would be silently ignored.
-        let catalog: Vec<String> = crate::grader::load_scenes(&scenes)?.into_iter().map(|s| s.name).collect();
+        let catalog = crate::grader::catalog_names(&scenes);
         if let Some(unknown) = file.only.iter().find(|s| !catalog.contains(s.get_ref())) {
             return Err(at(
                 unknown.span(),

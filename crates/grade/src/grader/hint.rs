@@ -208,10 +208,8 @@ pub fn diagnose(
         // A known mistake that only looks most like the images is never named when one term, scaled,
         // explains them better (a Lambert shader graded in the Phong model is its specular term × 0,
         // not a reflection vector of the wrong sign).
-        let terms_explain_better = !sure
-            && analysis.off_term().is_some()
-            && analysis.residual <= LIKELY * reference_distance
-            && analysis.residual < best.distance;
+        let terms_explain_better =
+            !sure && analysis.explanation(reference_distance).is_some() && analysis.residual < best.distance;
         if !terms_explain_better && (sure || best.distance <= LIKELY * reference_distance) {
             let lang = input.lang;
             let mut name = Localizer::get(lang).render(&best.name);
@@ -303,6 +301,12 @@ impl TermAnalysis {
             .max_by(|a, b| off(a.0, a.1).total_cmp(&off(b.0, b.1)))
     }
 
+    /// The term that explains the images (the one furthest off, with its factor), if the fit's
+    /// residual is close enough for a `likely` hint.
+    fn explanation(&self, reference_distance: f64) -> Option<(usize, f64)> {
+        self.off_term().filter(|_| self.residual <= LIKELY * reference_distance)
+    }
+
     /// Only the ambient term is there (what the templates render): the lights are not computed yet.
     fn unfinished(&self, sure: impl Fn(f64) -> bool) -> bool {
         let absent = |f: Option<f64>| f.is_none_or(|f| f.abs() < 0.05);
@@ -319,11 +323,10 @@ fn explain_by_terms(
     runners_up: Vec<(String, f64)>,
 ) -> Hint {
     let (residual, expected) = (analysis.residual, analysis.expected());
-    let worst_term = analysis.off_term();
     let region = analysis.region;
     let lang = input.lang;
-    match worst_term {
-        Some((t, factor)) if residual <= LIKELY * reference_distance => Hint {
+    match analysis.explanation(reference_distance) {
+        Some((t, factor)) => Hint {
             diagnosis: Diagnosis::Term { term: TERMS[t].into(), factor },
             distance: residual,
             reference_distance,

@@ -143,17 +143,18 @@ pub fn run(job: &Job, emit: &mut dyn FnMut(Event)) {
                 trace("glsl validated and translated", started);
                 Some(t)
             }
-            // Which interface the shaders follow is the instructor's to say, not the student's fault.
-            Err(problems) if problems.iter().any(|p| p.id == glsl::profile::AMBIGUOUS) => {
-                let ambiguous = problems.iter().find(|p| p.id == glsl::profile::AMBIGUOUS).expect("found");
-                let what = super::read_glsl::problem(ambiguous, job.lang).message.text;
-                emit(Event::ToolError { what });
-                emit(Event::Done);
-                return;
-            }
             Err(problems) => {
-                let problems = problems.iter().map(|p| super::read_glsl::problem(p, job.lang)).collect();
-                emit(Event::Rejected { problems });
+                // Which interface the shaders follow is the instructor's to say, not the student's fault.
+                match problems.iter().find(|p| p.id == glsl::profile::AMBIGUOUS) {
+                    Some(ambiguous) => {
+                        let what = super::read_glsl::problem(ambiguous, job.lang).message.text;
+                        emit(Event::ToolError { what });
+                    }
+                    None => {
+                        let problems = problems.iter().map(|p| super::read_glsl::problem(p, job.lang)).collect();
+                        emit(Event::Rejected { problems });
+                    }
+                }
                 emit(Event::Done);
                 return;
             }
