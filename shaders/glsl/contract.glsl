@@ -40,6 +40,15 @@ uniform vec4 uLightSpecular;      // C_l of the specular term
 // one positional light, and those without lights. Both interfaces declare the same names, so the
 // grader never guesses which: the instructor names it (`shadecheck grade --interface book-point`).
 
+// ---- Interface "book-object-camera": the object's and the camera's matrices apart ----
+// uniform mat4 uMVMatrixObject;  // the object's modelview: object space -> eye space (instead of uMVMatrix's role above)
+// uniform mat4 uMVMatrix;        // here the camera's matrix V: world space -> eye space
+// uniform vec3 uLightDirection;  // WORLD space, the way the light travels: vec3(uMVMatrix * vec4(uLightDirection, 0.0))
+// uniform vec4 uLightDiffuse;    // C_l of the diffuse term
+// uniform vec4 uLightSpecular;   // C_l of the specular term
+// uNMatrix is uMVMatrixObject's normal matrix. World space is the grader's: a fixed camera V (see
+// docs/INTERFACES.md). Recognised by uMVMatrixObject; graded like "book".
+
 // ---- Interface "lights": up to four lights, directional or positional (instead of the book's three) ----
 // const int MAX_LIGHTS = 4;      // loops must be bounded by a constant (WebGL 1, GLSL ES 1.00 Appendix A):
 //                                // for (int i = 0; i < MAX_LIGHTS; i++) { if (i >= uNumLights) break; ... }

@@ -40,26 +40,6 @@ fn formatted(format: Format, graded: &[Graded]) -> String {
     report::formatted(format.into(), graded)
 }
 
-/// A GLSL ES interface on the command line (`glsl::Profile`).
-#[derive(Clone, Copy, clap::ValueEnum)]
-pub(crate) enum Interface {
-    Book,
-    BookPoint,
-    BookPointObject,
-    Lights,
-}
-
-impl From<Interface> for glsl::Profile {
-    fn from(i: Interface) -> Self {
-        match i {
-            Interface::Book => glsl::Profile::Book,
-            Interface::BookPoint => glsl::Profile::BookPoint,
-            Interface::BookPointObject => glsl::Profile::BookPointObject,
-            Interface::Lights => glsl::Profile::Lights,
-        }
-    }
-}
-
 #[derive(clap::Args)]
 pub(crate) struct GradeArgs {
     /// The submission: a .wgsl file, or a folder with one file or one folder per student.
@@ -76,12 +56,14 @@ pub(crate) struct GradeArgs {
     /// diffuse), `phong` (the contract's: + Phong's specular) or `blinn-phong` (+ Blinn's).
     #[arg(long, value_enum, default_value = "phong")]
     pub(crate) reflection: super::Reflection,
-    /// The GLSL ES interface of the starter code: `book` (one directional light), `book-point` (one
-    /// positional light, eye space), `book-point-object` (the same in object space) or `lights`.
-    /// Omitted: recognised from each submission's declarations, except the book's positional light,
-    /// whose two spaces declare the same names and which must be named.
-    #[arg(long, value_enum)]
-    pub(crate) interface: Option<Interface>,
+    /// The GLSL ES interface of the starter code: a built-in — `book` (one directional light),
+    /// `book-point` (one positional light, eye space), `book-point-object` (the same in object
+    /// space), `book-object-camera`, `lights`, `webgl-fundamentals`, `three` (interfaces/) — or an
+    /// interface file of your own (FILE.toml, docs/INTERFACES.md). Omitted: recognised from each
+    /// submission's declarations among the built-ins, except the book's positional light, whose two
+    /// spaces declare the same names and which must be named.
+    #[arg(long, value_name = "NAME|FILE")]
+    pub(crate) interface: Option<String>,
     /// Render on the adapter whose name contains this (default: the first, Vulkan preferred).
     #[arg(long)]
     pub(crate) adapter: Option<String>,
@@ -204,7 +186,10 @@ fn options(args: &GradeArgs) -> Result<GradeOptions> {
     let mut options = GradeOptions {
         expect: args.expect.map(Into::into),
         reflection,
-        interface: args.interface.map(Into::into),
+        interface: match &args.interface {
+            Some(i) => Some(glsl::interface_file::resolve(i).map_err(anyhow::Error::msg)?),
+            None => None,
+        },
         assignment: None,
         scenes: args.scenes.clone().map_or(SceneSource::Builtin, SceneSource::Dir),
         only_scenes,

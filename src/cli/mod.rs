@@ -299,7 +299,7 @@ fn assignment(command: AssignmentCommand) -> Result<Exit> {
         AssignmentCommand::Check { file } => {
             let a = Assignment::load(&file).map_err(anyhow::Error::msg)?;
             let shading = a.shading.map_or("any (the method the images match)", |m| m.name());
-            let interface = a.interface.map_or("recognised from each submission", |p| p.name());
+            let interface = a.interface.as_ref().map_or("recognised from each submission", |i| i.name.as_str());
             let scenes = match &a.scenes {
                 ::grade::grader::SceneSource::Builtin => "the built-in catalog".to_string(),
                 ::grade::grader::SceneSource::Dir(d) => d.display().to_string(),

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use std::sync::OnceLock;
 
 use grade::plan::Plan;
-use grade::{conform, Expected, FlipPolicy, ShaderPair, Verdict};
+use grade::{conform, Expected, FlipPolicy, GlslAnswers, ShaderPair, Verdict};
 use scene::{ReflectionModel, ShadingModel};
 
 use crate::common::{adapters, root};
@@ -75,9 +75,10 @@ fn project_shaders_conform_on_every_adapter() {
     // The book's positional interfaces draw their light unattenuated (glsl::defaults): a scene set so
     // differs from its golden, and is held to the live reference alone.
     let substituted = |shader: &str| {
-        glsl::profile::INTERFACES
-            .iter()
-            .any(|p| !p.draws_attenuation() && shader.starts_with(&format!("shaders/glsl/{}/", p.name())))
+        plan.glsl.iter().any(|g| {
+            g.translated.substitutions.contains(&glsl::defaults::Substitution::Attenuation)
+                && shader.starts_with(&format!("shaders/glsl/{}/", g.profile.name()))
+        })
     };
     assert!(report.results.iter().any(|r| substituted(&r.shader)), "the book-point answers are judged");
     assert!(
@@ -330,14 +331,14 @@ fn glsl_model_answers_cover_what_the_wgsl_ones_cover() {
     for adapter in &adapters {
         let gpu = gpu::Gpu::open(adapter).unwrap_or_else(|e| panic!("{adapter}: cannot open: {e}"));
         for profile in glsl::profile::INTERFACES {
-            let pair = ShaderPair::glsl(profile).unwrap_or_else(|e| panic!("{e}"));
-            let cases: Vec<Expected> =
-                expected().iter().filter(|e| profile.expresses(&e.case.frame).is_ok()).cloned().collect();
+            let answers = GlslAnswers::of(profile).unwrap_or_else(|e| panic!("{e}"));
+            let pair = &answers.pair;
+            let cases: Vec<Expected> = expected().iter().filter(|e| answers.draws(&e.case.frame)).cloned().collect();
             // Book: 9 scenes with one directional light and ambient-only; book-point: 6 with one
             // positional light and ambient-only; lights: all 21; each in both models.
             let drawn = match profile {
-                glsl::Profile::Book => 20,
-                glsl::Profile::BookPoint | glsl::Profile::BookPointObject => 14,
+                glsl::Profile::Book | glsl::Profile::BookObjectCamera | glsl::Profile::Three => 20,
+                glsl::Profile::BookPoint | glsl::Profile::BookPointObject | glsl::Profile::WebglFundamentals => 14,
                 glsl::Profile::Lights => 42,
             };
             assert_eq!(cases.len(), drawn, "{profile:?}");

@@ -1,6 +1,8 @@
 //! The project's GLSL ES model answers (`shaders/glsl/`), compiled in: every interface, both models,
-//! written in the WebGL Beginner's Guide's conventions. Each declares every uniform of its interface,
-//! so the only substitution it is graded with is its interface's own ([`crate::defaults`]).
+//! each written in its interface's own names and conventions. Each declares every uniform of its
+//! interface but the ones its lesson does not use (WebGL Fundamentals' point light has no
+//! `u_reverseLightDirection`; three.js's answers need no `modelMatrix`, `viewMatrix` or
+//! `cameraPosition`), so what it is graded with is its interface's own rule ([`crate::defaults`]).
 
 use scene::ShadingModel;
 
@@ -31,7 +33,7 @@ macro_rules! answer {
 }
 
 /// Every model answer.
-pub const ANSWERS: [Answer; 8] = [
+pub const ANSWERS: [Answer; 14] = [
     answer!(Book, Gouraud, "book", "gouraud"),
     answer!(Book, Phong, "book", "phong"),
     answer!(Lights, Gouraud, "lights", "gouraud"),
@@ -40,6 +42,12 @@ pub const ANSWERS: [Answer; 8] = [
     answer!(BookPoint, Phong, "book-point", "phong"),
     answer!(BookPointObject, Gouraud, "book-point-object", "gouraud"),
     answer!(BookPointObject, Phong, "book-point-object", "phong"),
+    answer!(BookObjectCamera, Gouraud, "book-object-camera", "gouraud"),
+    answer!(BookObjectCamera, Phong, "book-object-camera", "phong"),
+    answer!(WebglFundamentals, Gouraud, "webgl-fundamentals", "gouraud"),
+    answer!(WebglFundamentals, Phong, "webgl-fundamentals", "phong"),
+    answer!(Three, Gouraud, "three", "gouraud"),
+    answer!(Three, Phong, "three", "phong"),
 ];
 
 /// The model answer of `profile` and `model`.

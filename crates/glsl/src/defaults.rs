@@ -16,7 +16,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::profile::Profile;
+use crate::interface::{Interface, Role};
 
 /// One value the rule sets, because the interface has no uniform for it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -50,15 +50,16 @@ impl Substitution {
         Substitution::Attenuation,
     ];
 
-    /// The uniform whose absence calls for it (`None`: the interface itself has none).
-    pub fn uniform(self) -> Option<&'static str> {
+    /// The roles of which a declared uniform makes it unneeded (`None`: it is the interface's, not
+    /// the submission's, to have).
+    pub fn covered_by(self) -> Option<&'static [Role]> {
         match self {
-            Substitution::MaterialAmbient => Some("uMaterialAmbient"),
-            Substitution::MaterialDiffuse => Some("uMaterialDiffuse"),
-            Substitution::MaterialSpecular => Some("uMaterialSpecular"),
-            Substitution::LightDiffuse => Some("uLightDiffuse"),
-            Substitution::LightSpecular => Some("uLightSpecular"),
-            Substitution::LightAmbient => Some("uLightAmbient"),
+            Substitution::MaterialAmbient => Some(&[Role::MaterialAmbient]),
+            Substitution::MaterialDiffuse => Some(&[Role::MaterialDiffuse]),
+            Substitution::MaterialSpecular => Some(&[Role::MaterialSpecular, Role::SpecularColour]),
+            Substitution::LightDiffuse => Some(&[Role::LightDiffuse]),
+            Substitution::LightSpecular => Some(&[Role::LightSpecular, Role::SpecularColour]),
+            Substitution::LightAmbient => Some(&[Role::LightAmbient]),
             Substitution::Attenuation => None,
         }
     }
@@ -91,16 +92,26 @@ impl Substitution {
     }
 }
 
-/// The substitutions for a submission that follows `profile` and declares the uniforms `declared`
-/// (both stages together), in [`Substitution::ALL`]'s order.
-pub fn substitutions<'a>(profile: Profile, declared: impl Iterator<Item = &'a str> + Clone) -> Vec<Substitution> {
+/// The substitutions for a submission that follows `interface` and declares the uniforms `declared`
+/// (both stages together), in [`Substitution::ALL`]'s order. Attenuation is the interface's: one
+/// that can draw a positional light and has no attenuation draws it unattenuated.
+pub fn substitutions(interface: &Interface, declared: &[String]) -> Vec<Substitution> {
+    let roles: Vec<Role> = interface.uniforms.iter().filter(|u| declared.contains(&u.name)).map(|u| u.role).collect();
     Substitution::ALL
         .into_iter()
-        .filter(|s| match s.uniform() {
-            Some(name) => !declared.clone().any(|d| d == name),
-            None => !profile.draws_attenuation(),
+        .filter(|s| match s.covered_by() {
+            Some(by) => !by.iter().any(|r| roles.contains(r)),
+            None => interface.lights_declared(declared).positional && !interface.has(Role::LightAttenuation),
         })
         .collect()
+}
+
+/// The name the note of `s` gives the uniform that was not declared: the interface's name for its
+/// role, or `none` where the interface has no uniform for it.
+pub fn missing_name(interface: &Interface, s: Substitution) -> String {
+    s.covered_by()
+        .and_then(|by| by.iter().find_map(|r| interface.with_role(*r)))
+        .map_or_else(|| "none".to_string(), |v| v.name.clone())
 }
 
 /// `frame` with `substitutions` applied.

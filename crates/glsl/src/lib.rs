@@ -1,8 +1,9 @@
 //! GLSL ES submissions, graded like WGSL ones: the shaders a WebGL course's students write, in the
 //! WebGL Beginner's Guide's names (Cantor & Jones, 2012, chapter 3), taken from a `.vert`/`.frag` pair
 //! or an HTML page's `<script type="x-shader/…">` elements, validated as a browser would (glslang under
-//! WebGL's limits), held to one of its interfaces ([`Profile`]: the book's chapter 3 with a
-//! directional or a positional light, or the lights profile), lowered to GLSL 4.50 and through naga
+//! WebGL's limits), held to one of its interfaces ([`Interface`]: a built-in of `interfaces/` — the
+//! book's chapter 3, the lights profile, WebGL Fundamentals, three.js — or the instructor's file),
+//! lowered to GLSL 4.50 and through naga
 //! into one WGSL module of the student contract. What the interface leaves out (an undeclared colour,
 //! attenuation) is set by one rule ([`defaults`]) that the grader applies to every scene. Every
 //! diagnostic points at the student's file, line and column.
@@ -15,7 +16,10 @@ pub mod answers;
 pub mod declarations;
 pub mod defaults;
 pub mod es;
+mod fill;
 pub mod html;
+pub mod interface;
+pub mod interface_file;
 pub mod lower;
 pub mod pair;
 pub mod problem;
@@ -29,6 +33,7 @@ pub use problem::{GlslProblem, Place};
 
 /// The GLSL ES counterpart of the student contract (`shaders/glsl/contract.glsl`), compiled in.
 pub const CONTRACT_GLSL: &str = include_str!("../../../shaders/glsl/contract.glsl");
+pub use interface::Interface;
 pub use profile::Profile;
 pub use source::{Sources, Stage, StageSource};
 
@@ -40,7 +45,11 @@ use es::Version;
 pub struct Translated {
     /// One WGSL module with `vs_main` and `fs_main` and the contract's bindings.
     pub wgsl: String,
-    pub profile: Profile,
+    /// The interface the shaders follow (a built-in or the instructor's file).
+    pub interface: Interface,
+    /// The uniforms the shaders declare (both stages), which decide the substitutions and, where an
+    /// interface has both a light direction and a light position, which lights it draws.
+    pub declared: Vec<String>,
     /// Whether the instructor named the profile (`--interface`), rather than the declarations.
     pub named: bool,
     /// What the grader sets because the interface leaves it out ([`defaults`]): apply to every scene.
@@ -60,7 +69,7 @@ pub fn front_end(sources: &Sources) -> Result<Translated, Vec<GlslProblem>> {
 
 /// [`front_end`] in the interface `named` (`None`: recognised from the declarations, where a bare
 /// `vec3 uLightPosition` is the [`profile::AMBIGUOUS`] problem).
-pub fn front_end_as(sources: &Sources, named: Option<Profile>) -> Result<Translated, Vec<GlslProblem>> {
+pub fn front_end_as(sources: &Sources, named: Option<&Interface>) -> Result<Translated, Vec<GlslProblem>> {
     let g = [globals(&sources.vertex.text), globals(&sources.fragment.text)];
     let mut problems = Vec::new();
     let mut versions = [Version::Es100; 2];
@@ -95,7 +104,7 @@ pub fn front_end_as(sources: &Sources, named: Option<Profile>) -> Result<Transla
     if !problems.is_empty() {
         return Err(problems);
     }
-    let profile = profile::recognise(sources, [&g[0], &g[1]], named)?;
+    let interface = profile::recognise(sources, [&g[0], &g[1]], named)?;
     let version = versions[0];
     let varyings = lower::varying_locations(&g[0], version);
     let mut problems = Vec::new();
@@ -128,8 +137,8 @@ pub fn front_end_as(sources: &Sources, named: Option<Profile>) -> Result<Transla
         return Err(problems);
     }
     let lowered = [
-        lower::lower(Stage::Vertex, &sources.vertex.text, &g[0], version, profile, &varyings),
-        lower::lower(Stage::Fragment, &sources.fragment.text, &g[1], version, profile, &varyings),
+        lower::lower(Stage::Vertex, &sources.vertex.text, &g[0], version, &interface, &varyings),
+        lower::lower(Stage::Fragment, &sources.fragment.text, &g[1], version, &interface, &varyings),
     ];
     let wgsl = translate::translate([&lowered[0], &lowered[1]], [&sources.vertex, &sources.fragment])?;
     let mut notes = Vec::new();
@@ -138,12 +147,24 @@ pub fn front_end_as(sources: &Sources, named: Option<Profile>) -> Result<Transla
     {
         notes.push(GlslProblem::new("mediump", sources.fragment.place(t.start)));
     }
-    let declared = g.iter().flat_map(|g| g.declarations.iter()).filter(|d| d.storage == Storage::Uniform);
-    let substitutions = defaults::substitutions(profile, declared.map(|d| d.name.as_str()));
-    notes.extend(substitutions.iter().map(|s| GlslProblem::whole(s.note_id(), sources.file())));
+    let mut declared: Vec<String> = g
+        .iter()
+        .flat_map(|g| g.declarations.iter())
+        .filter(|d| d.storage == Storage::Uniform)
+        .map(|d| d.name.clone())
+        .collect();
+    declared.sort();
+    declared.dedup();
+    let substitutions = defaults::substitutions(&interface, &declared);
+    notes.extend(
+        substitutions.iter().map(|s| {
+            GlslProblem::whole(s.note_id(), sources.file()).arg("name", defaults::missing_name(&interface, *s))
+        }),
+    );
     Ok(Translated {
         wgsl,
-        profile,
+        interface,
+        declared,
         named: named.is_some(),
         substitutions,
         versions: [versions[0].name(), versions[1].name()],

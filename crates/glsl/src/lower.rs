@@ -4,7 +4,7 @@
 //! What changes, and why each is safe:
 //! - `#version 100` / `300 es` (or none) → `#version 450`, followed by the contract's three uniform
 //!   blocks (the same bindings, layout and member names as `shaders/contract.wgsl`);
-//! - `attribute` / vertex `in` → `layout(location = N) in` by the profile's names (the contract's
+//! - `attribute` / vertex `in` → `layout(location = N) in` by the interface's roles (the contract's
 //!   vertex buffers: position at 0, normal at 1);
 //! - `varying` / `out` / fragment `in` → `layout(location = k)`, k by the varying's name (sorted), so
 //!   the stages pair by name as WebGL pairs them;
@@ -20,7 +20,7 @@
 
 use crate::declarations::{Globals, Storage};
 use crate::es::Version;
-use crate::profile::{Profile, ATTRIBUTES, MAX_LIGHTS};
+use crate::interface::Interface;
 use crate::source::Stage;
 use crate::tokens::{tokenize, Kind};
 
@@ -37,9 +37,6 @@ struct ShadecheckLight { vec4 position; vec3 diffuse; vec3 specular; vec3 attenu
 layout(std140, set = 0, binding = 1) uniform ShadecheckLighting { vec3 ambient; uint count; ShadecheckLight lights[4]; } shadecheck_lighting;
 layout(std140, set = 0, binding = 2) uniform ShadecheckMaterial { vec3 ambient; vec3 diffuse; vec3 specular; float shininess; } shadecheck_material;
 ";
-
-/// The OpenGL projection D⁻¹·P from WebGPU's P, column-major: z_gl = 2 z − w.
-const GL_FROM_WEBGPU: &str = "mat4(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, -1.0, 1.0)";
 
 /// A run of the lowered text and where it came from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -93,67 +90,15 @@ pub fn varying_locations(vertex: &Globals, version: Version) -> Vec<String> {
     names
 }
 
-fn colour(declared: &str, rgb: &str) -> String {
-    if declared == "vec4" {
-        format!("vec4({rgb}, 1.0)")
-    } else {
-        rgb.to_string()
-    }
-}
-
-/// The statements that fill the stage's uniform copies from the contract's blocks.
-fn fill_uniforms(globals: &Globals, profile: Profile) -> String {
+/// The statements that fill the stage's uniform copies from the contract's blocks
+/// ([`crate::fill`]).
+fn fill_uniforms(globals: &Globals, interface: &Interface) -> String {
     let mut out = String::new();
     for d in globals.declarations.iter().filter(|d| d.storage == Storage::Uniform && !d.block) {
-        let ty = d.base_type.as_str();
-        let one = |value: String| format!("    {} = {value};\n", d.name);
-        let each = |value: &dyn Fn(u32) -> String| {
-            (0..MAX_LIGHTS).map(|i| format!("    {}[{i}] = {};\n", d.name, value(i))).collect::<String>()
-        };
-        let first_light = |what: &str, none: &str| {
-            format!(
-                "(shadecheck_lighting.count > 0u ? {} : {none})",
-                what.replace('#', "shadecheck_lighting.lights[0]")
-            )
-        };
-        out += &match (d.name.as_str(), profile) {
-            ("uMVMatrix", _) => one("shadecheck_transforms.model_view".into()),
-            ("uPMatrix", _) => one(format!("{GL_FROM_WEBGPU} * shadecheck_transforms.projection")),
-            ("uNMatrix", _) if ty == "mat3" => one("shadecheck_transforms.normal_matrix".into()),
-            ("uNMatrix", _) => one("mat4(shadecheck_transforms.normal_matrix)".into()),
-            ("uLightAmbient", _) => one(colour(ty, "shadecheck_lighting.ambient")),
-            ("uMaterialAmbient", _) => one(colour(ty, "shadecheck_material.ambient")),
-            ("uMaterialDiffuse", _) => one(colour(ty, "shadecheck_material.diffuse")),
-            ("uMaterialSpecular", _) => one(colour(ty, "shadecheck_material.specular")),
-            ("uShininess", _) => one("shadecheck_material.shininess".into()),
-            // A scene without lights is the book's light, black (its direction only has to be a unit).
-            ("uLightDirection", Profile::Book) => one(first_light("#.position.xyz", "vec3(0.0, 0.0, -1.0)")),
-            // The light's position where the interface gives it: eye space as the contract holds it, or
-            // object space, M⁻¹·p, which the shader carries back with uMVMatrix. M is affine, [A | t], so
-            // M⁻¹·p = A⁻¹·(p − t) with A⁻¹ = Kᵀ: no `inverse` (GLSL 4.50 has one; naga does not).
-            ("uLightPosition", Profile::BookPoint) => one(first_light("#.position.xyz", "vec3(0.0)")),
-            ("uLightPosition", Profile::BookPointObject) => one(first_light(
-                "(transpose(shadecheck_transforms.normal_matrix) * (#.position.xyz - shadecheck_transforms.model_view[3].xyz))",
-                "vec3(0.0)",
-            )),
-            ("uLightDiffuse", Profile::Book | Profile::BookPoint | Profile::BookPointObject) => {
-                one(first_light(&colour(ty, "#.diffuse"), &colour(ty, "vec3(0.0)")))
-            }
-            ("uLightSpecular", Profile::Book | Profile::BookPoint | Profile::BookPointObject) => {
-                one(first_light(&colour(ty, "#.specular"), &colour(ty, "vec3(0.0)")))
-            }
-            ("uNumLights", Profile::Lights) => one("int(shadecheck_lighting.count)".into()),
-            ("uLightPosition", Profile::Lights) => each(&|i| format!("shadecheck_lighting.lights[{i}].position")),
-            ("uLightDiffuse", Profile::Lights) => {
-                each(&|i| colour(ty, &format!("shadecheck_lighting.lights[{i}].diffuse")))
-            }
-            ("uLightSpecular", Profile::Lights) => {
-                each(&|i| colour(ty, &format!("shadecheck_lighting.lights[{i}].specular")))
-            }
-            ("uLightAttenuation", Profile::Lights) => each(&|i| format!("shadecheck_lighting.lights[{i}].attenuation")),
-            // The profile check has refused every other name.
-            _ => String::new(),
-        };
+        // The interface check has refused every other name.
+        if let Some(v) = interface.uniform(&d.name) {
+            out += &crate::fill::statement(v, d, v.array);
+        }
     }
     out
 }
@@ -165,23 +110,24 @@ pub fn lower(
     source: &str,
     globals: &Globals,
     version: Version,
-    profile: Profile,
+    interface: &Interface,
     varyings: &[String],
 ) -> Lowered {
     let mut edits = Vec::new();
     let mut prologue = String::from("#version 450\n#define GL_ES 1\n");
     prologue += CONTRACT_BLOCKS;
+    prologue += crate::fill::HELPERS;
     if stage == Stage::Fragment && version == Version::Es100 {
         prologue += &format!("layout(location = 0) out vec4 {FRAG_COLOR};\n");
     }
     if stage == Stage::Vertex {
         // The contract's vertex buffers are bound whatever the shader reads: an attribute the student
         // does not declare (an ambient-only shader needs no normal) is declared here, unused.
-        for (a, location) in ATTRIBUTES {
-            let declared = globals
-                .declarations
-                .iter()
-                .any(|d| d.name == a.name && matches!(d.storage, Storage::Attribute | Storage::In));
+        for location in [0, 1] {
+            let declared = globals.declarations.iter().any(|d| {
+                matches!(d.storage, Storage::Attribute | Storage::In)
+                    && interface.attribute(&d.name).and_then(|a| a.role.location()) == Some(location)
+            });
             if !declared {
                 prologue += &format!("layout(location = {location}) in vec3 shadecheck_unused_{location};\n");
             }
@@ -208,7 +154,7 @@ pub fn lower(
                 (Storage::Uniform, _) if d.block => String::new(),
                 (Storage::Uniform, _) => format!("{} {}{array}; ", d.ty, d.name),
                 (Storage::Attribute | Storage::In, Stage::Vertex) => {
-                    let location = ATTRIBUTES.iter().find(|(a, _)| a.name == d.name).map_or(15, |(_, l)| *l);
+                    let location = interface.attribute(&d.name).and_then(|a| a.role.location()).unwrap_or(15);
                     format!("layout(location = {location}) in {} {}{array}; ", d.ty, d.name)
                 }
                 (Storage::Varying | Storage::Out, Stage::Vertex) => varying("out"),
@@ -236,7 +182,7 @@ pub fn lower(
         }
     }
     edits.sort_by_key(|e| (e.start, e.end));
-    let mut epilogue = format!("\nvoid main() {{\n{}    {STUDENT_MAIN}();\n", fill_uniforms(globals, profile));
+    let mut epilogue = format!("\nvoid main() {{\n{}    {STUDENT_MAIN}();\n", fill_uniforms(globals, interface));
     if stage == Stage::Vertex {
         epilogue += "    gl_Position.z = 0.5 * (gl_Position.z + gl_Position.w);\n";
     }

@@ -1,239 +1,218 @@
-//! The interfaces a GLSL ES submission may follow, in the WebGL Beginner's Guide's names: chapter 3
-//! as the book writes it — **book** (one directional light, `uLightDirection`), **book-point** (one
-//! positional light, `uniform vec3 uLightPosition` in eye space) and **book-point-object** (the same
-//! name in object space, carried into eye space by `uMVMatrix` in the shader) — and **lights** (the
-//! book's naming extended to the full model the catalog needs: up to four lights, directional or
-//! positional, with attenuation). The interface is recognised from the declarations, or named by the
-//! instructor (`--interface`); every name is then held to it. The book's two positional interfaces
-//! declare the same names, so a bare `vec3 uLightPosition` is never guessed: it must be named.
+//! Which interface a GLSL ES submission follows ([`crate::interface`]), and whether it can draw a
+//! scene. The built-ins are chapter 3 of the WebGL Beginner's Guide as the book writes it — **book**
+//! (one directional light), **book-point** and **book-point-object** (one positional light, eye or
+//! object space), **book-object-camera** (the object's and the camera's matrices apart) — **lights**
+//! (the book's names extended to up to four lights with attenuation), **webgl-fundamentals** and
+//! **three** (the names of two other courses' starter code). The interface is recognised from the
+//! declarations among the built-ins, or named by the instructor (`--interface NAME|FILE`); every
+//! name is then held to it. book-point and book-point-object declare the same names, so a bare
+//! `vec3 uLightPosition` is never guessed: it must be named.
 
 use serde::{Deserialize, Serialize};
 
-use crate::declarations::{Globals, Storage};
+use crate::declarations::{Declaration, Globals, Storage};
+use crate::interface::{Interface, Role, Variable};
 use crate::problem::GlslProblem;
 use crate::source::{Sources, Stage};
 
-/// Which interface a submission follows.
+/// A built-in interface (`interfaces/<name>.toml`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Profile {
-    /// One directional light: `uLightDirection` (eye space, the way the light travels),
-    /// `uLightAmbient`, `uLightDiffuse`, `uLightSpecular`.
+    /// One directional light: `uLightDirection` (eye space, the way the light travels).
     Book,
-    /// Up to four lights: `uNumLights`, `uLightPosition[4]` (w = 0: directional, xyz the way the light
-    /// travels; w = 1: positional at xyz), `uLightDiffuse[4]`, `uLightSpecular[4]`,
-    /// `uLightAttenuation[4]` (kc, kl, kq), and one `uLightAmbient`.
+    /// Up to four lights: `uNumLights`, `uLightPosition[4]` (w = 0: directional; w = 1: positional),
+    /// per-light colours and attenuation.
     Lights,
-    /// One positional light: `uLightPosition` (vec3, eye space: the book's
-    /// `vLightRay = vertex.xyz - uLightPosition`), `uLightAmbient`, `uLightDiffuse`, `uLightSpecular`;
-    /// no attenuation.
+    /// One positional light: `vec3 uLightPosition`, eye space; no attenuation.
     BookPoint,
-    /// As [`Profile::BookPoint`], with `uLightPosition` in object space: the shader carries it into eye
-    /// space itself (`uMVMatrix * vec4(uLightPosition, 1.0)`), so the grader sets it to M⁻¹·p.
+    /// As [`Profile::BookPoint`], with `uLightPosition` in object space (the grader sets M⁻¹·p).
     BookPointObject,
+    /// The object's modelview `uMVMatrixObject` apart from the camera's `uMVMatrix` (world → eye),
+    /// which carries a world-space `uLightDirection`.
+    BookObjectCamera,
+    /// WebGL Fundamentals' lighting lessons: world space, `u_reverseLightDirection` towards the light
+    /// or `u_lightWorldPosition`.
+    WebglFundamentals,
+    /// three.js's `RawShaderMaterial` built-ins, with light and material uniforms in its style.
+    Three,
 }
 
-/// Every interface, in the order `--interface` lists them.
-pub const INTERFACES: [Profile; 4] = [Profile::Book, Profile::BookPoint, Profile::BookPointObject, Profile::Lights];
+/// Every built-in interface, in the order `--interface` lists them.
+pub const INTERFACES: [Profile; 7] = [
+    Profile::Book,
+    Profile::BookPoint,
+    Profile::BookPointObject,
+    Profile::BookObjectCamera,
+    Profile::Lights,
+    Profile::WebglFundamentals,
+    Profile::Three,
+];
 
-/// The largest light count of the lights profile (its arrays' length).
+/// The most lights an interface draws (the contract's).
 pub const MAX_LIGHTS: u32 = 4;
 
-/// One name of a profile: what it may be declared as.
-#[derive(Clone, Copy, Debug)]
-pub struct Name {
-    pub name: &'static str,
-    /// The types accepted (the book's examples declare colours as `vec3` or `vec4`).
-    pub types: &'static [&'static str],
-    /// `Some(4)`: an array of that length.
-    pub array: Option<u32>,
-    /// What it holds, in the lecture's words: the id of its message, `glsl-meaning-<id>` in every
-    /// language (the grader renders it into the problem's `meaning`).
-    pub meaning: &'static str,
-}
-
-const COLOUR: &[&str] = &["vec4", "vec3"];
-
-const fn name(name: &'static str, types: &'static [&'static str], meaning: &'static str) -> Name {
-    Name { name, types, array: None, meaning }
-}
-const fn array(name: &'static str, types: &'static [&'static str], meaning: &'static str) -> Name {
-    Name { name, types, array: Some(MAX_LIGHTS), meaning }
-}
-
-/// The vertex inputs of both profiles, with their locations in the contract's vertex buffers.
-pub const ATTRIBUTES: [(Name, u32); 2] = [
-    (name("aVertexPosition", &["vec3", "vec4"], "vertex-position"), 0),
-    (name("aVertexNormal", &["vec3"], "vertex-normal"), 1),
-];
-
-const COMMON: [Name; 8] = [
-    name("uMVMatrix", &["mat4"], "model-view"),
-    name("uPMatrix", &["mat4"], "projection-gl"),
-    name("uNMatrix", &["mat4", "mat3"], "normal-matrix"),
-    name("uLightAmbient", COLOUR, "ambient-light"),
-    name("uMaterialAmbient", COLOUR, "material-ambient"),
-    name("uMaterialDiffuse", COLOUR, "material-diffuse"),
-    name("uMaterialSpecular", COLOUR, "material-specular"),
-    name("uShininess", &["float"], "shininess"),
-];
-
-const BOOK: [Name; 3] = [
-    name("uLightDirection", &["vec3"], "light-direction-eye"),
-    name("uLightDiffuse", COLOUR, "light-diffuse"),
-    name("uLightSpecular", COLOUR, "light-specular"),
-];
-
-const BOOK_POINT: [Name; 3] = [
-    name("uLightPosition", &["vec3"], "light-position-eye"),
-    name("uLightDiffuse", COLOUR, "light-diffuse"),
-    name("uLightSpecular", COLOUR, "light-specular"),
-];
-
-const BOOK_POINT_OBJECT: [Name; 3] = [
-    name("uLightPosition", &["vec3"], "light-position-object"),
-    name("uLightDiffuse", COLOUR, "light-diffuse"),
-    name("uLightSpecular", COLOUR, "light-specular"),
-];
-
-const LIGHTS: [Name; 5] = [
-    name("uNumLights", &["int"], "light-count"),
-    array("uLightPosition", &["vec4"], "light-positions"),
-    array("uLightDiffuse", COLOUR, "light-diffuse-each"),
-    array("uLightSpecular", COLOUR, "light-specular-each"),
-    array("uLightAttenuation", &["vec3"], "light-attenuation-each"),
-];
-
 impl Profile {
-    /// `book`, `book-point`, `book-point-object` or `lights`.
+    /// Its name: `book`, `book-point`, … (its file is `interfaces/<name>.toml`).
     pub fn name(self) -> &'static str {
         match self {
             Profile::Book => "book",
             Profile::Lights => "lights",
             Profile::BookPoint => "book-point",
             Profile::BookPointObject => "book-point-object",
+            Profile::BookObjectCamera => "book-object-camera",
+            Profile::WebglFundamentals => "webgl-fundamentals",
+            Profile::Three => "three",
         }
     }
 
-    /// The interface named `name` ([`Profile::name`]).
+    /// The built-in named `name` ([`Profile::name`]).
     pub fn from_name(name: &str) -> Option<Profile> {
         INTERFACES.into_iter().find(|p| p.name() == name)
     }
 
-    /// Whether a scene's attenuation reaches the shader: the lights interface passes it; the book's
-    /// directional one draws only lights that have none; the book's positional ones have no uniform for
-    /// it (see [`crate::defaults`]).
-    pub fn draws_attenuation(self) -> bool {
-        !matches!(self, Profile::BookPoint | Profile::BookPointObject)
-    }
-
-    /// Every uniform the profile defines.
-    pub fn uniforms(self) -> impl Iterator<Item = &'static Name> + Clone {
-        let own: &'static [Name] = match self {
-            Profile::Book => &BOOK,
-            Profile::Lights => &LIGHTS,
-            Profile::BookPoint => &BOOK_POINT,
-            Profile::BookPointObject => &BOOK_POINT_OBJECT,
-        };
-        COMMON.iter().chain(own)
-    }
-
-    /// The uniform `name` of this profile.
-    pub fn uniform(self, name: &str) -> Option<&'static Name> {
-        self.uniforms().find(|n| n.name == name)
-    }
-
-    /// Whether a scene can be drawn through this interface: the book's have one light, directional or
-    /// positional (a scene without lights is drawn with that light black); the lights profile takes
-    /// every scene.
-    pub fn expresses(self, frame: &scene::Frame) -> Result<(), Unexpressible> {
-        let lighting = &frame.uniforms.lighting;
-        let positional = lighting.count == 1 && lighting.lights[0].position[3] != 0.0;
-        let directional = lighting.count == 1 && lighting.lights[0].position[3] == 0.0;
-        match self {
-            Profile::Lights => Ok(()),
-            _ if lighting.count > 1 => Err(Unexpressible::Lights(lighting.count)),
-            Profile::Book if positional => Err(Unexpressible::Positional),
-            Profile::BookPoint | Profile::BookPointObject if directional => Err(Unexpressible::Directional),
-            _ => Ok(()),
-        }
-    }
-
-    /// [`Profile::expresses`] for a submission graded with `substitutions` ([`crate::defaults`]) in
-    /// reflection model `reflection`: a one-light interface turns its light off on a scene without
-    /// lights by its colours, so a submission that does not declare a light colour its colour
-    /// equation uses (the specular one only where the model has a specular term) cannot draw such a
-    /// scene.
-    pub fn expresses_with(
-        self,
-        frame: &scene::Frame,
-        substitutions: &[crate::defaults::Substitution],
-        reflection: scene::ReflectionModel,
-    ) -> Result<(), Unexpressible> {
-        use crate::defaults::Substitution;
-        self.expresses(frame)?;
-        let unlit = frame.uniforms.lighting.count == 0;
-        let specular = reflection != scene::ReflectionModel::Lambert;
-        let colour_missing = substitutions.iter().any(|s| match s {
-            Substitution::LightDiffuse => true,
-            Substitution::LightSpecular => specular,
-            _ => false,
-        });
-        if self != Profile::Lights && unlit && colour_missing {
-            return Err(Unexpressible::Unlit);
-        }
-        Ok(())
+    /// Its interface.
+    pub fn interface(self) -> &'static Interface {
+        crate::interface_file::builtin(self.name()).expect("every profile has its file in interfaces/")
     }
 }
 
-/// Why a profile cannot draw a scene.
+/// Why an interface cannot draw a scene.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Unexpressible {
-    /// The scene has this many lights; the book's interface has one.
+    /// The scene has this many lights; the interface draws fewer.
     Lights(u32),
-    /// The scene's light is positional; the interface's is directional.
+    /// The scene has a positional light; the interface's lights (as declared) are directional.
     Positional,
-    /// The scene's light is directional; the interface's is positional.
+    /// The scene has a directional light; the interface's lights (as declared) are positional.
     Directional,
     /// The scene has no light, and the interface's one light cannot be turned off (no light colour
     /// is declared).
     Unlit,
 }
 
+impl Interface {
+    /// Whether a scene can be drawn through this interface with the uniforms `declared` (the
+    /// submission's; an interface with both a light direction and a light position draws the kind
+    /// of light its submission declares, either when it declares neither), graded with
+    /// `substitutions` ([`crate::defaults`]) in reflection model `reflection`: a one-light interface
+    /// turns its light off on a scene without lights by its colours, so a submission that does not
+    /// declare a light colour its colour equation uses (the specular one only where the model has a
+    /// specular term) cannot draw such a scene.
+    pub fn expresses_with(
+        &self,
+        frame: &scene::Frame,
+        declared: &[String],
+        substitutions: &[crate::defaults::Substitution],
+        reflection: scene::ReflectionModel,
+    ) -> Result<(), Unexpressible> {
+        use crate::defaults::Substitution;
+        let lights = self.lights_declared(declared);
+        let lighting = &frame.uniforms.lighting;
+        if lighting.count > lights.most {
+            return Err(Unexpressible::Lights(lighting.count));
+        }
+        for light in &lighting.lights[..lighting.count as usize] {
+            match light.position[3] != 0.0 {
+                true if !lights.positional => return Err(Unexpressible::Positional),
+                false if !lights.directional => return Err(Unexpressible::Directional),
+                _ => {}
+            }
+        }
+        let specular = reflection != scene::ReflectionModel::Lambert;
+        let colour_missing = substitutions.iter().any(|s| match s {
+            Substitution::LightDiffuse => true,
+            Substitution::LightSpecular => specular,
+            _ => false,
+        });
+        if !self.has(Role::LightCount) && lighting.count == 0 && colour_missing {
+            return Err(Unexpressible::Unlit);
+        }
+        Ok(())
+    }
+
+    /// [`Interface::expresses_with`] for a submission that declares every name.
+    pub fn expresses(&self, frame: &scene::Frame) -> Result<(), Unexpressible> {
+        self.expresses_with(frame, &[], &[], scene::ReflectionModel::Phong)
+    }
+}
+
 /// The id of the problem that says an interface cannot be recognised without being named.
 pub const AMBIGUOUS: &str = "interface-ambiguous";
 
-/// The uniforms `globals` declares that only the lights profile has (its arrays, `uNumLights`).
-fn lights_only(globals: &Globals) -> bool {
-    globals.declarations.iter().any(|d| {
-        d.storage == Storage::Uniform
-            && (matches!(d.name.as_str(), "uNumLights" | "uLightAttenuation")
-                || d.array.is_some()
-                || (d.name == "uLightPosition" && !is_book_point(d)))
-    })
+/// How many of the declarations in `globals` `interface` has no name (or no such type) for.
+fn misfits(interface: &Interface, globals: [&Globals; 2]) -> usize {
+    globals
+        .iter()
+        .zip([Stage::Vertex, Stage::Fragment])
+        .flat_map(|(g, stage)| g.declarations.iter().map(move |d| (g, stage, d)))
+        .filter(|(g, stage, d)| match (d.storage, stage) {
+            (Storage::Uniform, _) if d.block => true,
+            (Storage::Uniform, _) => interface.uniform(&d.name).is_none_or(|v| !fits(v, d, g)),
+            (Storage::Attribute | Storage::In, Stage::Vertex) => {
+                interface.attribute(&d.name).is_none_or(|v| !v.types.contains(&d.base_type) || d.array.is_some())
+            }
+            _ => false,
+        })
+        .count()
 }
 
-/// Whether `d` is the book's positional light, `uniform vec3 uLightPosition` (one, no array).
-fn is_book_point(d: &crate::declarations::Declaration) -> bool {
-    d.storage == Storage::Uniform && d.name == "uLightPosition" && d.array.is_none() && d.base_type == "vec3"
+/// Whether declaration `d` has the type and shape of `v`.
+fn fits(v: &Variable, d: &Declaration, g: &Globals) -> bool {
+    let length = d.array.as_deref().map(|a| g.array_len(a));
+    let shape_ok = match (v.array, length) {
+        (None, None) => true,
+        (Some(want), Some(Some(got))) => want == got,
+        _ => false,
+    };
+    v.types.contains(&d.base_type) && shape_ok
 }
 
-/// The profile the two stages follow — `named` when the instructor names it; else the lights profile
-/// when either stage declares one of its own names, the book's otherwise — or every declaration that
-/// fits it. The book's positional light (`vec3 uLightPosition`) is in eye or object space by how the
-/// shader uses it, so it is never guessed: without `named` it is the [`AMBIGUOUS`] problem.
+/// The interface the two stages follow — `named` when the instructor names it; else the first
+/// recognisable built-in every declaration fits — or every declaration that does not fit it. Where
+/// only built-ins that are never guessed fit (book-point and book-point-object: the same names in
+/// two spaces), it is the [`AMBIGUOUS`] problem naming them; where none fits, the problems are those
+/// of the built-in that fits best.
 pub fn recognise(
     sources: &Sources,
     globals: [&Globals; 2],
-    named: Option<Profile>,
-) -> Result<Profile, Vec<GlslProblem>> {
-    let profile = match named {
-        Some(p) => p,
-        None if globals.iter().any(|g| lights_only(g)) => Profile::Lights,
-        None if globals.iter().any(|g| g.declarations.iter().any(is_book_point)) => {
-            return Err(vec![GlslProblem::whole(AMBIGUOUS, sources.file()).arg("name", "uLightPosition")]);
+    named: Option<&Interface>,
+) -> Result<Interface, Vec<GlslProblem>> {
+    let interface = match named {
+        Some(i) => i,
+        None => {
+            let builtins = crate::interface_file::builtins();
+            let fitting = |recognisable: bool| {
+                builtins.iter().filter(move |i| i.recognisable == recognisable && misfits(i, globals) == 0)
+            };
+            match fitting(true).next() {
+                Some(i) => i,
+                None if fitting(false).next().is_some() => {
+                    let candidates: Vec<&Interface> = fitting(false).collect();
+                    let names: Vec<&str> = candidates.iter().map(|i| i.name.as_str()).collect();
+                    // The name that reads differently in them (the book's `uLightPosition`).
+                    let differs = |d: &&Declaration| {
+                        let readings: Vec<_> =
+                            candidates.iter().filter_map(|c| c.uniform(&d.name)).map(|v| (v.role, v.space)).collect();
+                        readings.windows(2).any(|w| w[0] != w[1])
+                    };
+                    let name = globals
+                        .iter()
+                        .flat_map(|g| &g.declarations)
+                        .filter(|d| d.storage == Storage::Uniform)
+                        .find(differs)
+                        .map_or(String::new(), |d| d.name.clone());
+                    return Err(vec![GlslProblem::whole(AMBIGUOUS, sources.file())
+                        .arg("name", name)
+                        .arg("interfaces", names.join(", "))]);
+                }
+                None => builtins
+                    .iter()
+                    .filter(|i| i.recognisable)
+                    .min_by_key(|i| misfits(i, globals))
+                    .expect("there are recognisable built-ins"),
+            }
         }
-        None => Profile::Book,
     };
     let mut problems = Vec::new();
     for (stage, g) in [Stage::Vertex, Stage::Fragment].into_iter().zip(globals) {
@@ -242,49 +221,38 @@ pub fn recognise(
             let at = || source.place(d.at);
             match (d.storage, stage) {
                 (Storage::Uniform, _) if d.block => problems
-                    .push(GlslProblem::new("uniform-block", at()).arg("name", &d.name).arg("profile", profile.name())),
-                (Storage::Uniform, _) => match profile.uniform(&d.name) {
+                    .push(GlslProblem::new("uniform-block", at()).arg("name", &d.name).arg("profile", &interface.name)),
+                (Storage::Uniform, _) => match interface.uniform(&d.name) {
                     None => problems.push(
-                        unknown("unknown-uniform", &d.name, profile.uniforms().map(|n| n.name), at())
-                            .arg("profile", profile.name()),
+                        unknown("unknown-uniform", &d.name, interface.uniforms.iter().map(|n| n.name.as_str()), at())
+                            .arg("profile", &interface.name),
                     ),
-                    Some(n) => {
-                        let length = d.array.as_deref().map(|a| g.array_len(a));
-                        let shape_ok = match (n.array, length) {
-                            (None, None) => true,
-                            (Some(want), Some(Some(got))) => want == got,
-                            _ => false,
-                        };
-                        if !n.types.contains(&d.base_type.as_str()) || !shape_ok {
-                            problems.push(
-                                GlslProblem::new("uniform-type", at())
-                                    .arg("name", &d.name)
-                                    .arg("declared", declared(&d.base_type, d.array.as_deref()))
-                                    .arg("expected", expected(n))
-                                    .arg("meaning", n.meaning)
-                                    .arg("profile", profile.name()),
-                            );
-                        }
-                    }
+                    Some(v) if !fits(v, d, g) => problems.push(
+                        GlslProblem::new("uniform-type", at())
+                            .arg("name", &d.name)
+                            .arg("declared", declared(&d.base_type, d.array.as_deref()))
+                            .arg("expected", v.expected())
+                            .arg("meaning", v.meaning().encode())
+                            .arg("profile", &interface.name),
+                    ),
+                    Some(_) => {}
                 },
-                (Storage::Attribute | Storage::In, Stage::Vertex) => {
-                    match ATTRIBUTES.iter().find(|(a, _)| a.name == d.name) {
-                        None => problems.push(unknown(
-                            "unknown-attribute",
-                            &d.name,
-                            ATTRIBUTES.iter().map(|(a, _)| a.name),
-                            at(),
-                        )),
-                        Some((a, _)) if !a.types.contains(&d.base_type.as_str()) || d.array.is_some() => problems.push(
-                            GlslProblem::new("attribute-type", at())
-                                .arg("name", &d.name)
-                                .arg("declared", declared(&d.base_type, d.array.as_deref()))
-                                .arg("expected", expected(a))
-                                .arg("meaning", a.meaning),
-                        ),
-                        Some(_) => {}
-                    }
-                }
+                (Storage::Attribute | Storage::In, Stage::Vertex) => match interface.attribute(&d.name) {
+                    None => problems.push(unknown(
+                        "unknown-attribute",
+                        &d.name,
+                        interface.attributes.iter().map(|a| a.name.as_str()),
+                        at(),
+                    )),
+                    Some(a) if !a.types.contains(&d.base_type) || d.array.is_some() => problems.push(
+                        GlslProblem::new("attribute-type", at())
+                            .arg("name", &d.name)
+                            .arg("declared", declared(&d.base_type, d.array.as_deref()))
+                            .arg("expected", a.expected())
+                            .arg("meaning", a.meaning().encode()),
+                    ),
+                    Some(_) => {}
+                },
                 (Storage::Attribute, Stage::Fragment) => {
                     problems.push(GlslProblem::new("attribute-in-fragment", at()).arg("name", &d.name))
                 }
@@ -293,7 +261,7 @@ pub fn recognise(
         }
     }
     if problems.is_empty() {
-        Ok(profile)
+        Ok(interface.clone())
     } else {
         Err(problems)
     }
@@ -306,16 +274,8 @@ fn declared(ty: &str, array: Option<&str>) -> String {
     }
 }
 
-fn expected(n: &Name) -> String {
-    let types = n.types.join(" or ");
-    match n.array {
-        Some(len) => format!("{types}[{len}]"),
-        None => types,
-    }
-}
-
-/// A name the profile does not have, with the nearest one it does (a typo, most likely): the problem
-/// `id`, or `id-near` with the argument `nearest`.
+/// A name the interface does not have, with the nearest one it does (a typo, most likely): the
+/// problem `id`, or `id-near` with the argument `nearest`.
 fn unknown<'a>(
     id: &'static str,
     name: &str,

@@ -43,7 +43,7 @@ pub struct Assignment {
     pub shading: Option<ShadingModel>,
     pub reflection: ReflectionModel,
     /// The GLSL ES interface of the starter code (`None`: recognised from each submission).
-    pub interface: Option<glsl::Profile>,
+    pub interface: Option<glsl::Interface>,
     pub scenes: SceneSource,
     /// Only these scenes (all when empty).
     pub only: Vec<String>,
@@ -142,14 +142,29 @@ impl Assignment {
                 choice(r, "reflection", &names)
             })?,
         };
+        let beside = |p: &str| path.parent().unwrap_or(Path::new("")).join(p);
         let interface = match &file.interface {
             None => None,
-            Some(i) => Some(glsl::Profile::from_name(i.get_ref()).ok_or_else(|| {
-                let names: Vec<&str> = glsl::profile::INTERFACES.iter().map(|p| p.name()).collect();
-                choice(i, "interface", &names)
-            })?),
+            Some(i) => Some(match glsl::interface_file::builtin(i.get_ref()) {
+                Some(b) => b.clone(),
+                None if i.get_ref().ends_with(".toml") => {
+                    let file = beside(i.get_ref());
+                    glsl::interface_file::resolve(&file.display().to_string())
+                        .map_err(|e| at(i.span(), format!("interface: {e}")))?
+                }
+                None => {
+                    let names: Vec<&str> = glsl::profile::INTERFACES.iter().map(|p| p.name()).collect();
+                    return Err(at(
+                        i.span(),
+                        format!(
+                            "interface {:?} is not one of {}, nor an interface file (NAME.toml, beside the assignment)",
+                            i.get_ref(),
+                            names.join(", ")
+                        ),
+                    ));
+                }
+            }),
         };
-        let beside = |p: &str| path.parent().unwrap_or(Path::new("")).join(p);
         let scenes = match &file.scenes {
             None => SceneSource::Builtin,
             Some(dir) => {
@@ -263,10 +278,10 @@ mod tests {
         let lambert = parse(preset("book-lambert").unwrap()).unwrap();
         assert_eq!(
             (lambert.shading, lambert.reflection, lambert.interface),
-            (Some(ShadingModel::Gouraud), ReflectionModel::Lambert, Some(glsl::Profile::Book))
+            (Some(ShadingModel::Gouraud), ReflectionModel::Lambert, Some(glsl::Profile::Book.interface().clone()))
         );
         let point = parse(preset("book-point").unwrap()).unwrap();
-        assert_eq!(point.interface, Some(glsl::Profile::BookPoint));
+        assert_eq!(point.interface.as_ref().map(|i| i.name.as_str()), Some("book-point"));
         assert!(preset("book").unwrap_err().contains("wgsl-phong, wgsl-gouraud, book-lambert, book-point"));
     }
 
@@ -308,7 +323,7 @@ mod tests {
             (
                 "format = 1\nname = \"x\"\ninterface = \"webgl\"\n",
                 "lab.toml:3: interface",
-                "book, book-point, book-point-object, lights",
+                "book, book-point, book-point-object, book-object-camera, lights, webgl-fundamentals, three",
             ),
             ("format = 1\nname = \"x\"\nlanguage = \"fr\"\n", "lab.toml:3: language \"fr\"", "en, pt-BR"),
             (
@@ -321,6 +336,12 @@ mod tests {
             ("format = 1\nname = \"x\"\n[rubric]\ndefault = -1\n", "lab.toml: [rubric]", "between 0 and 1e6"),
             ("format = 1\nname = \"x\"\n[rubric.phong]\ntorsu = 2\n", "lab.toml: the rubric names scenes", "torsu"),
             ("format = 1\nname = \"x\"\nscenes = \"nowhere\"\n", "lab.toml:3: scenes", "not a folder"),
+            // An interface file that is not there: the assignment's line, then the file's own error.
+            (
+                "format = 1\nname = \"x\"\ninterface = \"mine.toml\"\n",
+                "lab.toml:3: interface: ",
+                "cannot read the interface file",
+            ),
         ];
         for (text, place, advice) in cases {
             let e = parse(text).expect_err(text);

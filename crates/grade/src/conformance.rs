@@ -109,22 +109,6 @@ impl ShaderPair {
         ShaderPair { gouraud: own(ShadingModel::Gouraud), phong: own(ShadingModel::Phong), specialise: true }
     }
 
-    /// The project's GLSL ES answers of `profile` (`shaders/glsl/<profile>/`), translated into the
-    /// contract's WGSL and named by their vertex files; `Err` lists why one does not translate.
-    pub fn glsl(profile: glsl::Profile) -> Result<Self, String> {
-        let translate = |model| {
-            let answer = glsl::answers::answer(profile, model);
-            let translated = glsl::front_end_as(&answer.sources(), Some(profile))
-                .map_err(|problems| format!("shaders/glsl/{} does not translate: {problems:?}", answer.name))?;
-            Ok::<_, String>((format!("shaders/glsl/{}.vert", answer.name), translated.wgsl))
-        };
-        Ok(ShaderPair {
-            gouraud: translate(ShadingModel::Gouraud)?,
-            phong: translate(ShadingModel::Phong)?,
-            specialise: true,
-        })
-    }
-
     /// The (path, source) for `model`.
     pub fn for_model(&self, model: ShadingModel) -> (&str, &str) {
         let (path, source) = match model {
@@ -288,4 +272,45 @@ fn judge(
     result.reference = Some(judged.comparison);
     result.golden = judged.golden;
     result
+}
+
+/// The project's GLSL ES answers of one built-in interface (`shaders/glsl/<name>/`), translated into
+/// the contract's WGSL and named by their vertex files, with what the translation says about the
+/// scenes they can draw (which uniforms they declare, what the interface's rule sets).
+#[derive(Clone, Debug)]
+pub struct GlslAnswers {
+    pub profile: glsl::Profile,
+    pub pair: ShaderPair,
+    /// The Phong answer's translation (both answers of an interface declare the same uniforms).
+    pub translated: glsl::Translated,
+}
+
+impl GlslAnswers {
+    /// The answers of `profile`; `Err` says why one does not translate.
+    pub fn of(profile: glsl::Profile) -> Result<Self, String> {
+        let translate = |model| {
+            let answer = glsl::answers::answer(profile, model);
+            glsl::front_end_as(&answer.sources(), Some(profile.interface()))
+                .map(|t| (format!("shaders/glsl/{}.vert", answer.name), t))
+                .map_err(|problems| format!("shaders/glsl/{} does not translate: {problems:?}", answer.name))
+        };
+        let (gouraud, phong) = (translate(ShadingModel::Gouraud)?, translate(ShadingModel::Phong)?);
+        let pair = ShaderPair {
+            gouraud: (gouraud.0, gouraud.1.wgsl),
+            phong: (phong.0, phong.1.wgsl.clone()),
+            specialise: true,
+        };
+        Ok(GlslAnswers { profile, pair, translated: phong.1 })
+    }
+
+    /// Whether they can draw `frame` (in the contract's Phong reflection, which they are written in).
+    pub fn draws(&self, frame: &scene::Frame) -> bool {
+        let t = &self.translated;
+        t.interface.expresses_with(frame, &t.declared, &t.substitutions, ReflectionModel::Phong).is_ok()
+    }
+
+    /// `frame` as they are graded on it: their interface's rule for what it leaves out applied.
+    pub fn frame(&self, frame: &scene::Frame) -> scene::Frame {
+        glsl::defaults::apply(&self.translated.substitutions, frame)
+    }
 }

@@ -15,7 +15,7 @@ pub mod mistakes_glsl;
 pub mod plan;
 pub mod quick;
 
-pub use conformance::{conform, unopened, Expected, FlipPolicy, GradeError, ShaderPair};
+pub use conformance::{conform, unopened, Expected, FlipPolicy, GlslAnswers, GradeError, ShaderPair};
 pub use grader::{assert_passes, check_shader, grade_file, GradeOptions, Isolation};
 pub use judge::{golden_tolerance, tolerance_for, F16_TARGET_MAX_ABS, F32_TARGET_MAX_ABS};
 pub use outcome::{message, Arg, Exit, Lang, Localizer, Message};

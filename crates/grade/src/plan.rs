@@ -9,7 +9,7 @@ use golden::Case;
 use gpu::{AdapterDescription, Gpu};
 use scene::ReflectionModel;
 
-use crate::{conform, unopened, ConformanceReport, Expected, FlipPolicy, GradeError, ShaderPair};
+use crate::{conform, unopened, ConformanceReport, Expected, FlipPolicy, GlslAnswers, GradeError, ShaderPair};
 
 /// A conformance run, as data.
 #[derive(Clone, Debug)]
@@ -25,7 +25,7 @@ pub struct Plan {
     pub shaders: ShaderPair,
     /// The GLSL ES pairs judged beside it, each on the cases its interface can draw, set as its
     /// interface's rule for what it leaves out says ([`glsl::defaults`]).
-    pub glsl: Vec<(glsl::Profile, ShaderPair)>,
+    pub glsl: Vec<GlslAnswers>,
     /// Where failures leave their images (`None`: none written).
     pub artifacts: Option<PathBuf>,
     pub perceptual: FlipPolicy,
@@ -46,7 +46,7 @@ impl Plan {
     /// reflection only, so another model runs the WGSL pair alone.
     pub fn project_in(cases: Vec<Case>, golden: Option<PathBuf>, reflection: ReflectionModel) -> Result<Self, String> {
         let profiles = if reflection == ReflectionModel::Phong { &glsl::profile::INTERFACES[..] } else { &[] };
-        let glsl = profiles.iter().map(|&p| Ok((p, ShaderPair::glsl(p)?))).collect::<Result<_, String>>()?;
+        let glsl = profiles.iter().map(|&p| GlslAnswers::of(p)).collect::<Result<_, String>>()?;
         Ok(Plan {
             cases,
             reflection,
@@ -62,7 +62,7 @@ impl Plan {
     /// How many rows [`Plan::run`] gives per adapter: every case through the WGSL pair, and through each
     /// GLSL pair whose interface can draw it.
     pub fn rows_per_adapter(&self) -> usize {
-        self.cases.iter().map(|c| 1 + self.glsl.iter().filter(|(p, _)| p.expresses(&c.frame).is_ok()).count()).sum()
+        self.cases.iter().map(|c| 1 + self.glsl.iter().filter(|g| g.draws(&c.frame)).count()).sum()
     }
 
     /// Runs the plan on `adapters`: each adapter's device opened once (one that cannot be opened still
@@ -84,8 +84,9 @@ impl Plan {
         for case in &self.cases {
             let expected = Expected::prepare(vec![case.clone()], self.golden.as_deref(), self.reflection)?;
             let mut through = vec![(&self.shaders, expected)];
-            for (profile, pair) in self.glsl.iter().filter(|(p, _)| p.expresses(&case.frame).is_ok()) {
-                match interface_case(*profile, case) {
+            for answers in self.glsl.iter().filter(|g| g.draws(&case.frame)) {
+                let pair = &answers.pair;
+                match interface_case(answers, case) {
                     None => through.push((pair, through[0].1.clone())),
                     // The golden holds the scene as written: this case is held to the live reference.
                     Some(set) => through.push((pair, Expected::prepare(vec![set], None, self.reflection)?)),
@@ -104,11 +105,9 @@ impl Plan {
     }
 }
 
-/// `case` as a GLSL answer of `profile` is graded on it: with the substitutions of its interface (the
-/// answers declare every uniform of theirs, so only the interface's own apply), or `None` when they
-/// change nothing.
-fn interface_case(profile: glsl::Profile, case: &Case) -> Option<Case> {
-    let all = profile.uniforms().map(|n| n.name);
-    let frame = glsl::defaults::apply(&glsl::defaults::substitutions(profile, all), &case.frame);
+/// `case` as GLSL `answers` are graded on it: with the substitutions of their interface's rule, or
+/// `None` when they change nothing.
+fn interface_case(answers: &GlslAnswers, case: &Case) -> Option<Case> {
+    let frame = answers.frame(&case.frame);
     (frame != case.frame).then(|| Case { frame, ..case.clone() })
 }

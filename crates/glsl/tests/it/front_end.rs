@@ -56,7 +56,7 @@ fn variations_of_the_books_style_translate() {
     );
     assert_ne!(f2, f);
     let t = translates(&pair(&v2, &f2));
-    assert_eq!((t.profile, t.versions), (Profile::Book, ["GLSL ES 1.00", "GLSL ES 1.00"]));
+    assert_eq!((t.interface.name.as_str(), t.versions), ("book", ["GLSL ES 1.00", "GLSL ES 1.00"]));
     assert!(t.notes.is_empty());
 }
 
@@ -64,14 +64,14 @@ fn variations_of_the_books_style_translate() {
 fn webgl2_with_layout_locations_and_an_ambient_only_shader_translate() {
     let a = answer(Profile::Lights, ShadingModel::Phong);
     let v = a.vertex.replace("in vec3 aVertexNormal;", "layout(location = 7) in vec3 aVertexNormal;");
-    assert_eq!(translates(&pair(&v, a.fragment)).profile, Profile::Lights);
+    assert_eq!(translates(&pair(&v, a.fragment)).interface.name, "lights");
     // No light at all: the book's interface (nothing of the lights profile is declared).
     let v = "attribute vec3 aVertexPosition;\nuniform mat4 uMVMatrix, uPMatrix;\n\
              void main() { gl_Position = uPMatrix * uMVMatrix * vec4(aVertexPosition, 1.0); }\n";
     let f = "precision mediump float;\nuniform vec4 uLightAmbient;\nuniform vec4 uMaterialAmbient;\n\
              void main() { gl_FragColor = uLightAmbient * uMaterialAmbient; }\n";
     let t = translates(&pair(v, f));
-    assert_eq!(t.profile, Profile::Book);
+    assert_eq!(t.interface.name, "book");
     // `mediump` is noted at its place, not rejected; then what the interface leaves out.
     let ids: Vec<&str> = t.notes.iter().map(|n| n.id.as_str()).collect();
     assert_eq!(

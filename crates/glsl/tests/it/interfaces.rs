@@ -33,18 +33,18 @@ fn a_bare_light_position_is_never_guessed() {
 #[test]
 fn a_named_interface_is_the_one_used() {
     for profile in [Profile::BookPoint, Profile::BookPointObject] {
-        let t =
-            front_end_as(&sources(profile, ShadingModel::Gouraud), Some(profile)).unwrap_or_else(|p| panic!("{p:#?}"));
-        assert_eq!((t.profile, t.named), (profile, true));
+        let t = front_end_as(&sources(profile, ShadingModel::Gouraud), Some(profile.interface()))
+            .unwrap_or_else(|p| panic!("{p:#?}"));
+        assert_eq!((t.interface.name.as_str(), t.named), (profile.name(), true));
         assert_eq!(t.substitutions, [Substitution::Attenuation], "the book's positional light has no attenuation");
         assert!(t.notes.iter().any(|n| n.id == "default-attenuation"), "{:#?}", t.notes);
     }
     // Recognised, not named: the book's directional interface.
     let t = front_end(&sources(Profile::Book, ShadingModel::Phong)).unwrap_or_else(|p| panic!("{p:#?}"));
-    assert_eq!((t.profile, t.named), (Profile::Book, false));
+    assert_eq!((t.interface.name.as_str(), t.named), ("book", false));
     assert!(t.substitutions.is_empty());
     // Named against its declarations: the names are held to the named interface.
-    let problems = front_end_as(&sources(Profile::Book, ShadingModel::Phong), Some(Profile::BookPoint))
+    let problems = front_end_as(&sources(Profile::Book, ShadingModel::Phong), Some(Profile::BookPoint.interface()))
         .expect_err("uLightDirection is not book-point's");
     assert!(problems.iter().all(|p| p.id.starts_with("unknown-uniform")), "{problems:#?}");
     assert!(problems.iter().any(|p| p.args.contains(&("name".into(), "uLightDirection".into()))));
@@ -54,7 +54,7 @@ fn a_named_interface_is_the_one_used() {
 #[test]
 fn the_lights_array_is_still_the_lights_interface() {
     let t = front_end(&sources(Profile::Lights, ShadingModel::Phong)).unwrap_or_else(|p| panic!("{p:#?}"));
-    assert_eq!(t.profile, Profile::Lights);
+    assert_eq!(t.interface.name, "lights");
     assert!(t.substitutions.is_empty());
 }
 
@@ -86,7 +86,7 @@ void main(void) { gl_FragColor = vFinalColor; }
 #[test]
 fn every_undeclared_colour_is_a_named_substitution() {
     let t = front_end(&pair(BOOK_LAMBERT_VERT, BOOK_LAMBERT_FRAG)).unwrap_or_else(|p| panic!("{p:#?}"));
-    assert_eq!(t.profile, Profile::Book);
+    assert_eq!(t.interface.name, "book");
     assert_eq!(
         t.substitutions,
         [
@@ -143,20 +143,20 @@ fn each_interface_draws_the_scenes_its_lights_can_light() {
     let unlit = catalog_frame("ambient-only");
     let many = catalog_frame("four-lights");
     for p in [Profile::BookPoint, Profile::BookPointObject] {
-        assert_eq!(p.expresses(&positional), Ok(()));
-        assert_eq!(p.expresses(&directional), Err(Unexpressible::Directional));
-        assert_eq!(p.expresses(&many), Err(Unexpressible::Lights(4)));
-        assert_eq!(p.expresses(&unlit), Ok(()));
+        assert_eq!(p.interface().expresses(&positional), Ok(()));
+        assert_eq!(p.interface().expresses(&directional), Err(Unexpressible::Directional));
+        assert_eq!(p.interface().expresses(&many), Err(Unexpressible::Lights(4)));
+        assert_eq!(p.interface().expresses(&unlit), Ok(()));
     }
-    assert_eq!(Profile::Book.expresses(&positional), Err(Unexpressible::Positional));
+    assert_eq!(Profile::Book.interface().expresses(&positional), Err(Unexpressible::Positional));
     // A one-light interface with no light colour cannot turn its light off; the specular colour
     // matters only where the model has a specular term.
     use scene::ReflectionModel::{Lambert, Phong};
     let no_diffuse = [Substitution::LightDiffuse];
     let no_specular = [Substitution::LightSpecular];
-    assert_eq!(Profile::Book.expresses_with(&unlit, &no_diffuse, Lambert), Err(Unexpressible::Unlit));
-    assert_eq!(Profile::Book.expresses_with(&unlit, &no_specular, Phong), Err(Unexpressible::Unlit));
-    assert_eq!(Profile::Book.expresses_with(&unlit, &no_specular, Lambert), Ok(()));
-    assert_eq!(Profile::Book.expresses_with(&directional, &no_diffuse, Phong), Ok(()));
-    assert_eq!(Profile::Lights.expresses_with(&unlit, &no_diffuse, Phong), Ok(()));
+    assert_eq!(Profile::Book.interface().expresses_with(&unlit, &[], &no_diffuse, Lambert), Err(Unexpressible::Unlit));
+    assert_eq!(Profile::Book.interface().expresses_with(&unlit, &[], &no_specular, Phong), Err(Unexpressible::Unlit));
+    assert_eq!(Profile::Book.interface().expresses_with(&unlit, &[], &no_specular, Lambert), Ok(()));
+    assert_eq!(Profile::Book.interface().expresses_with(&directional, &[], &no_diffuse, Phong), Ok(()));
+    assert_eq!(Profile::Lights.interface().expresses_with(&unlit, &[], &no_diffuse, Phong), Ok(()));
 }

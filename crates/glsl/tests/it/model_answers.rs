@@ -21,11 +21,17 @@ fn every_model_answer_translates_into_the_contract() {
         for model in ["gouraud", "phong"] {
             let sources = pair(dir, model);
             // The book's positional interfaces are never recognised: they must be named.
-            let named = matches!(profile, Profile::BookPoint | Profile::BookPointObject).then_some(profile);
+            let named = matches!(profile, Profile::BookPoint | Profile::BookPointObject).then(|| profile.interface());
             let translated = front_end_as(&sources, named).unwrap_or_else(|p| panic!("{dir}/{model}: {p:#?}"));
-            assert_eq!(translated.profile, profile, "{dir}/{model}");
-            // Each declares every uniform of its interface: graded with its interface's own rule only.
-            let own: &[_] = if profile.draws_attenuation() { &[] } else { &[Substitution::Attenuation] };
+            assert_eq!(translated.interface.name, profile.name(), "{dir}/{model}");
+            // Each declares the uniforms of its interface its lesson uses: graded with its
+            // interface's own rule only (what the interface has no name for).
+            use Substitution::*;
+            let own: &[_] = match profile {
+                Profile::BookPoint | Profile::BookPointObject => &[Attenuation],
+                Profile::WebglFundamentals => &[MaterialAmbient, LightAmbient, Attenuation],
+                _ => &[],
+            };
             assert_eq!(translated.substitutions, own, "{dir}/{model}");
             let validated = shaders::validate(&translated.wgsl, "translated.wgsl")
                 .unwrap_or_else(|e| panic!("{dir}/{model}: {e}\n{}", translated.wgsl));
@@ -36,8 +42,12 @@ fn every_model_answer_translates_into_the_contract() {
     }
 }
 
-/// `shaders/glsl/contract.glsl` (what students read) names exactly the profiles' uniforms, with a type
-/// each accepts: the document and the checker cannot drift apart.
+/// `shaders/glsl/contract.glsl` (what students read) names exactly the uniforms of the book's
+/// interfaces and the lights one, with a type each accepts: the document and the checker cannot drift
+/// apart. (The other built-ins are documented by their files in `interfaces/`.)
+const BOOK: [Profile; 5] =
+    [Profile::Book, Profile::BookPoint, Profile::BookPointObject, Profile::BookObjectCamera, Profile::Lights];
+
 #[test]
 fn the_glsl_contract_names_exactly_the_profiles_uniforms() {
     let mut named = std::collections::BTreeSet::new();
@@ -47,13 +57,13 @@ fn the_glsl_contract_names_exactly_the_profiles_uniforms() {
         let mut words = rest.split_whitespace();
         let (ty, name) = (words.next().unwrap(), words.next().unwrap());
         let name = name.trim_end_matches(';').split('[').next().unwrap();
-        let in_some = glsl::profile::INTERFACES.iter().any(|p| p.uniform(name).is_some_and(|n| n.types.contains(&ty)));
+        let in_some = BOOK.iter().any(|p| p.interface().uniform(name).is_some_and(|n| n.types.iter().any(|t| t == ty)));
         assert!(in_some, "contract.glsl declares `{ty} {name}`, which no profile accepts");
         named.insert(name.to_string());
     }
-    for p in glsl::profile::INTERFACES {
-        for n in p.uniforms() {
-            assert!(named.contains(n.name), "contract.glsl does not document {} of the {} profile", n.name, p.name());
+    for p in BOOK {
+        for n in &p.interface().uniforms {
+            assert!(named.contains(&n.name), "contract.glsl does not document {} of the {} profile", n.name, p.name());
         }
     }
 }

@@ -65,7 +65,7 @@ fn a_script_inside_an_html_comment_is_not_read() {
     let p = s.vertex.place(s.vertex.text.find("attribute").unwrap());
     assert_eq!(p.line, line_of(&text, "attribute vec3 aVertexPosition;"));
     let t = front_end(&s).unwrap_or_else(|p| panic!("{p:#?}"));
-    assert_eq!(t.profile, Profile::Book);
+    assert_eq!(t.interface.name, "book");
     // `<!-->` is a whole (empty) comment, as HTML parses it: the script after it is read.
     let text = page("<!-->\n", &v, "", &f);
     assert!(html::extract("page.html", &text).is_ok());
@@ -127,7 +127,7 @@ fn a_shader_with_a_valid_line_directive_translates() {
         let f = f.replacen("void main(void) {", &format!("{directive}\nvoid main(void) {{"), 1);
         let v = v.replacen("void main(void) {", &format!("{directive}\nvoid main(void) {{"), 1);
         let t = front_end(&pair(&v, &f)).unwrap_or_else(|p| panic!("{directive}: {p:#?}"));
-        assert_eq!(t.profile, Profile::Book);
+        assert_eq!(t.interface.name, "book");
     }
 }
 

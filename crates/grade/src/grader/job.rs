@@ -33,7 +33,7 @@ pub struct Job {
     pub reflection: ReflectionModel,
     /// The GLSL ES interface the instructor names (`None`: recognised from the declarations).
     #[serde(default)]
-    pub interface: Option<glsl::Profile>,
+    pub interface: Option<glsl::Interface>,
     pub scenes: SceneSource,
     /// Only scenes whose name is listed (all when empty).
     pub only_scenes: Vec<String>,
@@ -138,7 +138,7 @@ pub fn run(job: &Job, emit: &mut dyn FnMut(Event)) {
     let started = Instant::now();
     let translated = match &job.glsl {
         None => None,
-        Some(sources) => match glsl::front_end_as(sources, job.interface) {
+        Some(sources) => match glsl::front_end_as(sources, job.interface.as_ref()) {
             Ok(t) => {
                 trace("glsl validated and translated", started);
                 Some(t)
@@ -331,7 +331,8 @@ fn glsl_event(
     use outcome::message::Message;
     let total = scenes.len();
     let mut skipped = Vec::new();
-    scenes.retain_mut(|s| match translated.profile.expresses_with(&s.frame, &translated.substitutions, reflection) {
+    let t = translated;
+    scenes.retain_mut(|s| match t.interface.expresses_with(&s.frame, &t.declared, &t.substitutions, reflection) {
         Ok(()) => {
             s.frame = glsl::defaults::apply(&translated.substitutions, &s.frame);
             true
@@ -349,12 +350,23 @@ fn glsl_event(
     });
     let language = Message::new("glsl-language")
         .arg("version", translated.versions[0])
-        .arg("profile", translated.profile.name())
+        .arg("profile", translated.interface.name.as_str())
+        .arg("lights", lights_kind(&translated.interface.lights_declared(&translated.declared)))
+        .arg("most", translated.interface.lights().most)
         .arg("named", if translated.named { "yes" } else { "no" })
         .arg("graded", scenes.len())
         .arg("total", total);
     let notes = translated.notes.iter().map(|n| super::read_glsl::problem(n, lang)).collect();
     Event::Glsl { language: Text::new(language, lang), notes, skipped }
+}
+
+/// The kind of light an interface draws, for `glsl-language`: `directional`, `positional` or `both`.
+fn lights_kind(lights: &glsl::interface::Lights) -> &'static str {
+    match (lights.directional, lights.positional) {
+        (true, false) => "directional",
+        (false, true) => "positional",
+        _ => "both",
+    }
 }
 
 /// Writes the reference, the submission and the diff heat map of one scene into `dir`.

@@ -61,7 +61,7 @@ pub struct GradeOptions {
     pub reflection: scene::ReflectionModel,
     /// The GLSL ES interface of the starter code (`None`: recognised from each submission's
     /// declarations; the book's positional interfaces must be named).
-    pub interface: Option<glsl::Profile>,
+    pub interface: Option<glsl::Interface>,
     /// The name of the assignment these options come from ([`crate::assignment`]), for the reports.
     pub assignment: Option<String>,
     pub scenes: SceneSource,
@@ -204,7 +204,7 @@ pub fn grade_source(header: &Header, submission: Submission, options: &GradeOpti
         glsl: submission.glsl,
         expect: options.expect,
         reflection: options.reflection,
-        interface: options.interface,
+        interface: options.interface.clone(),
         scenes: options.scenes.clone(),
         only_scenes: options.only_scenes.clone(),
         adapter: options.adapter.clone(),

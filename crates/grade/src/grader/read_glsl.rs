@@ -28,7 +28,10 @@ pub fn problem(p: &glsl::GlslProblem, lang: Lang) -> Problem {
             ("line" | "column" | "count", Ok(n)) => message.arg(name, n),
             // What an interface's name holds, in the student's language.
             ("meaning", _) => {
-                message.arg(name, outcome::Localizer::get(lang).render(&Message::new(format!("glsl-meaning-{value}"))))
+                let (id, args) = glsl::interface::Meaning::decode(value);
+                let meaning =
+                    args.into_iter().fold(Message::new(format!("glsl-meaning-{id}")), |m, (k, v)| m.arg(k, v));
+                message.arg(name, outcome::Localizer::get(lang).render(&meaning))
             }
             _ => message.arg(name, value.as_str()),
         };
@@ -99,17 +102,44 @@ mod tests {
     /// so in the student's (the meanings were English text in every language before).
     #[test]
     fn every_name_of_every_interface_has_its_meaning_in_every_language() {
-        let names = glsl::profile::INTERFACES
-            .iter()
-            .flat_map(|p| p.uniforms())
-            .chain(glsl::profile::ATTRIBUTES.iter().map(|(a, _)| a));
-        for n in names {
-            let id = format!("glsl-meaning-{}", n.meaning);
-            for lang in Lang::ALL {
-                let l = outcome::Localizer::get(lang);
-                assert!(l.has(&id), "{id} is missing in {}", lang.tag());
+        use glsl::interface::{Role, Sign, Space, Variable};
+        // Every role in every space, sign and shape an interface file may give it.
+        for role in Role::ALL {
+            for space in [Space::Object, Space::Eye, Space::World] {
+                for sign in [Sign::Travels, Sign::Towards] {
+                    for (types, array) in role
+                        .types()
+                        .iter()
+                        .map(|t| (vec![t.to_string()], None))
+                        .chain([(vec![role.types()[0].to_string()], Some(4))])
+                    {
+                        let v = Variable { name: "x".into(), role, space, sign, types, array };
+                        let m = v.meaning();
+                        for lang in Lang::ALL {
+                            let l = outcome::Localizer::get(lang);
+                            assert!(l.has(&format!("glsl-meaning-{}", m.id)), "{} is missing in {}", m.id, lang.tag());
+                            let p = glsl::GlslProblem::whole("uniform-type", "s.vert")
+                                .arg("name", "x")
+                                .arg("declared", "float")
+                                .arg("expected", v.expected())
+                                .arg("meaning", m.encode())
+                                .arg("profile", "mine")
+                                .arg("line", "1")
+                                .arg("column", "1");
+                            let text = problem(&p, lang).message.text;
+                            assert!(
+                                !text.contains('{') && !text.contains("glsl-"),
+                                "{role:?} {space:?} {sign:?}: {text}"
+                            );
+                        }
+                    }
+                }
             }
         }
+        let l = outcome::Localizer::get(Lang::PtBr);
+        let meaning =
+            Message::new("glsl-meaning-light-direction").arg("space", "world").arg("sign", "towards").arg("each", "no");
+        assert_eq!(l.render(&meaning), "a direção que aponta para a luz, espaço do mundo");
         let p = glsl::GlslProblem::whole("uniform-type", "s.vert")
             .arg("name", "uMVMatrix")
             .arg("declared", "mat3")

@@ -65,26 +65,49 @@ glsl-translate-internal = { $file }: the grader failed to translate the { $stage
 
 ## Notes and skipped scenes
 glsl-mediump = { $file }:{ $line }:{ $column }: note: `mediump` is 32-bit here, but on many phones it is 16-bit, and a sharp highlight shows bands; use `precision highp float;` in fragment shaders that light
-glsl-language = { $version }, { $profile ->
-    [book] book interface (one directional light)
-    [book-point] book-point interface (one positional light, eye space)
-    [book-point-object] book-point-object interface (one positional light, object space)
-   *[other] lights interface (up to four lights)
-  }, { $named ->
+glsl-language = { $version }, { $profile } interface ({ $most ->
+    [1] one
+   *[other] up to { $most }
+  } { $lights ->
+    [directional] directional
+    [positional] positional
+   *[other] directional or positional
+  } { $most ->
+    [1] light
+   *[other] lights
+  }), { $named ->
     [yes] as the instructor names it (--interface or the assignment)
    *[other] recognised from the declarations
   }: { $graded } of { $total } scenes can be drawn through it
-glsl-skip-lights = needs { $count } lights; this interface has one
-glsl-skip-positional = needs a positional light; this interface has one directional light
-glsl-skip-directional = needs a directional light; this interface has one positional light
+glsl-skip-lights = needs { $count } lights; this interface draws fewer
+glsl-skip-positional = needs a positional light; the lights this interface draws (as your shaders declare them) are directional
+glsl-skip-directional = needs a directional light; the lights this interface draws (as your shaders declare them) are positional
 glsl-skip-unlit = has no light, and your shaders declare no light colour that could turn this interface's one light off
 glsl-interface-ambiguous = { $file }: `uniform vec3 { $name };` is the book's positional light, but the book writes it two ways, and the declarations do not say which: in eye space (`vertex.xyz - uLightPosition`) or in object space (`uMVMatrix * vec4(uLightPosition, 1.0)`); the grader does not guess: grade with --interface book-point (eye space) or --interface book-point-object (object space)
-glsl-default-material-ambient = { $file }: note: your shaders declare no `uMaterialAmbient`: graded with C_a = 1 (the ambient term is I_a alone)
-glsl-default-material-diffuse = { $file }: note: your shaders declare no `uMaterialDiffuse`: graded with a diffuse material colour of 1
-glsl-default-material-specular = { $file }: note: your shaders declare no `uMaterialSpecular`: graded with a specular material colour of 1
-glsl-default-light-ambient = { $file }: note: your shaders declare no `uLightAmbient`: graded with no ambient light (I_a = 0)
-glsl-default-light-diffuse = { $file }: note: your shaders declare no `uLightDiffuse`: graded with a white light in the diffuse term
-glsl-default-light-specular = { $file }: note: your shaders declare no `uLightSpecular`: graded with a white light in the specular term
+glsl-default-material-ambient = { $file }: note: { $name ->
+    [none] this interface has no ambient material colour
+   *[other] your shaders declare no `{ $name }`
+  }: graded with C_a = 1 (the ambient term is I_a alone)
+glsl-default-material-diffuse = { $file }: note: { $name ->
+    [none] this interface has no diffuse material colour
+   *[other] your shaders declare no `{ $name }`
+  }: graded with a diffuse material colour of 1
+glsl-default-material-specular = { $file }: note: { $name ->
+    [none] this interface has no specular material colour
+   *[other] your shaders declare no `{ $name }`
+  }: graded with a specular material colour of 1
+glsl-default-light-ambient = { $file }: note: { $name ->
+    [none] this interface has no ambient light
+   *[other] your shaders declare no `{ $name }`
+  }: graded with no ambient light (I_a = 0)
+glsl-default-light-diffuse = { $file }: note: { $name ->
+    [none] this interface has no light colour for the diffuse term
+   *[other] your shaders declare no `{ $name }`
+  }: graded with a white light in the diffuse term
+glsl-default-light-specular = { $file }: note: { $name ->
+    [none] this interface has no light colour for the specular term
+   *[other] your shaders declare no `{ $name }`
+  }: graded with a white light in the specular term
 glsl-default-attenuation = { $file }: note: this interface has no attenuation: its positional light is graded unattenuated (kc = 1, kl = kq = 0)
 glsl-translation-too-large = { $file }: your shader becomes { $bytes } bytes of WGSL, more than the { $limit } the grader checks; make it shorter (a loop instead of copies of the same lines, a function for what repeats)
 
@@ -94,18 +117,36 @@ glsl-meaning-vertex-normal = the vertex normal, object space, unit length
 glsl-meaning-model-view = M, the modelview matrix: object space to eye space
 glsl-meaning-projection-gl = the perspective matrix, OpenGL conventions (z in [-w, w])
 glsl-meaning-normal-matrix = K = (M^-1)^T, the normal matrix
+glsl-meaning-view = V, the camera's matrix: world space to eye space
+glsl-meaning-world = W, the world matrix: object space to world space
+glsl-meaning-world-view-projection = P V W, object space to clip space, OpenGL conventions
+glsl-meaning-world-inverse-transpose = (W^-1)^T, the world matrix's normal matrix
+glsl-meaning-camera-position = the camera's position, { glsl-space }
 glsl-meaning-ambient-light = I_a, the scene's ambient light
 glsl-meaning-material-ambient = C of the ambient term
 glsl-meaning-material-diffuse = C_m of the diffuse term
 glsl-meaning-material-specular = C_m of the specular term
+glsl-meaning-specular-colour = C_m C_l of the specular term, one colour{ glsl-each }
 glsl-meaning-shininess = n, the shininess
-glsl-meaning-light-direction-eye = the way the light travels, eye space
-glsl-meaning-light-diffuse = C_l of the diffuse term
-glsl-meaning-light-specular = C_l of the specular term
-glsl-meaning-light-position-eye = the light's position, eye space
-glsl-meaning-light-position-object = the light's position, object space (the shader multiplies it by uMVMatrix)
 glsl-meaning-light-count = the lights in use, 0 to 4
-glsl-meaning-light-positions = eye space; w = 0: directional (xyz the way it travels), w = 1: positional
-glsl-meaning-light-diffuse-each = C_l of the diffuse term, per light
-glsl-meaning-light-specular-each = C_l of the specular term, per light
-glsl-meaning-light-attenuation-each = (kc, kl, kq): positional lights are scaled by 1 / (kc + kl d + kq d^2)
+glsl-meaning-light-direction = { $sign ->
+    [towards] the direction towards the light
+   *[other] the way the light travels
+  }, { glsl-space }{ glsl-each }
+glsl-meaning-light-position = the light's position, { glsl-space }{ glsl-each }
+glsl-meaning-light-homogeneous = { glsl-space }; w = 0: directional (xyz { $sign ->
+    [towards] towards the light
+   *[other] the way it travels
+  }), w = 1: positional{ glsl-each }
+glsl-meaning-light-diffuse = C_l of the diffuse term{ glsl-each }
+glsl-meaning-light-specular = C_l of the specular term{ glsl-each }
+glsl-meaning-light-attenuation = (kc, kl, kq): positional lights are scaled by 1 / (kc + kl d + kq d^2){ glsl-each }
+glsl-space = { $space ->
+    [object] object space
+    [world] world space
+   *[other] eye space
+  }
+glsl-each = { $each ->
+    [yes] , per light
+   *[other] {""}
+  }

@@ -65,26 +65,55 @@ glsl-translate-internal = { $file }: o avaliador falhou ao traduzir o shader de 
 
 ## Observações e cenas puladas
 glsl-mediump = { $file }:{ $line }:{ $column }: observação: `mediump` tem 32 bits aqui, mas em muitos celulares tem 16, e um brilho especular concentrado aparece em faixas; use `precision highp float;` em shaders de fragmento que iluminam
-glsl-language = { $version }, { $profile ->
-    [book] interface do livro (uma luz direcional)
-    [book-point] interface book-point (uma luz pontual, espaço do olho)
-    [book-point-object] interface book-point-object (uma luz pontual, espaço do objeto)
-   *[other] interface lights (até quatro luzes)
-  }, { $named ->
+glsl-language = { $version }, interface { $profile } ({ $most ->
+    [1] uma luz
+   *[other] até { $most } luzes
+  } { $lights ->
+    [directional] { $most ->
+        [1] direcional
+       *[other] direcionais
+      }
+    [positional] { $most ->
+        [1] pontual
+       *[other] pontuais
+      }
+   *[other] { $most ->
+        [1] direcional ou pontual
+       *[other] direcionais ou pontuais
+      }
+  }), { $named ->
     [yes] como o professor a nomeia (--interface ou a tarefa)
    *[other] reconhecida pelas declarações
   }: { $graded } de { $total } cenas podem ser desenhadas por ela
-glsl-skip-lights = precisa de { $count } luzes; esta interface tem uma
-glsl-skip-positional = precisa de uma luz pontual; esta interface tem uma luz direcional
-glsl-skip-directional = precisa de uma luz direcional; esta interface tem uma luz pontual
+glsl-skip-lights = precisa de { $count } luzes; esta interface desenha menos
+glsl-skip-positional = precisa de uma luz pontual; as luzes que esta interface desenha (como seus shaders as declaram) são direcionais
+glsl-skip-directional = precisa de uma luz direcional; as luzes que esta interface desenha (como seus shaders as declaram) são pontuais
 glsl-skip-unlit = não tem luz, e seus shaders não declaram cor de luz que pudesse apagar a única luz desta interface
 glsl-interface-ambiguous = { $file }: `uniform vec3 { $name };` é a luz pontual do livro, mas o livro a escreve de dois jeitos e as declarações não dizem qual: no espaço do olho (`vertex.xyz - uLightPosition`) ou no espaço do objeto (`uMVMatrix * vec4(uLightPosition, 1.0)`); o avaliador não adivinha: avalie com --interface book-point (espaço do olho) ou --interface book-point-object (espaço do objeto)
-glsl-default-material-ambient = { $file }: observação: seus shaders não declaram `uMaterialAmbient`: avaliado com C_a = 1 (o termo ambiente é só I_a)
-glsl-default-material-diffuse = { $file }: observação: seus shaders não declaram `uMaterialDiffuse`: avaliado com cor difusa do material 1
-glsl-default-material-specular = { $file }: observação: seus shaders não declaram `uMaterialSpecular`: avaliado com cor especular do material 1
-glsl-default-light-ambient = { $file }: observação: seus shaders não declaram `uLightAmbient`: avaliado sem luz ambiente (I_a = 0)
-glsl-default-light-diffuse = { $file }: observação: seus shaders não declaram `uLightDiffuse`: avaliado com luz branca no termo difuso
-glsl-default-light-specular = { $file }: observação: seus shaders não declaram `uLightSpecular`: avaliado com luz branca no termo especular
+glsl-default-material-ambient = { $file }: observação: { $name ->
+    [none] esta interface não tem cor ambiente do material
+   *[other] seus shaders não declaram `{ $name }`
+  }: avaliado com C_a = 1 (o termo ambiente é só I_a)
+glsl-default-material-diffuse = { $file }: observação: { $name ->
+    [none] esta interface não tem cor difusa do material
+   *[other] seus shaders não declaram `{ $name }`
+  }: avaliado com cor difusa do material 1
+glsl-default-material-specular = { $file }: observação: { $name ->
+    [none] esta interface não tem cor especular do material
+   *[other] seus shaders não declaram `{ $name }`
+  }: avaliado com cor especular do material 1
+glsl-default-light-ambient = { $file }: observação: { $name ->
+    [none] esta interface não tem luz ambiente
+   *[other] seus shaders não declaram `{ $name }`
+  }: avaliado sem luz ambiente (I_a = 0)
+glsl-default-light-diffuse = { $file }: observação: { $name ->
+    [none] esta interface não tem cor de luz para o termo difuso
+   *[other] seus shaders não declaram `{ $name }`
+  }: avaliado com luz branca no termo difuso
+glsl-default-light-specular = { $file }: observação: { $name ->
+    [none] esta interface não tem cor de luz para o termo especular
+   *[other] seus shaders não declaram `{ $name }`
+  }: avaliado com luz branca no termo especular
 glsl-default-attenuation = { $file }: observação: esta interface não tem atenuação: sua luz pontual é avaliada sem atenuação (kc = 1, kl = kq = 0)
 glsl-translation-too-large = { $file }: seu shader vira { $bytes } bytes de WGSL, mais do que os { $limit } que o corretor verifica; deixe-o mais curto (um laço em vez de cópias das mesmas linhas, uma função para o que se repete)
 
@@ -94,18 +123,36 @@ glsl-meaning-vertex-normal = a normal do vértice, espaço do objeto, de comprim
 glsl-meaning-model-view = M, a matriz modelview: do espaço do objeto ao espaço do olho
 glsl-meaning-projection-gl = a matriz de perspectiva, convenções do OpenGL (z em [-w, w])
 glsl-meaning-normal-matrix = K = (M^-1)^T, a matriz normal
+glsl-meaning-view = V, a matriz da câmera: do espaço do mundo ao espaço do olho
+glsl-meaning-world = W, a matriz do mundo: do espaço do objeto ao espaço do mundo
+glsl-meaning-world-view-projection = P V W, do espaço do objeto ao espaço de recorte, convenções do OpenGL
+glsl-meaning-world-inverse-transpose = (W^-1)^T, a matriz normal da matriz do mundo
+glsl-meaning-camera-position = a posição da câmera, { glsl-space }
 glsl-meaning-ambient-light = I_a, a luz ambiente da cena
 glsl-meaning-material-ambient = C do termo ambiente
 glsl-meaning-material-diffuse = C_m do termo difuso
 glsl-meaning-material-specular = C_m do termo especular
+glsl-meaning-specular-colour = C_m C_l do termo especular, numa só cor{ glsl-each }
 glsl-meaning-shininess = n, o brilho
-glsl-meaning-light-direction-eye = o sentido em que a luz viaja, espaço do olho
-glsl-meaning-light-diffuse = C_l do termo difuso
-glsl-meaning-light-specular = C_l do termo especular
-glsl-meaning-light-position-eye = a posição da luz, espaço do olho
-glsl-meaning-light-position-object = a posição da luz, espaço do objeto (o shader a multiplica por uMVMatrix)
 glsl-meaning-light-count = as luzes em uso, de 0 a 4
-glsl-meaning-light-positions = espaço do olho; w = 0: direcional (xyz o sentido em que viaja), w = 1: pontual
-glsl-meaning-light-diffuse-each = C_l do termo difuso, por luz
-glsl-meaning-light-specular-each = C_l do termo especular, por luz
-glsl-meaning-light-attenuation-each = (kc, kl, kq): luzes pontuais são multiplicadas por 1 / (kc + kl d + kq d^2)
+glsl-meaning-light-direction = { $sign ->
+    [towards] a direção que aponta para a luz
+   *[other] o sentido em que a luz viaja
+  }, { glsl-space }{ glsl-each }
+glsl-meaning-light-position = a posição da luz, { glsl-space }{ glsl-each }
+glsl-meaning-light-homogeneous = { glsl-space }; w = 0: direcional (xyz { $sign ->
+    [towards] apontando para a luz
+   *[other] o sentido em que viaja
+  }), w = 1: pontual{ glsl-each }
+glsl-meaning-light-diffuse = C_l do termo difuso{ glsl-each }
+glsl-meaning-light-specular = C_l do termo especular{ glsl-each }
+glsl-meaning-light-attenuation = (kc, kl, kq): luzes pontuais são multiplicadas por 1 / (kc + kl d + kq d^2){ glsl-each }
+glsl-space = { $space ->
+    [object] espaço do objeto
+    [world] espaço do mundo
+   *[other] espaço do olho
+  }
+glsl-each = { $each ->
+    [yes] , por luz
+   *[other] {""}
+  }

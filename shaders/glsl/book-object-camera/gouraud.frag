@@ -1,0 +1,10 @@
+// Gouraud: the colour computed per vertex arrives interpolated.
+#ifdef GL_ES
+precision highp float;
+#endif
+
+varying vec4 vFinalColor;
+
+void main(void) {
+    gl_FragColor = vFinalColor;
+}
