@@ -113,3 +113,34 @@ fn the_books_positional_light_is_never_guessed() {
     let named = shadecheck(&["grade", vert, "--expect", "phong", "--interface", "book-point"]);
     assert_eq!(named.status.code(), Some(0), "{}", text(&named));
 }
+
+/// An instructor's interface file is named with `--interface FILE`: the submission written in its names
+/// passes (and the terminal says which interface it used), the same shader graded against a built-in it
+/// does not follow is rejected naming its uniforms, and a slip in the file is the tool's error (exit 3)
+/// at the file's line and column.
+#[test]
+fn an_instructors_interface_file_is_the_interface_used() {
+    if !have_gpu() {
+        return;
+    }
+    let dir = repo("examples/submissions/glsl-instructor-interface");
+    let vert = dir.join("phong.vert");
+    let vert = vert.to_str().unwrap();
+    let file = dir.join("interface.toml");
+    let run = shadecheck(&["grade", vert, "--expect", "phong", "--interface", file.to_str().unwrap()]);
+    let out = text(&run);
+    assert_eq!(run.status.code(), Some(0), "{out}");
+    assert!(out.contains("lab3 interface"), "{out}");
+    let builtin = shadecheck(&["grade", vert, "--expect", "phong", "--interface", "book"]);
+    assert_eq!(builtin.status.code(), Some(2), "{}", text(&builtin));
+    assert!(text(&builtin).contains("the book interface has no uniform `uModel`"), "{}", text(&builtin));
+    let scratch = scratch("interface-file");
+    let bad = scratch.join("bad.toml");
+    let original = std::fs::read_to_string(&file).unwrap();
+    std::fs::write(&bad, original.replace("role = \"view\"", "role = \"camera\"")).unwrap();
+    let run = shadecheck(&["grade", vert, "--expect", "phong", "--interface", bad.to_str().unwrap()]);
+    let out = text(&run);
+    assert_eq!(run.status.code(), Some(3), "{out}");
+    assert!(out.contains("bad.toml:10:28: role \"camera\" is not one of"), "{out}");
+    let _ = std::fs::remove_dir_all(&scratch);
+}

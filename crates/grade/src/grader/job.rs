@@ -339,7 +339,9 @@ fn glsl_event(
         }
         Err(why) => {
             let reason = match why {
-                Unexpressible::Lights(n) => Message::new("glsl-skip-lights").arg("count", n),
+                Unexpressible::Lights(n) => {
+                    Message::new("glsl-skip-lights").arg("count", n).arg("most", t.interface.lights().most)
+                }
                 Unexpressible::Positional => Message::new("glsl-skip-positional"),
                 Unexpressible::Directional => Message::new("glsl-skip-directional"),
                 Unexpressible::Unlit => Message::new("glsl-skip-unlit"),

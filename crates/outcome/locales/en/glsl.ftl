@@ -79,7 +79,10 @@ glsl-language = { $version }, { $profile } interface ({ $most ->
     [yes] as the instructor names it (--interface or the assignment)
    *[other] recognised from the declarations
   }: { $graded } of { $total } scenes can be drawn through it
-glsl-skip-lights = needs { $count } lights; this interface draws fewer
+glsl-skip-lights = needs { $count } lights; this interface has { $most ->
+    [1] one
+   *[other] at most { $most }
+  }
 glsl-skip-positional = needs a positional light; the lights this interface draws (as your shaders declare them) are directional
 glsl-skip-directional = needs a directional light; the lights this interface draws (as your shaders declare them) are positional
 glsl-skip-unlit = has no light, and your shaders declare no light colour that could turn this interface's one light off

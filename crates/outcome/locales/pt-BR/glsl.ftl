@@ -85,7 +85,10 @@ glsl-language = { $version }, interface { $profile } ({ $most ->
     [yes] como o professor a nomeia (--interface ou a tarefa)
    *[other] reconhecida pelas declarações
   }: { $graded } de { $total } cenas podem ser desenhadas por ela
-glsl-skip-lights = precisa de { $count } luzes; esta interface desenha menos
+glsl-skip-lights = precisa de { $count } luzes; esta interface tem { $most ->
+    [1] uma
+   *[other] no máximo { $most }
+  }
 glsl-skip-positional = precisa de uma luz pontual; as luzes que esta interface desenha (como seus shaders as declaram) são direcionais
 glsl-skip-directional = precisa de uma luz direcional; as luzes que esta interface desenha (como seus shaders as declaram) são pontuais
 glsl-skip-unlit = não tem luz, e seus shaders não declaram cor de luz que pudesse apagar a única luz desta interface
