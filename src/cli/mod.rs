@@ -102,7 +102,7 @@ pub(crate) struct ConformArgs {
 enum AssignmentCommand {
     /// Write a commented assignment file from a preset (omit --preset to list them).
     Init {
-        /// `wgsl-phong`, `wgsl-gouraud`, `book-lambert` or `book-point`.
+        /// `wgsl-phong`, `wgsl-gouraud`, `book-lambert`, `book-point` or `webgl-fundamentals`.
         #[arg(long)]
         preset: Option<String>,
         /// The file to write (refused if it exists); omitted: stdout.

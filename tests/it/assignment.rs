@@ -12,7 +12,7 @@ fn init_writes_a_preset_once_and_check_reads_it_back() {
     let dir = scratch("init");
     let listed = shadecheck(&["assignment", "init"]);
     assert_eq!(listed.status.code(), Some(0));
-    for preset in ["wgsl-phong", "wgsl-gouraud", "book-lambert", "book-point"] {
+    for preset in ["wgsl-phong", "wgsl-gouraud", "book-lambert", "book-point", "webgl-fundamentals"] {
         assert!(text(&listed).contains(preset), "{}", text(&listed));
     }
     let file = dir.join("lab3.toml");
@@ -95,4 +95,40 @@ fn grade_follows_the_assignment_and_names_it() {
         dir.join("images").to_str().unwrap(),
     ]);
     assert_eq!(phong.status.code(), Some(1), "{}", text(&phong));
+}
+
+/// An assignment names its interface as a built-in or as an instructor's file beside it: WebGL
+/// Fundamentals' specular lesson, with its half vector, passes the preset that teaches it; the
+/// instructor's own starter code passes an assignment whose `interface` is its file.
+#[test]
+fn the_assignment_names_a_builtin_interface_or_a_file_beside_it() {
+    if !have_gpu() {
+        return;
+    }
+    let dir = scratch("interface");
+    let lesson = dir.join("lesson.toml");
+    std::fs::write(&lesson, std::fs::read_to_string(repo("crates/grade/src/presets/webgl-fundamentals.toml")).unwrap())
+        .unwrap();
+    let run = shadecheck(&[
+        "grade",
+        &repo("examples/submissions/glsl-webgl-fundamentals-blinn/phong.vert"),
+        "--assignment",
+        lesson.to_str().unwrap(),
+    ]);
+    assert_eq!(run.status.code(), Some(0), "{}", text(&run));
+    assert!(text(&run).contains("webgl-fundamentals interface (one positional light)"), "{}", text(&run));
+    let own = dir.join("lab3.toml");
+    std::fs::write(&own, "format = 1\nname = \"Lab 3\"\nshading = \"phong\"\ninterface = \"starter.toml\"\n").unwrap();
+    let starter =
+        std::fs::read_to_string(repo("examples/submissions/glsl-instructor-interface/interface.toml")).unwrap();
+    std::fs::write(dir.join("starter.toml"), starter).unwrap();
+    let run = shadecheck(&[
+        "grade",
+        &repo("examples/submissions/glsl-instructor-interface/phong.vert"),
+        "--assignment",
+        own.to_str().unwrap(),
+    ]);
+    assert_eq!(run.status.code(), Some(0), "{}", text(&run));
+    assert!(text(&run).contains("lab3 interface"), "{}", text(&run));
+    let _ = std::fs::remove_dir_all(&dir);
 }

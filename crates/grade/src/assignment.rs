@@ -249,6 +249,11 @@ pub const PRESETS: &[(&str, &str, &str)] = &[
         "GLSL ES in the book's names: Phong shading and reflection, one positional light in eye space",
         include_str!("presets/book-point.toml"),
     ),
+    (
+        "webgl-fundamentals",
+        "GLSL ES in WebGL Fundamentals' names: Phong shading, Blinn's half vector, one point light, world space",
+        include_str!("presets/webgl-fundamentals.toml"),
+    ),
 ];
 
 /// The preset named `name`, or why not (listing the presets).
@@ -282,7 +287,9 @@ mod tests {
         );
         let point = parse(preset("book-point").unwrap()).unwrap();
         assert_eq!(point.interface.as_ref().map(|i| i.name.as_str()), Some("book-point"));
-        assert!(preset("book").unwrap_err().contains("wgsl-phong, wgsl-gouraud, book-lambert, book-point"));
+        assert!(preset("book")
+            .unwrap_err()
+            .contains("wgsl-phong, wgsl-gouraud, book-lambert, book-point, webgl-fundamentals"));
     }
 
     #[test]
