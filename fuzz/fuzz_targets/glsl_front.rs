@@ -3,7 +3,8 @@
 //! extraction → glslang under WebGL's limits → the profile check → lowering → naga's GLSL front end →
 //! the joined WGSL, which must then validate and follow the contract. Any panic, hang or unbounded
 //! allocation is a finding, and so is a problem a student cannot read: one without text, or with a
-//! place outside the file.
+//! place outside the file. The same bytes are also read as an instructor's interface file, whose
+//! every slip must be an error at a line of the file, never a panic.
 #![no_main]
 
 use glsl::{GlslProblem, Sources, Stage, StageSource};
@@ -16,6 +17,10 @@ fuzz_target!(|data: &[u8]| {
         return;
     }
     let Ok(text) = std::str::from_utf8(data) else { return };
+    if let Err(e) = glsl::interface_file::parse("fuzz.toml", text) {
+        let lines = text.lines().count() + 1;
+        assert!(e.line >= 1 && e.line <= lines && e.column >= 1, "{e}");
+    }
     let (sources, file_text) = if text.starts_with('<') {
         match glsl::html::extract("fuzz.html", text) {
             Ok(s) => (s, text.to_string()),

@@ -407,9 +407,10 @@ mod tests {
     /// V·V⁻¹ is the identity, exactly.
     #[test]
     fn the_view_matrix_and_its_inverse_multiply_to_the_identity() {
-        for i in 0..4 {
-            for j in 0..4 {
-                let product: f32 = (0..4).map(|k| VIEW[k][i] * VIEW_INVERSE[j][k]).sum();
+        // Column-major: entry (row i, column j) of V·V⁻¹ is Σ_k V[k][i] · V⁻¹[j][k].
+        for (j, column) in VIEW_INVERSE.iter().enumerate() {
+            for i in 0..4 {
+                let product: f32 = VIEW.iter().zip(column).map(|(v, c)| v[i] * c).sum();
                 assert_eq!(product, if i == j { 1.0 } else { 0.0 }, "({i}, {j})");
             }
         }
