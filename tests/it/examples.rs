@@ -207,14 +207,10 @@ fn grade_one(folder: &str, e: &Expectation, model: ShadingModel) -> Option<Strin
     // A built-in's name, or the instructor's interface file in the example's folder.
     let interface = match e.interface.as_deref() {
         None => None,
-        Some(n) => {
-            let beside = path.parent().unwrap_or(&path).join(n);
-            let name_or_file = if n.ends_with(".toml") { beside.display().to_string() } else { n.to_string() };
-            match glsl::interface_file::resolve(&name_or_file) {
-                Ok(i) => Some(i),
-                Err(why) => return Some(format!("[{folder}]: no interface {n:?}: {why}")),
-            }
-        }
+        Some(n) => match glsl::interface_file::resolve_in(n, path.parent().unwrap_or(&path)) {
+            Ok(i) => Some(i),
+            Err(why) => return Some(format!("[{folder}]: no interface {n:?}: {why}")),
+        },
     };
     let options = GradeOptions {
         expect: Some(model),

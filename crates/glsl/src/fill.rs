@@ -117,14 +117,14 @@ mat4 shadecheck_inverse_transpose(mat3 n, vec3 t) { vec3 s = -(transpose(n) * t)
 ";
 
 /// The statement that fills the uniform copy `d` of interface variable `v`.
-pub fn statement(v: &Variable, d: &Declaration, array_len: Option<u32>) -> String {
+pub fn statement(v: &Variable, d: &Declaration) -> String {
     let ty = d.base_type.as_str();
     let name = &d.name;
     if !v.role.per_light() {
         return format!("    {name} = {};\n", value(v, ty));
     }
     let (each, none) = light_value(v, ty);
-    match array_len {
+    match v.array {
         Some(n) => (0..n)
             .map(|i| format!("    {name}[{i}] = {};\n", each.replace('#', &format!("shadecheck_lighting.lights[{i}]"))))
             .collect(),

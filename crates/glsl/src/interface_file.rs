@@ -113,6 +113,15 @@ pub fn resolve(name_or_file: &str) -> Result<Interface, InterfaceFileError> {
     })
 }
 
+/// [`resolve`] for a name written in a file in folder `dir` (an assignment, an example's
+/// expectations): a built-in's name as it is, an interface file's path taken from `dir`.
+pub fn resolve_in(name_or_file: &str, dir: &std::path::Path) -> Result<Interface, InterfaceFileError> {
+    match builtin(name_or_file) {
+        Some(b) => Ok(b.clone()),
+        None => resolve(&dir.join(name_or_file).display().to_string()),
+    }
+}
+
 fn line_column(text: &str, at: usize) -> (usize, usize) {
     let before = &text[..at.min(text.len())];
     let line = before.matches('\n').count() + 1;

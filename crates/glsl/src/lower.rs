@@ -97,7 +97,7 @@ fn fill_uniforms(globals: &Globals, interface: &Interface) -> String {
     for d in globals.declarations.iter().filter(|d| d.storage == Storage::Uniform && !d.block) {
         // The interface check has refused every other name.
         if let Some(v) = interface.uniform(&d.name) {
-            out += &crate::fill::statement(v, d, v.array);
+            out += &crate::fill::statement(v, d);
         }
     }
     out

@@ -181,14 +181,16 @@ pub fn recognise(
     let interface = match named {
         Some(i) => i,
         None => {
-            let builtins = crate::interface_file::builtins();
+            // Each built-in's misfits, counted once.
+            let scored: Vec<(&Interface, usize)> =
+                crate::interface_file::builtins().iter().map(|i| (i, misfits(i, globals))).collect();
             let fitting = |recognisable: bool| {
-                builtins.iter().filter(move |i| i.recognisable == recognisable && misfits(i, globals) == 0)
+                scored.iter().filter(move |(i, m)| i.recognisable == recognisable && *m == 0).map(|(i, _)| *i)
             };
+            let candidates: Vec<&Interface> = fitting(false).collect();
             match fitting(true).next() {
                 Some(i) => i,
-                None if fitting(false).next().is_some() => {
-                    let candidates: Vec<&Interface> = fitting(false).collect();
+                None if !candidates.is_empty() => {
                     let names: Vec<&str> = candidates.iter().map(|i| i.name.as_str()).collect();
                     // The name that reads differently in them (the book's `uLightPosition`).
                     let differs = |d: &&Declaration| {
@@ -206,11 +208,14 @@ pub fn recognise(
                         .arg("name", name)
                         .arg("interfaces", names.join(", "))]);
                 }
-                None => builtins
-                    .iter()
-                    .filter(|i| i.recognisable)
-                    .min_by_key(|i| misfits(i, globals))
-                    .expect("there are recognisable built-ins"),
+                None => {
+                    scored
+                        .iter()
+                        .filter(|(i, _)| i.recognisable)
+                        .min_by_key(|(_, m)| *m)
+                        .expect("there are recognisable built-ins")
+                        .0
+                }
             }
         }
     };

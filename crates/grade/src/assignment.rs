@@ -148,8 +148,8 @@ impl Assignment {
             Some(i) => Some(match glsl::interface_file::builtin(i.get_ref()) {
                 Some(b) => b.clone(),
                 None if i.get_ref().ends_with(".toml") => {
-                    let file = beside(i.get_ref());
-                    glsl::interface_file::resolve(&file.display().to_string())
+                    let folder = path.parent().unwrap_or(Path::new(""));
+                    glsl::interface_file::resolve_in(i.get_ref(), folder)
                         .map_err(|e| at(i.span(), format!("interface: {e}")))?
                 }
                 None => {
