@@ -37,6 +37,12 @@ pub(crate) struct MeasureArgs {
     /// Do not sweep: analyse and write the sweep saved by an earlier `--json` (grading is timed anew).
     #[arg(long, conflicts_with_all = ["quick", "sizes", "tessellations", "json"])]
     pub(crate) from: Option<PathBuf>,
+    /// Do not measure the mutation matrix in every reflection model and on a canvas (a few minutes).
+    #[arg(long)]
+    pub(crate) no_reflections: bool,
+    /// Do not grade every pair of known mistakes for the hint's figures (several minutes).
+    #[arg(long)]
+    pub(crate) no_pairs: bool,
     /// A TrueType font for the plot's text (default: DejaVu Sans or Liberation Sans, where installed).
     #[arg(long)]
     pub(crate) font: Option<PathBuf>,
@@ -93,6 +99,24 @@ pub(crate) fn measure(args: MeasureArgs) -> Result<Exit> {
         }
     };
     let mut report = Measurement::new(command, sweep);
+    let progress = |line: &str| eprintln!("measure: {line}");
+    if !args.no_reflections {
+        let adapters = gpu::adapters();
+        let gpus = adapters.iter().map(gpu::Gpu::open).collect::<Result<Vec<_>, _>>()?;
+        let study = measure::reflections::measure(&gpus, &progress)?;
+        eprintln!("measure: every reflection model took {:.0} s ({} GPU renders)", study.seconds, study.renders);
+        report = report.with_reflections(study);
+    }
+    if !args.no_pairs {
+        let cache = PathBuf::from("target/shadecheck/measure/pair-cache");
+        std::fs::create_dir_all(&cache).with_context(|| format!("creating {}", cache.display()))?;
+        let study = measure::pairs::measure(cache.clone(), &progress);
+        // ~1 MiB a render: the cache is for this run only.
+        let _ = std::fs::remove_dir_all(&cache);
+        let study = study?;
+        eprintln!("measure: {} pairs of mistakes graded in {:.0} s", study.outcomes.len(), study.seconds);
+        report.pairs = Some(study);
+    }
     if args.skip_runs > 0 {
         let adapters = gpu::adapters();
         let gpus = adapters.iter().map(gpu::Gpu::open).collect::<Result<Vec<_>, _>>()?;

@@ -49,6 +49,18 @@ impl Mistake {
         Some(out)
     }
 
+    /// The model answer `source` with this mistake and `other` both made, if their edits are
+    /// compatible (each edit's text is still there after the other's, in one order or the other) and
+    /// the result differs from each made alone: what a submission with two mistakes is.
+    pub fn combined_with(&self, other: &Mistake, source: &str) -> Option<String> {
+        let alone = [self.apply(source), other.apply(source)];
+        let both = self
+            .apply(source)
+            .and_then(|s| other.apply(&s))
+            .or_else(|| other.apply(source).and_then(|s| self.apply(&s)))?;
+        (both != source && alone.iter().all(|a| a.as_deref() != Some(both.as_str()))).then_some(both)
+    }
+
     /// The scenes of [`Mistake::exposed_by`] that expose it in reflection model `reflection`: the list is
     /// measured in the contract's Phong model, and a scene whose margin rests on the highlight may
     /// fall under it without one ([`WEAKER_IN`]).

@@ -12,9 +12,12 @@ pub mod analysis;
 mod error;
 pub mod machine;
 mod markdown;
+mod markdown_assignments;
 mod markdown_skips;
 pub mod matrix;
+pub mod pairs;
 pub mod plot;
+pub mod reflections;
 pub mod skips;
 pub mod sweep;
 pub mod timing;
@@ -29,7 +32,9 @@ pub use error::MeasureError;
 pub use machine::Machine;
 pub use markdown::markdown;
 pub use matrix::{Matrix, MIN_MARGIN, MIN_SCENES};
+pub use pairs::PairStudy;
 pub use reference::Precision;
+pub use reflections::ClampStudy;
 pub use skips::{SkipMeasure, SkipSide};
 pub use sweep::{run, Config, Sweep};
 pub use timing::{time_grade, GradeTiming, Submission};
@@ -56,6 +61,12 @@ pub struct Measurement {
     /// Timed runs behind each skip figure.
     #[serde(default)]
     pub skip_repeats: usize,
+    /// The mutation matrix in every reflection model, plain and as an 8-bit canvas shows it.
+    #[serde(default)]
+    pub clamping: Option<ClampStudy>,
+    /// The hints of every compatible pair of known mistakes.
+    #[serde(default)]
+    pub pairs: Option<PairStudy>,
 }
 
 impl Measurement {
@@ -65,7 +76,36 @@ impl Measurement {
         let curve = analysis::curve(&sweep);
         let (side, milli) = analysis::catalog_point(&sweep);
         let quick = quick_subset(&analysis::margins(&sweep, side, milli, Precision::F64).by_mistake());
-        Measurement { command, sweep, curve, quick, timings: Vec::new(), skips: Vec::new(), skip_repeats: 0 }
+        Measurement {
+            command,
+            sweep,
+            curve,
+            quick,
+            timings: Vec::new(),
+            skips: Vec::new(),
+            skip_repeats: 0,
+            clamping: None,
+            pairs: None,
+        }
+    }
+
+    /// Adds the reflection models' matrices, and chooses the quick subset anew so that it catches the
+    /// known mistakes of every reflection model, not only the contract's (each row the smallest margin
+    /// over the shading models and adapters, per reflection model).
+    pub fn with_reflections(mut self, study: ClampStudy) -> Measurement {
+        let mut rows: Vec<(String, Vec<f32>)> = Vec::new();
+        for f in study.folded() {
+            let label = format!("{} [{}]", f.mistake, f.reflection);
+            match rows.iter_mut().find(|(l, _)| *l == label) {
+                Some((_, merged)) => merged.iter_mut().zip(&f.margins).for_each(|(a, b)| *a = a.min(*b)),
+                None => rows.push((label, f.margins.clone())),
+            }
+        }
+        if let Some(quick) = quick_subset(&matrix::Margins { scenes: study.scenes.clone(), rows }) {
+            self.quick = Some(quick);
+        }
+        self.clamping = Some(study);
+        self
     }
 
     /// The defaults the curve chooses ([`chosen_defaults`]).

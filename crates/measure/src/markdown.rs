@@ -373,6 +373,8 @@ pub fn markdown(report: &Measurement, plot: &str) -> String {
     );
 
     // ---- grade --quick ----
+    crate::markdown_assignments::reflections(w, report);
+    crate::markdown_assignments::pairs(w, report);
     let _ = writeln!(w, "## `grade --quick`\n");
     match &report.quick {
         Some(q) => {

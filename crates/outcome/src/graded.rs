@@ -209,6 +209,9 @@ pub struct IllConditioned {
 pub enum Diagnosis {
     /// A known mistake (`grade::mistakes::KNOWN`) explains the images.
     Mistake { id: String },
+    /// Two known mistakes made together explain the images, and no single one does
+    /// (`grade::grader::pairs`): their ids, in the catalog's order.
+    Mistakes { ids: Vec<String> },
     /// The images are those of the other shading model (Gouraud handed in for Phong or the reverse).
     WrongModel { submitted: String, expected: String },
     /// No known mistake explains them; the term fit says which term is off and by what factor.
@@ -249,11 +252,12 @@ pub struct Hint {
 }
 
 impl Hint {
-    /// A stable identifier of the diagnosis: the mistake's id, `wrong-model`, `term-<term>` or
-    /// `unexplained`.
+    /// A stable identifier of the diagnosis: the mistake's id, two mistakes' ids joined by `+`,
+    /// `wrong-model`, `term-<term>`, `unfinished`, `rounding` or `unexplained`.
     pub fn id(&self) -> String {
         match &self.diagnosis {
             Diagnosis::Mistake { id } => id.clone(),
+            Diagnosis::Mistakes { ids } => ids.join("+"),
             Diagnosis::WrongModel { .. } => "wrong-model".into(),
             Diagnosis::Term { term, .. } => format!("term-{term}"),
             Diagnosis::Unfinished => "unfinished".into(),

@@ -202,11 +202,12 @@ pub(crate) fn confidence_text(hint: &Hint, lang: outcome::Lang) -> String {
         .render(&outcome::Message::new("hint-confidence").arg("confidence", hint.confidence.as_str()))
 }
 
-/// What the hint diagnosed, in `lang`: the mistake's id, or the kind of diagnosis in words.
+/// What the hint diagnosed, in `lang`: the mistake's id (two joined by ` + `), or the kind of diagnosis in words.
 pub(crate) fn diagnosis_text(hint: &Hint, lang: outcome::Lang) -> String {
     use outcome::{Diagnosis, Message};
     let message = match &hint.diagnosis {
         Diagnosis::Mistake { id } => return id.clone(),
+        Diagnosis::Mistakes { ids } => return ids.join(" + "),
         Diagnosis::WrongModel { submitted, expected } => Message::new("diagnosis-wrong-model")
             .arg("submitted", submitted.as_str())
             .arg("expected", expected.as_str()),

@@ -5,9 +5,11 @@
 
 use framebuffer::Image;
 use gpu::Gpu;
+use reference::Render;
 use scene::{ReflectionModel, ShadingModel};
 
 use super::distance::{rms, squared};
+use super::pairs;
 use super::scenes::{GradeScene, References};
 use super::terms::{fit, region, term_renders, TERMS};
 use crate::mistakes::{Mistake, KNOWN};
@@ -45,6 +47,9 @@ struct Candidate {
     name: Message,
     advice: Message,
     distance: f64,
+    /// The candidates whose images are this one's own, where this one knows them (a pair: each
+    /// member's); for a single mistake they are found among the other candidates.
+    equivalent: Vec<(String, Message)>,
 }
 
 /// Whether `mistake` could be what the submission shows: it must be one that can be made in the
@@ -123,6 +128,7 @@ pub fn diagnose(
             name: Message::new("hint-wrong-model").arg("submitted", other.name()).arg("expected", expected.name()),
             advice: Message::new("hint-wrong-model-advice").arg("expected", expected.name()),
             distance: rms(parts),
+            equivalent: Vec::new(),
         });
     }
     let noise = f64::from(tolerance.max_abs);
@@ -153,48 +159,109 @@ pub fn diagnose(
         None => Vec::new(),
     };
     let adapter = gpu.adapter().to_string();
-    for mistake in KNOWN.iter().filter(|m| !settled && plausible(m, input, reflection)) {
-        let t = std::time::Instant::now();
-        let Some(source) = mistake.apply(answer) else { continue };
-        let label = format!("{answer_path} with {}", mistake.id);
-        let mut parts = Vec::new();
+    // The known mistake (or pair, `id` joined by `+`) `source` makes, rendered on the failing scenes:
+    // cached across a batch; `None` if a scene does not render.
+    let render_failing = |source: &str, id: &str| -> Option<Vec<Image>> {
+        let label = format!("{answer_path} with {id}");
+        let mut images = Vec::with_capacity(failing.len());
         for (k, &i) in failing.iter().enumerate() {
             let s = &input.scenes[i];
             let cached = input.cache.map(|dir| {
-                let name = format!("{}.{}.{}.{reflection}", mistake.id, s.name, input.model.name());
-                super::cache::path(dir, &adapter, &source, &frame_hashes[k], &name)
+                let name = format!("{id}.{}.{}.{reflection}", s.name, input.model.name());
+                super::cache::path(dir, &adapter, source, &frame_hashes[k], &name)
             });
             let image = match cached.as_deref().and_then(super::cache::load) {
                 Some(image) => image,
                 None => {
                     // Unspecialised, as a student's shader is: a mistake may live in a term the scene skips.
-                    let Ok(render) = gpu.render(&s.frame, &source, &label, None) else { break };
+                    let render = gpu.render(&s.frame, source, &label, None).ok()?;
                     if let Some(path) = &cached {
                         super::cache::store(path, &render.image);
                     }
                     render.image
                 }
             };
-            let r = references.get(input.scenes, i, input.model).ok()?;
-            parts.push(squared(&image, &input.images[i], &r.mask));
+            images.push(image);
         }
-        if parts.len() != failing.len() {
-            continue;
-        }
-        super::job::trace(&format!("hint candidate {} ({} scenes)", mistake.id, parts.len()), t);
+        Some(images)
+    };
+    // The failing scenes' references were rendered above, for `reference_distance`.
+    let expected: Vec<&Render> = failing.iter().filter_map(|&i| references.rendered(i, input.model)).collect();
+    if expected.len() != failing.len() {
+        return None;
+    }
+    let distance_to = |images: &[Image]| -> f64 {
+        rms(images
+            .iter()
+            .zip(&expected)
+            .zip(&failing)
+            .map(|((image, r), &i)| squared(image, &input.images[i], &r.mask)))
+    };
+    let mut singles: Vec<(&'static Mistake, Vec<Image>)> = Vec::new();
+    for mistake in KNOWN.iter().filter(|m| !settled && plausible(m, input, reflection)) {
+        let t = std::time::Instant::now();
+        let Some(source) = mistake.apply(answer) else { continue };
+        let Some(images) = render_failing(&source, mistake.id) else { continue };
+        let distance = distance_to(&images);
+        super::job::trace(&format!("hint candidate {} ({} scenes)", mistake.id, images.len()), t);
         candidates.push(Candidate {
             id: mistake.id.to_string(),
             diagnosis: Diagnosis::Mistake { id: mistake.id.to_string() },
             name: Message::new(mistake.name_id()),
             advice: Message::new(mistake.hint_id()),
-            distance: rms(parts),
+            distance,
+            equivalent: Vec::new(),
         });
+        singles.push((mistake, images));
     }
     candidates.sort_by(|a, b| a.distance.total_cmp(&b.distance));
+    // No single mistake is at the noise floor: two of them together may be.
+    if let Some(best) = candidates.first().filter(|c| !is_sure(c.distance)) {
+        let best_single = best.distance;
+        let t = std::time::Instant::now();
+        let list: Vec<pairs::Single> = singles.iter().map(|(m, images)| pairs::Single { mistake: m, images }).collect();
+        let refs: Vec<(&Image, &framebuffer::Mask)> = expected.iter().map(|r| (&r.image, &r.mask)).collect();
+        let submitted: Vec<&Image> = failing.iter().map(|&i| &input.images[i]).collect();
+        let mut nearest: Option<(usize, usize, f64)> = None;
+        for (i, j, _) in pairs::nearest_estimates(&list, &refs, &submitted, pairs::RENDERED) {
+            let (a, b) = (list[i].mistake, list[j].mistake);
+            let Some(source) = a.combined_with(b, answer) else { continue };
+            let Some(images) = render_failing(&source, &format!("{}+{}", a.id, b.id)) else { continue };
+            let distance = distance_to(&images);
+            if nearest.is_none_or(|n| distance < n.2) {
+                nearest = Some((i, j, distance));
+            }
+        }
+        super::job::trace("hint pairs", t);
+        if let Some((i, j, distance)) = nearest.filter(|p| is_sure(p.2) || p.2 <= pairs::GAIN * best_single) {
+            // Each member's equivalents: the singles whose images are the member's own.
+            let same_as = |m: usize| -> Vec<&'static Mistake> {
+                let images = list[m].images;
+                list.iter()
+                    .enumerate()
+                    .filter(|&(k, other)| {
+                        k != i
+                            && k != j
+                            && rms(images
+                                .iter()
+                                .zip(other.images)
+                                .zip(&expected)
+                                .map(|((x, y), r)| squared(x, y, &r.mask)))
+                                <= 2.0 * noise
+                    })
+                    .map(|(_, other)| other.mistake)
+                    .collect()
+            };
+            let members = [(list[i].mistake, same_as(i)), (list[j].mistake, same_as(j))];
+            candidates.insert(0, pair_candidate(&members, distance, input.lang));
+        }
+    }
     let runners_up: Vec<(String, f64)> =
         candidates.iter().skip(1).take(3).map(|c| (c.id.clone(), c.distance)).collect();
     // Candidates whose images are the best's own (the same function of the inputs, written otherwise).
     let equivalent: Vec<(String, Message)> = match candidates.first() {
+        Some(best) if !best.equivalent.is_empty() => best.equivalent.clone(),
+        Some(best) if matches!(best.diagnosis, Diagnosis::Mistakes { .. }) => Vec::new(),
         Some(best) if is_sure(best.distance) => candidates
             .iter()
             .skip(1)
@@ -213,11 +280,19 @@ pub fn diagnose(
         if !terms_explain_better && (sure || best.distance <= LIKELY * reference_distance) {
             let lang = input.lang;
             let mut name = Localizer::get(lang).render(&best.name);
-            for (_, other) in &equivalent {
+            // A pair's name already says each member's equivalents.
+            let spelled_out =
+                if matches!(best.diagnosis, Diagnosis::Mistakes { .. }) { &[][..] } else { &equivalent[..] };
+            for (_, other) in spelled_out {
                 let either = Message::new("hint-or-equally").arg("other", Localizer::get(lang).render(other));
                 name = format!("{name}{}", Localizer::get(lang).render(&either));
             }
-            let id = if sure { "hint-mistake" } else { "hint-mistake-likely" };
+            let id = match (&best.diagnosis, sure) {
+                (Diagnosis::Mistakes { .. }, true) => "hint-mistakes",
+                (Diagnosis::Mistakes { .. }, false) => "hint-mistakes-likely",
+                (_, true) => "hint-mistake",
+                (_, false) => "hint-mistake-likely",
+            };
             let headline = Message::new(id)
                 .arg("name", name)
                 .arg("distance", sci(best.distance))
@@ -241,6 +316,36 @@ pub fn diagnose(
         }
     }
     Some(explain_by_terms(input, &analysis, scenes, reference_distance, runners_up))
+}
+
+/// Two known mistakes together as a candidate: its name and advice are both mistakes', in `lang`;
+/// each member comes with the known mistakes whose images are its own on the scenes compared, which
+/// its name mentions.
+fn pair_candidate(members: &[(&'static Mistake, Vec<&'static Mistake>); 2], distance: f64, lang: Lang) -> Candidate {
+    let render = |message: &Message| Localizer::get(lang).render(message);
+    let named = |(mistake, same): &(&'static Mistake, Vec<&'static Mistake>)| {
+        let mut name = render(&Message::new(mistake.name_id()));
+        for other in same {
+            name.push_str(&render(
+                &Message::new("hint-or-equally").arg("other", render(&Message::new(other.name_id()))),
+            ));
+        }
+        name
+    };
+    let [(first, _), (second, _)] = members;
+    Candidate {
+        id: format!("{}+{}", first.id, second.id),
+        diagnosis: Diagnosis::Mistakes { ids: vec![first.id.to_string(), second.id.to_string()] },
+        name: Message::new("hint-two-mistakes").arg("first", named(&members[0])).arg("second", named(&members[1])),
+        advice: Message::new("hint-two-mistakes-advice")
+            .arg("first", render(&Message::new(first.hint_id())))
+            .arg("second", render(&Message::new(second.hint_id()))),
+        distance,
+        equivalent: members
+            .iter()
+            .flat_map(|(_, same)| same.iter().map(|m| (m.id.to_string(), Message::new(m.name_id()))))
+            .collect(),
+    }
 }
 
 /// What the term fit says of the failing scenes: each term's median factor, the worst residual, and

@@ -11,6 +11,7 @@ mod conditioning;
 mod distance;
 mod hint;
 mod job;
+mod pairs;
 mod read_glsl;
 mod rubric;
 pub mod sandbox;

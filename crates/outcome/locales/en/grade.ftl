@@ -111,6 +111,10 @@ summary-not-done = this looks unfinished (it still renders what the template ren
 hint-mistake = the images match this mistake: { $name } (distance { $distance }, against { $reference } from the correct images)
 hint-mistake-likely = the images look most like this mistake, but it does not explain everything: { $name } (distance { $distance }, against { $reference } from the correct images)
 hint-or-equally = {" "}— or, giving the very same images: { $other }
+hint-mistakes = the images match these two mistakes made together: { $name } (distance { $distance }, against { $reference } from the correct images)
+hint-mistakes-likely = the images look most like these two mistakes made together, but they do not explain everything: { $name } (distance { $distance }, against { $reference } from the correct images)
+hint-two-mistakes = { $first }, and also { $second }
+hint-two-mistakes-advice = { $first }; and then { $second }
 hint-wrong-model = these are { $submitted } images, but { $expected } shading was asked for
 hint-wrong-model-advice = { $expected ->
     [phong] Phong shading computes the colour per fragment: pass the eye-space position and the normal as varyings and light each fragment with the renormalized normal

@@ -121,6 +121,10 @@ summary-not-done = parece inacabado (ainda renderiza o que o template renderiza)
 hint-mistake = as imagens correspondem a este erro: { $name } (distância { $distance }, contra { $reference } das imagens corretas)
 hint-mistake-likely = as imagens se parecem mais com este erro, mas ele não explica tudo: { $name } (distância { $distance }, contra { $reference } das imagens corretas)
 hint-or-equally = {" "}— ou, com exatamente as mesmas imagens: { $other }
+hint-mistakes = as imagens correspondem a estes dois erros cometidos juntos: { $name } (distância { $distance }, contra { $reference } das imagens corretas)
+hint-mistakes-likely = as imagens se parecem mais com estes dois erros cometidos juntos, mas eles não explicam tudo: { $name } (distância { $distance }, contra { $reference } das imagens corretas)
+hint-two-mistakes = { $first }, e também { $second }
+hint-two-mistakes-advice = { $first }; e depois { $second }
 hint-wrong-model = estas imagens são de { $submitted ->
     [phong] sombreamento de Phong
     [gouraud] sombreamento de Gouraud
