@@ -140,8 +140,8 @@ fn canvas(w: &mut String, report: &Measurement, folded: &[Folded]) {
          clamped to [0, 1] (and NaN as 0, as Vulkan and Direct3D define the conversion). The same renders as \
          above, both the mistake's image and the reference's readings clamped so before they are compared:\n"
     );
-    let _ = writeln!(w, "| reflection | rows | caught on ≥ {MIN_SCENES} scenes | clamped: caught on ≥ {MIN_SCENES} | rows that lose a catching scene | noise floor / tolerance | clamped |");
-    let _ = writeln!(w, "|---|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(w, "| reflection | rows | caught on ≥ {MIN_SCENES} scenes | clamped: caught on ≥ {MIN_SCENES} | rows that lose a catching scene | noise floor / tolerance | clamped | reference channels |");
+    let _ = writeln!(w, "|---|---:|---:|---:|---:|---:|---:|---|");
     let tolerance_of = |adapter: &str| {
         let format =
             if adapter.starts_with("gl/") { gpu::TargetFormat::Rgba16Float } else { gpu::TargetFormat::Rgba32Float };
@@ -154,13 +154,15 @@ fn canvas(w: &mut String, report: &Measurement, folded: &[Folded]) {
         let clamped = rows.iter().filter(|f| f.caught().1 >= MIN_SCENES).count();
         let losing = rows.iter().filter(|f| !f.lost().is_empty()).count();
         let floor = floors.iter().find(|(r, _, _)| r == reflection.name());
+        let range = study.reference_range.iter().find(|(r, _, _)| r == reflection.name());
         let _ = writeln!(
             w,
-            "| {} | {} | {caught} | {clamped} | {losing} | {} | {} |",
+            "| {} | {} | {caught} | {clamped} | {losing} | {} | {} | {} |",
             reflection.name(),
             rows.len(),
             floor.map_or("—".into(), |f| format!("{:.3}", f.1)),
             floor.map_or("—".into(), |f| format!("{:.3}", f.2)),
+            range.map_or("—".into(), |r| format!("[{:.3}, {:.3}]", r.1, r.2)),
         );
     }
     let _ = writeln!(w);

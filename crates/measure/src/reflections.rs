@@ -38,6 +38,11 @@ pub struct ClampStudy {
     pub scenes: Vec<String>,
     pub widest: f32,
     pub rows: Vec<ClampRow>,
+    /// Per reflection model, the smallest and the largest colour channel of any reference over the
+    /// catalog (the pixels compared): inside [0, 1], a shader that clamps its colour as a page may
+    /// still matches the reference exactly.
+    #[serde(default)]
+    pub reference_range: Vec<(String, f32, f32)>,
     pub renders: usize,
     pub seconds: f64,
 }
@@ -177,7 +182,9 @@ pub fn measure(gpus: &[Arc<Gpu>], progress: &dyn Fn(&str)) -> Result<ClampStudy,
     let widest = tolerances.iter().map(|t| t.max_abs).fold(0.0, f32::max);
     let mut rows: Vec<ClampRow> = Vec::new();
     let mut renders = 0;
+    let mut reference_range = Vec::new();
     for reflection in ReflectionModel::ALL {
+        let (mut low, mut high) = (f32::INFINITY, f32::NEG_INFINITY);
         progress(&format!(
             "the mutation matrix in {} and on a canvas ({:.0} s so far)",
             reflection.name(),
@@ -209,6 +216,16 @@ pub fn measure(gpus: &[Arc<Gpu>], progress: &dyn Fn(&str)) -> Result<ClampStudy,
                 let options = Options { reflection, ..Options::new(model) };
                 let expected = judge::Expected::render(&frame, options)
                     .map_err(|source| MeasureError::Reference { what: what.clone(), source })?;
+                let r = &expected.reference;
+                for (i, p) in r.image.pixels.iter().enumerate() {
+                    let (x, y) = ((i as u32) % r.image.width, (i as u32) / r.image.width);
+                    if !r.mask.is_exempt(x, y) {
+                        for &c in &p[..3] {
+                            low = low.min(c);
+                            high = high.max(c);
+                        }
+                    }
+                }
                 for (g, gpu) in gpus.iter().enumerate() {
                     for (k, (mistake, source)) in shaders_.iter().enumerate() {
                         let label = format!("{path} with {}", mistake.unwrap_or("nothing"));
@@ -233,8 +250,9 @@ pub fn measure(gpus: &[Arc<Gpu>], progress: &dyn Fn(&str)) -> Result<ClampStudy,
                 }
             }
         }
+        reference_range.push((reflection.name().to_string(), low, high));
     }
-    Ok(ClampStudy { scenes, widest, rows, renders, seconds: started.elapsed().as_secs_f64() })
+    Ok(ClampStudy { scenes, widest, rows, reference_range, renders, seconds: started.elapsed().as_secs_f64() })
 }
 
 #[cfg(test)]
@@ -269,6 +287,7 @@ mod tests {
                 row("x", vec![Some(0.5), Some(0.0234375), None], vec![0.5, 0.0, 0.25]),
                 row("y", vec![Some(0.375), Some(0.03125), None], vec![0.375, 1.0 / 1024.0, 0.3125]),
             ],
+            reference_range: Vec::new(),
             renders: 6,
             seconds: 0.0,
         };

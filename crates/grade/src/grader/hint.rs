@@ -223,7 +223,10 @@ pub fn diagnose(
         let refs: Vec<(&Image, &framebuffer::Mask)> = expected.iter().map(|r| (&r.image, &r.mask)).collect();
         let submitted: Vec<&Image> = failing.iter().map(|&i| &input.images[i]).collect();
         let mut nearest: Option<(usize, usize, f64)> = None;
-        for (i, j, _) in pairs::nearest_estimates(&list, &refs, &submitted, pairs::RENDERED) {
+        let promising = pairs::nearest_estimates(&list, &refs, &submitted, pairs::RENDERED)
+            .into_iter()
+            .filter(|&(_, _, estimate)| estimate < pairs::WORTH_RENDERING * best_single);
+        for (i, j, _) in promising {
             let (a, b) = (list[i].mistake, list[j].mistake);
             let Some(source) = a.combined_with(b, answer) else { continue };
             let Some(images) = render_failing(&source, &format!("{}+{}", a.id, b.id)) else { continue };
@@ -258,10 +261,27 @@ pub fn diagnose(
     }
     let runners_up: Vec<(String, f64)> =
         candidates.iter().skip(1).take(3).map(|c| (c.id.clone(), c.distance)).collect();
-    // Candidates whose images are the best's own (the same function of the inputs, written otherwise).
+    // Candidates whose images are the best's own (the same function of the inputs, written otherwise):
+    // for a known mistake, the others whose renders are its renders, whether or not they match the
+    // submission; for a pair, each member's, found above.
+    let same_images = |id: &str| -> Option<Vec<(String, Message)>> {
+        let (_, images) = singles.iter().find(|(m, _)| m.id == id)?;
+        Some(
+            singles
+                .iter()
+                .filter(|(m, other)| {
+                    m.id != id
+                        && rms(images.iter().zip(other).zip(&expected).map(|((x, y), r)| squared(x, y, &r.mask)))
+                            <= 2.0 * noise
+                })
+                .map(|(m, _)| (m.id.to_string(), Message::new(m.name_id())))
+                .collect(),
+        )
+    };
     let equivalent: Vec<(String, Message)> = match candidates.first() {
         Some(best) if !best.equivalent.is_empty() => best.equivalent.clone(),
         Some(best) if matches!(best.diagnosis, Diagnosis::Mistakes { .. }) => Vec::new(),
+        Some(Candidate { diagnosis: Diagnosis::Mistake { id }, .. }) => same_images(id).unwrap_or_default(),
         Some(best) if is_sure(best.distance) => candidates
             .iter()
             .skip(1)

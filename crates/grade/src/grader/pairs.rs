@@ -13,6 +13,12 @@ use crate::mistakes::Mistake;
 /// At most this many pairs, the nearest estimates first, are rendered to be measured.
 pub const RENDERED: usize = 3;
 
+/// … and only those whose estimate is under this fraction of the best single mistake's distance: the
+/// estimate is exact for two mistakes in different terms, so a pair estimated no nearer than the single
+/// cannot be twice as near, and a looser bound than [`GAIN`] leaves room for pairs within one term, where
+/// the estimate is only a ranking.
+pub const WORTH_RENDERING: f64 = 0.9;
+
 /// A pair is named instead of the best single mistake only when its images are at least this much
 /// nearer (a fraction of the single's distance): two mistakes have more freedom to fit than one, and
 /// a pair whose second mistake changes nothing on the scenes compared is that single mistake.
@@ -24,29 +30,96 @@ pub struct Single<'a> {
     pub images: &'a [Image],
 }
 
+/// The estimate samples every `STRIDE`-th pixel of every `STRIDE`-th row: it only ranks the pairs (the
+/// ones rendered are measured on every pixel), and 1 in 16 pixels of a 256² scene keeps a highlight's
+/// few hundred pixels represented while making the ranking of a few hundred pairs cost milliseconds.
+pub const STRIDE: u32 = 4;
+
+/// The compared pixels the estimate samples in an image of `width × height` under `mask`.
+fn sampled(mask: &Mask, width: u32, height: u32, stride: u32) -> Vec<usize> {
+    let mut out = Vec::new();
+    for y in (0..height).step_by(stride as usize) {
+        for x in (0..width).step_by(stride as usize) {
+            if !mask.is_exempt(x, y) {
+                out.push((y * width + x) as usize);
+            }
+        }
+    }
+    out
+}
+
+/// `image − reference` at `pixels`, every channel, NaN where `image` is not finite.
+fn deltas(image: &Image, reference: &Image, pixels: &[usize], out: &mut Vec<f32>) {
+    for &i in pixels {
+        for c in 0..4 {
+            let v = image.pixels[i][c];
+            out.push(if v.is_finite() { v - reference.pixels[i][c] } else { f32::NAN });
+        }
+    }
+}
+
 /// The plausible pairs of `singles` by the estimate of their distance to `submission` (RMS over the
-/// scenes, as [`super::distance`] measures), nearest first, at most `n`: `(i, j, estimate)` with
-/// `i < j` indices into `singles`. Pairs whose estimate is not finite are left out.
+/// scenes' sampled pixels, counted as [`super::distance::squared`] counts), nearest first, at most
+/// `n`: `(i, j, estimate)` with `i < j` indices into `singles`. A NaN in either mistake's image makes
+/// the estimate NaN there (the pair makes it too), which agrees with a NaN of the submission and
+/// differs by 1 from a number. Singles whose images do not match the scenes in number or size, and
+/// pairs whose estimate is not finite, are left out.
 pub fn nearest_estimates(
     singles: &[Single],
     references: &[(&Image, &Mask)],
     submission: &[&Image],
     n: usize,
 ) -> Vec<(usize, usize, f64)> {
+    nearest_estimates_sampled(singles, references, submission, n, STRIDE)
+}
+
+fn nearest_estimates_sampled(
+    singles: &[Single],
+    references: &[(&Image, &Mask)],
+    submission: &[&Image],
+    n: usize,
+    stride: u32,
+) -> Vec<(usize, usize, f64)> {
+    let fits = |image: &Image, reference: &Image| image.pixels.len() == reference.pixels.len();
+    if submission.len() != references.len() || submission.iter().zip(references).any(|(s, (r, _))| !fits(s, r)) {
+        return Vec::new();
+    }
+    let pixels: Vec<Vec<usize>> = references.iter().map(|(r, mask)| sampled(mask, r.width, r.height, stride)).collect();
+    let mut observed = Vec::new();
+    for ((s, (r, _)), p) in submission.iter().zip(references).zip(&pixels) {
+        deltas(s, r, p, &mut observed);
+    }
+    let changes: Vec<Option<Vec<f32>>> = singles
+        .iter()
+        .map(|single| {
+            if single.images.len() != references.len()
+                || single.images.iter().zip(references).any(|(a, (r, _))| !fits(a, r))
+            {
+                return None;
+            }
+            let mut d = Vec::with_capacity(observed.len());
+            for ((a, (r, _)), p) in single.images.iter().zip(references).zip(&pixels) {
+                deltas(a, r, p, &mut d);
+            }
+            Some(d)
+        })
+        .collect();
     let mut pairs = Vec::new();
     for i in 0..singles.len() {
+        let Some(a) = &changes[i] else { continue };
         for j in i + 1..singles.len() {
-            let (a, b) = (singles[i].images, singles[j].images);
-            if a.len() != references.len() || b.len() != references.len() {
-                continue;
+            let Some(b) = &changes[j] else { continue };
+            let mut sum = 0.0f64;
+            for ((&u, &v), &t) in a.iter().zip(b).zip(&observed) {
+                let estimate = u + v;
+                let d = match (estimate.is_nan(), t.is_nan()) {
+                    (false, false) => f64::from(estimate - t).clamp(-4.0, 4.0),
+                    (true, true) => 0.0,
+                    _ => 1.0,
+                };
+                sum += d * d;
             }
-            let (mut sum, mut count) = (0.0, 0u64);
-            for (k, (reference, mask)) in references.iter().enumerate() {
-                let (s, c) = estimate_squared(&a[k], &b[k], reference, submission[k], mask);
-                sum += s;
-                count += c;
-            }
-            let estimate = if count == 0 { f64::INFINITY } else { (sum / count as f64).sqrt() };
+            let estimate = if observed.is_empty() { f64::INFINITY } else { (sum / observed.len() as f64).sqrt() };
             if estimate.is_finite() {
                 pairs.push((i, j, estimate));
             }
@@ -55,35 +128,6 @@ pub fn nearest_estimates(
     pairs.sort_by(|x, y| x.2.total_cmp(&y.2).then((x.0, x.1).cmp(&(y.0, y.1))));
     pairs.truncate(n);
     pairs
-}
-
-/// Sum of squared channel differences between the estimate `a + b − r` and `s`, and the number of
-/// channel samples, over the pixels `mask` compares. A NaN or infinity in either mistake's image makes
-/// the estimate NaN there (the pair makes it too), which agrees with a NaN of `s` and differs by 1
-/// from a number, as [`super::distance::squared`] counts.
-fn estimate_squared(a: &Image, b: &Image, r: &Image, s: &Image, mask: &Mask) -> (f64, u64) {
-    if [b, r, s].iter().any(|x| x.pixels.len() != a.pixels.len()) {
-        return (f64::INFINITY, 1);
-    }
-    let (mut sum, mut n) = (0.0f64, 0u64);
-    for i in 0..a.pixels.len() {
-        let (x, y) = ((i as u32) % a.width, (i as u32) / a.width);
-        if mask.is_exempt(x, y) {
-            continue;
-        }
-        for c in 0..4 {
-            let (u, v, w, t) = (a.pixels[i][c], b.pixels[i][c], r.pixels[i][c], s.pixels[i][c]);
-            let both_finite = u.is_finite() && v.is_finite();
-            let d = match (both_finite, t.is_finite()) {
-                (true, true) => (f64::from(u) + f64::from(v) - f64::from(w) - f64::from(t)).clamp(-4.0, 4.0),
-                (false, false) => 0.0,
-                _ => 1.0,
-            };
-            sum += d * d;
-        }
-        n += 4;
-    }
-    (sum, n)
 }
 
 #[cfg(test)]
@@ -112,7 +156,7 @@ mod tests {
             Single { mistake: mc, images: &ic },
         ];
         let mask = Mask::none(2, 2);
-        let ranked = nearest_estimates(&singles, &[(&r, &mask)], &[&s], 3);
+        let ranked = nearest_estimates_sampled(&singles, &[(&r, &mask)], &[&s], 3, 1);
         assert_eq!(ranked.len(), 3);
         assert_eq!((ranked[0].0, ranked[0].1), (0, 1));
         assert!(ranked[0].2 < 1e-7, "the true pair's estimate is exact: {}", ranked[0].2);
@@ -124,12 +168,24 @@ mod tests {
     #[test]
     fn a_nan_in_either_mistake_makes_the_estimate_nan_there() {
         let r = Image::new(1, 1, [0.5, 0.5, 0.5, 1.0]);
-        let a = Image::new(1, 1, [f32::NAN, 0.5, 0.5, 1.0]);
-        let b = Image::new(1, 1, [0.6, 0.5, 0.5, 1.0]);
+        let a = [Image::new(1, 1, [f32::NAN, 0.5, 0.5, 1.0])];
+        let b = [Image::new(1, 1, [0.5, 0.5, 0.5, 1.0])];
         let nan = Image::new(1, 1, [f32::NAN, 0.5, 0.5, 1.0]);
+        let (ma, mb) = (known("specular-unclamped"), known("ambient-missing"));
+        let singles = [Single { mistake: ma, images: &a }, Single { mistake: mb, images: &b }];
         let mask = Mask::none(1, 1);
-        assert_eq!(estimate_squared(&a, &b, &r, &nan, &mask), (0.0, 4));
-        assert_eq!(estimate_squared(&a, &b, &r, &r, &mask), (1.0, 4));
+        let agrees = nearest_estimates_sampled(&singles, &[(&r, &mask)], &[&nan], 1, 1);
+        assert_eq!(agrees, vec![(0, 1, 0.0)]);
+        // One channel of four differs by 1: sqrt(1 / 4).
+        let differs = nearest_estimates_sampled(&singles, &[(&r, &mask)], &[&r], 1, 1);
+        assert_eq!(differs, vec![(0, 1, 0.5)]);
+    }
+
+    #[test]
+    fn the_estimate_samples_every_fourth_pixel_of_every_fourth_row_that_the_mask_compares() {
+        let mut mask = Mask::none(8, 8);
+        mask.exempt(4, 0, framebuffer::Exemption::Coverage);
+        assert_eq!(sampled(&mask, 8, 8, STRIDE), vec![0, 32, 36]);
     }
 
     #[test]
