@@ -28,6 +28,9 @@ struct Expectation {
     /// The GLSL ES interface named (`grade --interface`); recognised from the declarations when absent.
     #[serde(default)]
     interface: Option<String>,
+    /// The failing scenes whose note says a WebGL canvas would hide the difference (none when absent).
+    #[serde(default)]
+    hidden_on_canvas: Vec<String>,
 }
 
 /// `(folder, file, contents)` of every example generated from a mistake.
@@ -243,6 +246,15 @@ fn grade_one(folder: &str, e: &Expectation, model: ShadingModel) -> Option<Strin
     }
     let named = hint == e.hint
         || graded.hint.as_ref().is_some_and(|h| e.hint.as_ref().is_some_and(|want| h.equivalent.contains(want)));
+    let hidden: Vec<String> =
+        graded.scenes.iter().filter(|s| s.hidden_on_canvas.is_some()).map(|s| s.scene.clone()).collect();
+    if hidden != e.hidden_on_canvas {
+        return Some(format!(
+            "{folder}/{}: the scenes a canvas would hide are {hidden:?}, expected {:?}",
+            model.name(),
+            e.hidden_on_canvas
+        ));
+    }
     (graded.status.code() != e.status || !named).then(|| {
         format!(
             "{folder}/{}: expected {} with hint {:?}, got {} with {:?}",

@@ -7,7 +7,27 @@ pub struct Image {
     pub pixels: Vec<[f32; 4]>,
 }
 
+/// A channel as an 8-bit unsigned normalized target (a WebGL page's default framebuffer) stores it:
+/// clamped to [0, 1], NaN as 0 (as Vulkan and Direct3D define the conversion; GL leaves it open).
+pub fn canvas_channel(c: f32) -> f32 {
+    if c.is_nan() {
+        0.0
+    } else {
+        c.clamp(0.0, 1.0)
+    }
+}
+
 impl Image {
+    /// The image as a canvas shows it: [`canvas_channel`] on every channel (before the 8-bit rounding,
+    /// which the tolerances are far below).
+    pub fn on_canvas(&self) -> Image {
+        Image {
+            width: self.width,
+            height: self.height,
+            pixels: self.pixels.iter().map(|p| p.map(canvas_channel)).collect(),
+        }
+    }
+
     /// An image of `width × height` pixels, all set to `fill`.
     pub fn new(width: u32, height: u32, fill: [f32; 4]) -> Self {
         Image { width, height, pixels: vec![fill; width as usize * height as usize] }
@@ -54,6 +74,18 @@ pub fn unorm16(v: f32) -> u16 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_canvas_clamps_every_channel_and_writes_nan_as_zero() {
+        assert_eq!(canvas_channel(-0.25), 0.0);
+        assert_eq!(canvas_channel(1.5), 1.0);
+        assert_eq!(canvas_channel(0.5), 0.5);
+        assert_eq!(canvas_channel(f32::NAN), 0.0);
+        assert_eq!(canvas_channel(f32::INFINITY), 1.0);
+        assert_eq!(canvas_channel(f32::NEG_INFINITY), 0.0);
+        let image = Image::new(1, 1, [-0.5, 0.25, 2.0, f32::NAN]);
+        assert_eq!(image.on_canvas().pixels, vec![[0.0, 0.25, 1.0, 0.0]]);
+    }
 
     #[test]
     fn unorm16_round_trips_every_code() {

@@ -17,6 +17,6 @@ mod png;
 
 pub use crate::error::PngError;
 pub use crate::format::TargetFormat;
-pub use crate::image::Image;
+pub use crate::image::{canvas_channel, Image};
 pub use crate::mask::{Exemption, Mask};
 pub use crate::png::{encode_rgba16_png, read_mask_png, read_rgba16_png, write_mask_png, write_rgba16_png};

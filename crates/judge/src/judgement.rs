@@ -27,6 +27,10 @@ pub struct Judgement {
     /// For a failure only (the estimate costs more than the render): how much f32 arithmetic on a GPU
     /// may legitimately lose on this frame (`reference::conditioning`). The verdict stands either way.
     pub conditioning: Option<Conditioning>,
+    /// For a failure only: the image would pass were both it and the references clamped to [0, 1] as
+    /// a WebGL canvas stores them ([`canvas_comparison`]) — what the student sees in the browser looks
+    /// right, and every difference lies in colours below 0 or above 1 (or NaN). The verdict stands.
+    pub hidden_on_canvas: bool,
 }
 
 impl Judgement {
@@ -80,13 +84,48 @@ pub fn judge(
         )?),
         _ => None,
     };
-    let mut judgement =
-        Judgement { tolerance, comparison, reading, golden, non_finite: non_finite(image), conditioning: None };
+    let mut judgement = Judgement {
+        tolerance,
+        comparison,
+        reading,
+        golden,
+        non_finite: non_finite(image),
+        conditioning: None,
+        hidden_on_canvas: false,
+    };
     if !judgement.passed() {
         judgement.conditioning =
             Some(crate::conditioning(frame, judgement.tolerance.max_abs, expected.options.reflection));
+        judgement.hidden_on_canvas = canvas_comparison(frame, expected, image, &judgement.tolerance)?.passed();
     }
     Ok(judgement)
+}
+
+/// `image` held to the nearest of `expected`'s readings with both clamped as an 8-bit canvas stores
+/// them (`Image::on_canvas`; the readings' alternatives too): the comparison with the smallest error,
+/// a passing one if any passes. Clamping never moves two colours apart, so this passes whenever the
+/// unclamped comparison does, and can only hide differences below 0 or above 1.
+pub fn canvas_comparison(
+    frame: &Frame,
+    expected: &Expected,
+    image: &Image,
+    tolerance: &Tolerance,
+) -> Result<Comparison, CompareError> {
+    let shown = image.on_canvas();
+    let mut best: Option<Comparison> = None;
+    for (_, r) in expected.readings(frame) {
+        let alternatives: Vec<_> =
+            r.alternatives.iter().map(|&(i, rgba)| (i, rgba.map(framebuffer::canvas_channel))).collect();
+        let c = compare::compare_with(&r.image.on_canvas(), &alternatives, &shown, &r.mask, tolerance)?;
+        let better = match &best {
+            None => true,
+            Some(b) => (c.passed() && !b.passed()) || (c.passed() == b.passed() && c.max_error() < b.max_error()),
+        };
+        if better {
+            best = Some(c);
+        }
+    }
+    Ok(best.expect("every expectation has the project's reading"))
 }
 
 /// How far an image is from the nearest reading the contract accepts: a mistake is only as wrong as

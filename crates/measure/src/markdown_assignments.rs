@@ -198,28 +198,45 @@ fn canvas(w: &mut String, report: &Measurement, folded: &[Folded]) {
         .filter(|f| f.caught().1 < MIN_SCENES)
         .map(|f| format!("{} in {}", f.label(), f.reflection))
         .collect();
+    let (low, high) = study
+        .reference_range
+        .iter()
+        .fold((f32::INFINITY, f32::NEG_INFINITY), |(l, h), (_, a, b)| (l.min(*a), h.max(*b)));
+    let inside = (0.0..=1.0).contains(&low) && (0.0..=1.0).contains(&high);
     let _ = writeln!(
         w,
-        "**The decision: a submission is judged on its unclamped colours, GLSL ES included, and no assignment \
-         option clamps them.** {} Judging on what the canvas shows would only ever turn a failure into a pass: \
-         every difference it keeps is also a difference unclamped (clamping never moves two colours apart), so \
-         it catches nothing the unclamped comparison misses, and a shader that writes negative or over-one colours \
-         is computing something other than the lecture's equation even where the page looks right. What the \
-         student's canvas would show is a fact the report can state beside the verdict; the issue's rule, that a \
-         difference only clamping hides is a note rather than a failure, needs the judge to carry a second \
-         comparison per scene, and is left for when a course asks for it.\n",
+        "**The decision: every submission, GLSL ES included, is judged on its unclamped colours; a failing \
+         scene whose difference an 8-bit canvas would hide says so in a note** (`scene-note-canvas`, en + \
+         pt-BR). {} Clamping never moves two colours apart, so judging on the canvas could only turn failures \
+         into passes, and what that would buy is nothing on the catalog: {} What it would cost is every \
+         mistake whose difference lies only below 0 or above 1, which the grader then could not tell from a \
+         correct shader. The book's own Lambert example (`examples/submissions/glsl-book-lambert-unclamped`: \
+         n·l not clamped, and no ambient uniform, so an ambient of none) shows both sides: Gouraud interpolates \
+         its negative vertex colours into the lit side, which the canvas shows, and on the scene where whole \
+         triangles face away from the light (`behind-light-grazing-view`) its only difference is below zero — \
+         that scene fails with the note, which tells the student why the page looked right there.\n",
         if blind.is_empty() {
             format!(
-                "Clamped, every known mistake of every reflection and shading model is still caught on at least \
-                 {MIN_SCENES} scenes: no scene would have to be added to judge on the canvas."
+                "Clamped, every known mistake of every reflection and shading model would still be caught on at \
+                 least {MIN_SCENES} scenes of the catalog, which needs no new scene either way."
             )
         } else {
             format!(
-                "Clamped, {} of {} rows would no longer be caught on {MIN_SCENES} scenes ({}): judging on the \
-                 canvas would need new scenes for them.",
+                "Clamped, {} of {} rows would no longer be caught on {MIN_SCENES} scenes ({}).",
                 blind.len(),
                 folded.len(),
                 blind.join("; ")
+            )
+        },
+        if inside {
+            format!(
+                "every reference channel lies in [{low:.3}, {high:.3}], inside [0, 1], so a shader that clamps \
+                 its colour, as a page may, matches the reference as it is and passes unclamped."
+            )
+        } else {
+            format!(
+                "some reference channels leave [0, 1] (from {low:.3} to {high:.3}), so a shader that clamps its \
+                 colour fails there; such scenes should keep their colours inside [0, 1]."
             )
         }
     );

@@ -8,7 +8,6 @@
 use std::sync::Arc;
 use std::time::Instant;
 
-use framebuffer::Image;
 use gpu::Gpu;
 use grade::mistakes::KNOWN;
 use reference::Options;
@@ -132,44 +131,6 @@ impl ClampStudy {
     }
 }
 
-/// A channel as an 8-bit unsigned normalized target stores it: clamped to [0, 1], NaN as 0.
-pub fn canvas_channel(c: f32) -> f32 {
-    if c.is_nan() {
-        0.0
-    } else {
-        c.clamp(0.0, 1.0)
-    }
-}
-
-/// `image` as the canvas stores it ([`canvas_channel`] on every channel).
-pub fn on_canvas(image: &Image) -> Image {
-    Image {
-        width: image.width,
-        height: image.height,
-        pixels: image.pixels.iter().map(|p| p.map(canvas_channel)).collect(),
-    }
-}
-
-/// The largest error of `image` against the nearest of `expected`'s readings, both clamped as the
-/// canvas clamps them (the reading's alternatives clamped too).
-fn clamped_error(
-    frame: &scene::Frame,
-    expected: &judge::Expected,
-    image: &Image,
-    tolerance: &compare::Tolerance,
-    what: &str,
-) -> Result<f32, MeasureError> {
-    let shown = on_canvas(image);
-    let mut best = f32::INFINITY;
-    for (_, r) in expected.readings(frame) {
-        let alternatives: Vec<_> = r.alternatives.iter().map(|&(i, rgba)| (i, rgba.map(canvas_channel))).collect();
-        let c = compare::compare_with(&on_canvas(&r.image), &alternatives, &shown, &r.mask, tolerance)
-            .map_err(|source| MeasureError::Compare { what: what.to_string(), source })?;
-        best = best.min(c.max_error());
-    }
-    Ok(best)
-}
-
 /// Renders the model answer and every known mistake of each reflection × shading model on every
 /// catalog scene as written, on each of `gpus`, and measures each image plain and clamped.
 ///
@@ -242,7 +203,9 @@ pub fn measure(gpus: &[Arc<Gpu>], progress: &dyn Fn(&str)) -> Result<ClampStudy,
                         let t = &tolerances[g];
                         let nearest = judge::nearest_reading(&frame, &expected, &image, t, false, None)
                             .map_err(|source| MeasureError::Compare { what: what.clone(), source })?;
-                        let clamped = clamped_error(&frame, &expected, &image, t, &what)?;
+                        let clamped = judge::canvas_comparison(&frame, &expected, &image, t)
+                            .map_err(|source| MeasureError::Compare { what: what.clone(), source })?
+                            .max_error();
                         let row = &mut rows[first_row + g * shaders_.len() + k];
                         row.errors.push(nearest.error);
                         row.clamped.push(clamped);
@@ -258,16 +221,6 @@ pub fn measure(gpus: &[Arc<Gpu>], progress: &dyn Fn(&str)) -> Result<ClampStudy,
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn the_canvas_clamps_every_channel_and_writes_nan_as_zero() {
-        assert_eq!(canvas_channel(-0.25), 0.0);
-        assert_eq!(canvas_channel(1.5), 1.0);
-        assert_eq!(canvas_channel(0.5), 0.5);
-        assert_eq!(canvas_channel(f32::NAN), 0.0);
-        assert_eq!(canvas_channel(f32::INFINITY), 1.0);
-        assert_eq!(canvas_channel(f32::NEG_INFINITY), 0.0);
-    }
 
     #[test]
     fn folding_keeps_the_smallest_margin_over_the_adapters_and_lists_what_clamping_loses() {

@@ -188,6 +188,11 @@ pub struct SceneResult {
     /// (`reference::conditioning`), so the failure may be the GPU's rounding. The scene still fails.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ill_conditioned: Option<IllConditioned>,
+    /// On a failing scene: on a WebGL canvas (8-bit, every channel clamped to [0, 1]) the image would
+    /// look right — every difference is in colours below 0 or above 1, or NaN. The note says so; the
+    /// scene still fails, since the colour equation never produces such values there.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hidden_on_canvas: Option<Text>,
 }
 
 /// Why a scene is ill-conditioned for f32: the estimate and its causes, most severe first.

@@ -240,6 +240,9 @@ fn scene_card(out: &mut String, index: usize, scene: &SceneResult, graded: &Grad
         }
         let _ = writeln!(out, "</ul>\n</div>");
     }
+    if let Some(note) = &scene.hidden_on_canvas {
+        let _ = writeln!(out, "<p class=\"canvas-note\">{}</p>", escape(&note.text));
+    }
     match &scene.images {
         Some(images) => image_row(out, images, l),
         None => {

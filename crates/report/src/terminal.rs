@@ -66,6 +66,9 @@ pub fn terminal(g: &Graded) -> String {
                 out += &format!("{indent}  - {}\n", cause.text);
             }
         }
+        if let Some(note) = &s.hidden_on_canvas {
+            out += &format!("{}{}\n", " ".repeat(width + status_width + 6), note.text);
+        }
     }
     let skipped = l.render(&Message::new("term-skipped"));
     for s in &g.skipped {

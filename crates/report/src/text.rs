@@ -132,6 +132,9 @@ pub(crate) fn scene_output(scene: &SceneResult, lang: outcome::Lang) -> String {
             out.push_str(&format!("\n  - {}", cause.text));
         }
     }
+    if let Some(note) = &scene.hidden_on_canvas {
+        out.push_str(&format!("\n{}", note.text));
+    }
     out
 }
 

@@ -163,6 +163,7 @@ pub fn assemble(header: &Header, events: &[Event], ending: &Ending, seconds: f64
                 images: None,
                 seconds: 0.0,
                 ill_conditioned: None,
+                hidden_on_canvas: None,
             });
         }
     }

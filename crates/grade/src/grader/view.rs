@@ -80,6 +80,7 @@ pub fn scene_result(
         images: None,
         seconds: 0.0,
         ill_conditioned: judged.ill_conditioned().map(|c| super::conditioning::note(c, tol, lang)),
+        hidden_on_canvas: judged.hidden_on_canvas.then(|| Text::new(Message::new("scene-note-canvas"), lang)),
     })
 }
 
@@ -123,5 +124,39 @@ mod tests {
             wrong.message.text
         );
         assert_eq!(wrong.points, 0.0);
+    }
+
+    #[test]
+    fn a_difference_only_below_zero_fails_with_a_note_that_the_canvas_hides_it() {
+        let reference = Image::new(4, 4, [0.0, 0.5, 0.5, 1.0]);
+        let expected = Render {
+            image: reference.clone(),
+            mask: framebuffer::Mask::none(4, 4),
+            stats: Default::default(),
+            alternatives: Vec::new(),
+        };
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/cube.toml");
+        let frame = scene::Scene::load(std::path::Path::new(path)).unwrap().frame().unwrap();
+        let scene = GradeScene { name: "cube".into(), description: String::new(), frame };
+        let expected = judge::Expected::new(expected, reference::Options::new(scene::ShadingModel::Gouraud));
+        let judged =
+            |image: &Image, lang| scene_result(&scene, &expected, image, TargetFormat::Rgba16Float, 1.0, lang).unwrap();
+        // An unclamped n·l: red below zero where the reference is black, and 1.3 where it is 0.5.
+        let mut hidden = reference.clone();
+        hidden.set(1, 1, [-0.2, 0.5, 0.5, 1.0]);
+        let r = judged(&hidden, Lang::En);
+        assert_eq!(r.status, SceneStatus::Fail);
+        assert!((r.max_error.unwrap() - 0.2).abs() < 1e-6);
+        let note = r.hidden_on_canvas.expect("the canvas clamps -0.2 to the reference's 0");
+        assert_eq!(note.message.id, "scene-note-canvas");
+        assert!(note.text.contains("below 0 or above 1"), "{}", note.text);
+        assert!(judged(&hidden, Lang::PtBr).hidden_on_canvas.unwrap().text.contains("abaixo de 0 ou acima de 1"));
+        // A difference the canvas shows gets no note.
+        let mut shown = hidden.clone();
+        shown.set(2, 2, [0.0, 0.3, 0.5, 1.0]);
+        let r = judged(&shown, Lang::En);
+        assert_eq!((r.status, r.hidden_on_canvas), (SceneStatus::Fail, None));
+        // A passing scene gets none either.
+        assert_eq!(judged(&reference, Lang::En).hidden_on_canvas, None);
     }
 }

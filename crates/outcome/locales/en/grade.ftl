@@ -78,6 +78,7 @@ interface-problem = { $file }: { $what }
 ## Scenes
 scene-pass = passed: max error { $error } within the tolerance { $tolerance }
 scene-pass-reading = passed with the contract's { $reading } Phong reading: max error { $error } within { $tolerance }
+scene-note-canvas = on a WebGL canvas this scene would look right: every difference is in colour values below 0 or above 1 (or NaN), which an 8-bit canvas clamps away. The colour equation never gives such values here, so the scene still fails: clamp each term where the lecture does (max(N·L, 0), max(R·E, 0))
 scene-fail = max error { $error } at pixel ({ $x }, { $y }) is { $ratio } times the tolerance { $tolerance }
 scene-fail-exempt = { $count ->
     [one] 1 pixel on an edge has

@@ -88,6 +88,7 @@ scene-pass-reading = passou com uma leitura de Phong aceita pelo contrato ({ $re
     [object-space] a normal do objeto, com K aplicada por fragmento
    *[other] { $reading }
   }): erro máximo { $error } dentro de { $tolerance }
+scene-note-canvas = num canvas WebGL esta cena pareceria certa: todas as diferenças estão em valores de cor abaixo de 0 ou acima de 1 (ou NaN), que um canvas de 8 bits corta. A equação de cor nunca dá tais valores aqui, então a cena continua reprovada: limite cada termo onde a aula limita (max(N·L, 0), max(R·E, 0))
 scene-fail = o erro máximo { $error } no pixel ({ $x }, { $y }) é { $ratio } vezes a tolerância { $tolerance }
 scene-fail-exempt = { $count ->
     [one] 1 pixel numa aresta tem

@@ -67,6 +67,7 @@ pub fn pass_scene(scene: &str, model: &str) -> SceneResult {
         images: None,
         seconds: 0.031,
         ill_conditioned: None,
+        hidden_on_canvas: None,
     }
 }
 
