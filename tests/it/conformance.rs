@@ -44,11 +44,25 @@ fn the_model_answers_conform_in_every_reflection_model() {
     for reflection in [ReflectionModel::Lambert, ReflectionModel::BlinnPhong] {
         let mut plan = Plan::project_in(cases.clone(), Some(root().join("golden")), reflection).unwrap();
         plan.perceptual = FlipPolicy::Never;
-        assert!(plan.glsl.is_empty(), "the GLSL answers are written in Phong reflection only");
+        assert_eq!(plan.glsl.len(), glsl::profile::INTERFACES.len(), "every interface's answers, in {reflection}");
+        // The WGSL answers over the whole catalog; every interface's GLSL answers (which `conform
+        // --reflection` runs over the whole catalog too) on a directional, a positional and a
+        // many-light scene, to keep this test's time down.
+        let glsl = std::mem::take(&mut plan.glsl);
         let report = plan.run(&adapters).unwrap();
         assert_eq!(report.results.len(), cases.len() * adapters.len());
-        for r in &report.results {
-            assert!(r.verdict.passed(), "{} {} in {reflection} on {}: {:?}", r.scene, r.model, r.adapter, r.verdict);
+        let few: Vec<_> = cases
+            .iter()
+            .filter(|c| ["directional-one", "positional-attenuation", "mixed-lights"].contains(&c.scene.as_str()))
+            .cloned()
+            .collect();
+        let through_glsl = Plan { cases: few, glsl, ..plan.clone() };
+        let glsl_report = through_glsl.run(&adapters).unwrap();
+        assert_eq!(glsl_report.results.len(), through_glsl.rows_per_adapter() * adapters.len());
+        let glsl_rows = glsl_report.results.iter().filter(|r| r.shader.starts_with("shaders/glsl/")).count();
+        assert!(glsl_rows >= glsl::profile::INTERFACES.len() * 2 * adapters.len(), "{glsl_rows} GLSL rows");
+        for r in report.results.iter().chain(&glsl_report.results) {
+            assert!(r.verdict.passed(), "{} {} in {reflection} on {}: {:?}", r.shader, r.scene, r.adapter, r.verdict);
             assert_eq!(r.reflection, reflection.name());
             assert!(r.golden.is_none() && r.shader.ends_with(&format!("({reflection})")), "{r:?}");
         }

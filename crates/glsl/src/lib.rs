@@ -13,6 +13,7 @@
 //! [`defaults::substitutions`].
 
 pub mod answers;
+mod answers_reflection;
 pub mod declarations;
 pub mod defaults;
 pub mod es;

@@ -283,16 +283,27 @@ pub struct GlslAnswers {
     pub pair: ShaderPair,
     /// The Phong answer's translation (both answers of an interface declare the same uniforms).
     pub translated: glsl::Translated,
+    /// The reflection model the answers are written in.
+    pub reflection: ReflectionModel,
 }
 
 impl GlslAnswers {
-    /// The answers of `profile`; `Err` says why one does not translate.
+    /// The answers of `profile` in the contract's Phong reflection; `Err` says why one does not translate.
     pub fn of(profile: glsl::Profile) -> Result<Self, String> {
+        GlslAnswers::of_in(profile, ReflectionModel::Phong)
+    }
+
+    /// The answers of `profile` in reflection model `reflection` (`glsl::answers::Answer::sources_in`).
+    pub fn of_in(profile: glsl::Profile, reflection: ReflectionModel) -> Result<Self, String> {
         let translate = |model| {
             let answer = glsl::answers::answer(profile, model);
-            glsl::front_end_as(&answer.sources(), Some(profile.interface()))
-                .map(|t| (format!("shaders/glsl/{}.vert", answer.name), t))
-                .map_err(|problems| format!("shaders/glsl/{} does not translate: {problems:?}", answer.name))
+            let sources = answer
+                .sources_in(reflection)
+                .ok_or_else(|| format!("shaders/glsl/{}: its {reflection} edits no longer apply", answer.name))?;
+            let file = sources.file().to_string();
+            glsl::front_end_as(&sources, Some(profile.interface())).map(|t| (file, t)).map_err(|problems| {
+                format!("shaders/glsl/{} ({reflection}) does not translate: {problems:?}", answer.name)
+            })
         };
         let (gouraud, phong) = (translate(ShadingModel::Gouraud)?, translate(ShadingModel::Phong)?);
         let pair = ShaderPair {
@@ -300,13 +311,13 @@ impl GlslAnswers {
             phong: (phong.0, phong.1.wgsl.clone()),
             specialise: true,
         };
-        Ok(GlslAnswers { profile, pair, translated: phong.1 })
+        Ok(GlslAnswers { profile, pair, translated: phong.1, reflection })
     }
 
-    /// Whether they can draw `frame` (in the contract's Phong reflection, which they are written in).
+    /// Whether they can draw `frame` in the reflection model they are written in.
     pub fn draws(&self, frame: &scene::Frame) -> bool {
         let t = &self.translated;
-        t.interface.expresses_with(frame, &t.declared, &t.substitutions, ReflectionModel::Phong).is_ok()
+        t.interface.expresses_with(frame, &t.declared, &t.substitutions, self.reflection).is_ok()
     }
 
     /// `frame` as they are graded on it: their interface's rule for what it leaves out applied.

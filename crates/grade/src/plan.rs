@@ -42,11 +42,13 @@ impl Plan {
     }
 
     /// [`Plan::project`] in reflection model `reflection`: the WGSL model answers in that model
-    /// ([`shaders::model_answer_in`]); the GLSL ES answers are written in the contract's Phong
-    /// reflection only, so another model runs the WGSL pair alone.
+    /// ([`shaders::model_answer_in`]) and every interface's GLSL ES answers in it
+    /// ([`GlslAnswers::of_in`]).
     pub fn project_in(cases: Vec<Case>, golden: Option<PathBuf>, reflection: ReflectionModel) -> Result<Self, String> {
-        let profiles = if reflection == ReflectionModel::Phong { &glsl::profile::INTERFACES[..] } else { &[] };
-        let glsl = profiles.iter().map(|&p| GlslAnswers::of(p)).collect::<Result<_, String>>()?;
+        let glsl = glsl::profile::INTERFACES
+            .iter()
+            .map(|&p| GlslAnswers::of_in(p, reflection))
+            .collect::<Result<_, String>>()?;
         Ok(Plan {
             cases,
             reflection,

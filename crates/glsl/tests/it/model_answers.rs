@@ -42,6 +42,23 @@ fn every_model_answer_translates_into_the_contract() {
     }
 }
 
+#[test]
+fn every_model_answer_translates_in_every_reflection_model_with_its_interfaces_rule() {
+    for answer in &glsl::answers::ANSWERS {
+        let named = Some(answer.profile.interface());
+        let phong = front_end_as(&answer.sources(), named.clone()).unwrap();
+        for reflection in [scene::ReflectionModel::Lambert, scene::ReflectionModel::BlinnPhong] {
+            let sources = answer.sources_in(reflection).expect("its edits apply");
+            let translated = front_end_as(&sources, named.clone())
+                .unwrap_or_else(|p| panic!("{} ({reflection}): {p:#?}", answer.name));
+            assert_eq!(translated.substitutions, phong.substitutions, "{} ({reflection})", answer.name);
+            let validated = shaders::validate(&translated.wgsl, "translated.wgsl")
+                .unwrap_or_else(|e| panic!("{} ({reflection}): {e}\n{}", answer.name, translated.wgsl));
+            assert!(shaders::lint(&validated).is_empty(), "{} ({reflection})", answer.name);
+        }
+    }
+}
+
 /// `shaders/glsl/contract.glsl` (what students read) names exactly the uniforms of the book's
 /// interfaces and the lights one, with a type each accepts: the document and the checker cannot drift
 /// apart. (The other built-ins are documented by their files in `interfaces/`.)

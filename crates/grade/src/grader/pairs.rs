@@ -105,10 +105,10 @@ fn nearest_estimates_sampled(
         })
         .collect();
     let mut pairs = Vec::new();
-    for i in 0..singles.len() {
-        let Some(a) = &changes[i] else { continue };
-        for j in i + 1..singles.len() {
-            let Some(b) = &changes[j] else { continue };
+    for (i, a) in changes.iter().enumerate() {
+        let Some(a) = a else { continue };
+        for (j, b) in changes.iter().enumerate().skip(i + 1) {
+            let Some(b) = b else { continue };
             let mut sum = 0.0f64;
             for ((&u, &v), &t) in a.iter().zip(b).zip(&observed) {
                 let estimate = u + v;
