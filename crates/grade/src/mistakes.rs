@@ -83,9 +83,14 @@ impl Mistake {
 /// (mistake, reflection model, scene): a scene of the mistake's `exposed_by` that does not expose it
 /// with the 10× margin in that reflection model, as `tests/it/conformance.rs::a_wrong_shader_is_rejected`
 /// measures. phong-not-renormalized on squashed-torus: 21× in Phong (the highlight bends), 7.9× in
-/// Lambert (the diffuse term alone).
-pub const WEAKER_IN: &[(&str, ReflectionModel, &str)] =
-    &[("phong-not-renormalized", ReflectionModel::Lambert, "squashed-torus")];
+/// Lambert (the diffuse term alone), and on non-uniform-scale 33× in Phong, 3.3× in Lambert;
+/// shininess-halved on averaged-normals-cube, 16× in Phong, 4.7× in Blinn–Phong (Gouraud: n·h
+/// varies less over a face than r·e).
+pub const WEAKER_IN: &[(&str, ReflectionModel, &str)] = &[
+    ("phong-not-renormalized", ReflectionModel::Lambert, "squashed-torus"),
+    ("phong-not-renormalized", ReflectionModel::Lambert, "non-uniform-scale"),
+    ("shininess-halved", ReflectionModel::BlinnPhong, "averaged-normals-cube"),
+];
 
 /// Shorthands for [`Mistake::models`].
 const PHONG: &[ShadingModel] = &[ShadingModel::Phong];
@@ -133,7 +138,13 @@ pub const KNOWN: &[Mistake] = &[
         models: PHONG,
         reflections: EVERY,
         edits: &[("shade(in.eye_position, normalize(in.normal))", "shade(in.eye_position, in.normal)")],
-        exposed_by: &["tessellation-coarse", "obj-pyramid", "squashed-torus"],
+        exposed_by: &[
+            "tessellation-coarse",
+            "obj-pyramid",
+            "squashed-torus",
+            "averaged-normals-cube",
+            "non-uniform-scale",
+        ],
     },
     // ---- Vectors of the Phong model: R, E ----
     Mistake {
@@ -141,7 +152,14 @@ pub const KNOWN: &[Mistake] = &[
         models: BOTH,
         reflections: PHONG_R,
         edits: &[("let r = 2.0 * n_dot_l * n - l;", "let r = reflect(l, n);")],
-        exposed_by: &["low-shininess", "squashed-torus", "back-light-rim", "oblique-floor"],
+        exposed_by: &[
+            "low-shininess",
+            "squashed-torus",
+            "back-light-rim",
+            "oblique-floor",
+            "averaged-normals-cube",
+            "non-uniform-scale",
+        ],
     },
     // (−R)·E = R·(−E): this one and the next give the same image, pixel for pixel; both are listed because
     // students make both, and a hint should name either cause.
@@ -150,14 +168,30 @@ pub const KNOWN: &[Mistake] = &[
         models: BOTH,
         reflections: SPECULAR,
         edits: &[("let e = normalize(-p);", "let e = normalize(p);")],
-        exposed_by: &["low-shininess", "tessellation-fine", "back-light-rim", "oblique-floor", "squashed-torus"],
+        exposed_by: &[
+            "low-shininess",
+            "tessellation-fine",
+            "back-light-rim",
+            "oblique-floor",
+            "squashed-torus",
+            "averaged-normals-cube",
+            "non-uniform-scale",
+        ],
     },
     Mistake {
         id: "blinn-half-vector",
         models: BOTH,
         reflections: PHONG_R,
         edits: &[("max(dot(r, e), 0.0)", "max(dot(n, normalize(l + e)), 0.0)")],
-        exposed_by: &["high-shininess", "low-shininess", "back-light-rim", "oblique-floor", "squashed-torus"],
+        exposed_by: &[
+            "high-shininess",
+            "low-shininess",
+            "back-light-rim",
+            "oblique-floor",
+            "squashed-torus",
+            "averaged-normals-cube",
+            "non-uniform-scale",
+        ],
     },
     // ---- The reflection model: the specular term of another model ----
     // The contract's Phong term where the assignment is Lambert's (the starter code's highlight kept).
@@ -185,14 +219,29 @@ pub const KNOWN: &[Mistake] = &[
         models: BOTH,
         reflections: PHONG_R,
         edits: &[("pow(max(dot(r, e), 0.0), material.shininess)", "pow(dot(r, e), material.shininess)")],
-        exposed_by: &["tessellation-fine", "torus", "back-light-rim", "oblique-floor", "squashed-torus"],
+        exposed_by: &[
+            "tessellation-fine",
+            "torus",
+            "back-light-rim",
+            "oblique-floor",
+            "squashed-torus",
+            "averaged-normals-cube",
+            "non-uniform-scale",
+        ],
     },
     Mistake {
         id: "diffuse-unclamped",
         models: BOTH,
         reflections: EVERY,
         edits: &[("* max(n_dot_l, 0.0);", "* n_dot_l;")],
-        exposed_by: &["directional-one", "obj-pyramid", "back-light-rim", "squashed-torus"],
+        exposed_by: &[
+            "directional-one",
+            "obj-pyramid",
+            "back-light-rim",
+            "squashed-torus",
+            "averaged-normals-cube",
+            "non-uniform-scale",
+        ],
     },
     Mistake {
         id: "specular-unguarded",
@@ -214,7 +263,15 @@ pub const KNOWN: &[Mistake] = &[
         models: BOTH,
         reflections: SPECULAR,
         edits: &[("material.shininess)", "material.shininess / 2.0)")],
-        exposed_by: &["low-shininess", "high-shininess", "back-light-rim", "oblique-floor", "squashed-torus"],
+        exposed_by: &[
+            "low-shininess",
+            "high-shininess",
+            "back-light-rim",
+            "oblique-floor",
+            "squashed-torus",
+            "averaged-normals-cube",
+            "non-uniform-scale",
+        ],
     },
     // ---- Colours of the terms ----
     Mistake {
@@ -222,21 +279,45 @@ pub const KNOWN: &[Mistake] = &[
         models: BOTH,
         reflections: EVERY,
         edits: &[("var colour = material.ambient * lighting.ambient;", "var colour = vec3<f32>(0.0);")],
-        exposed_by: &["ambient-only", "behind-light-grazing-view", "back-light-rim", "oblique-floor", "squashed-torus"],
+        exposed_by: &[
+            "ambient-only",
+            "behind-light-grazing-view",
+            "back-light-rim",
+            "oblique-floor",
+            "squashed-torus",
+            "averaged-normals-cube",
+            "non-uniform-scale",
+        ],
     },
     Mistake {
         id: "ambient-uses-diffuse",
         models: BOTH,
         reflections: EVERY,
         edits: &[("material.ambient * lighting.ambient", "material.diffuse * lighting.ambient")],
-        exposed_by: &["ambient-only", "behind-light-grazing-view", "back-light-rim", "oblique-floor", "squashed-torus"],
+        exposed_by: &[
+            "ambient-only",
+            "behind-light-grazing-view",
+            "back-light-rim",
+            "oblique-floor",
+            "squashed-torus",
+            "averaged-normals-cube",
+            "non-uniform-scale",
+        ],
     },
     Mistake {
         id: "specular-uses-diffuse",
         models: BOTH,
         reflections: SPECULAR,
         edits: &[("material.specular * light.specular", "material.diffuse * light.specular")],
-        exposed_by: &["high-shininess", "low-shininess", "back-light-rim", "oblique-floor", "squashed-torus"],
+        exposed_by: &[
+            "high-shininess",
+            "low-shininess",
+            "back-light-rim",
+            "oblique-floor",
+            "squashed-torus",
+            "averaged-normals-cube",
+            "non-uniform-scale",
+        ],
     },
     // ---- Attenuation ----
     Mistake {
@@ -261,7 +342,13 @@ pub const KNOWN: &[Mistake] = &[
             "l = normalize(-light.position.xyz);",
             "l = normalize(-light.position.xyz); att = 1.0 / dot(light.attenuation, vec3<f32>(1.0));",
         )],
-        exposed_by: &["directional-one", "non-uniform-scale", "back-light-rim", "squashed-torus"],
+        exposed_by: &[
+            "directional-one",
+            "non-uniform-scale",
+            "back-light-rim",
+            "squashed-torus",
+            "averaged-normals-cube",
+        ],
     },
     Mistake {
         id: "attenuation-kl-kq-swapped",
@@ -285,6 +372,8 @@ pub const KNOWN: &[Mistake] = &[
             "back-light-rim",
             "oblique-floor",
             "squashed-torus",
+            "averaged-normals-cube",
+            "non-uniform-scale",
         ],
     },
     Mistake {
@@ -292,7 +381,13 @@ pub const KNOWN: &[Mistake] = &[
         models: BOTH,
         reflections: EVERY,
         edits: &[("l = normalize(-light.position.xyz);", "l = normalize(light.position.xyz);")],
-        exposed_by: &["directional-one", "non-uniform-scale", "back-light-rim", "squashed-torus"],
+        exposed_by: &[
+            "directional-one",
+            "non-uniform-scale",
+            "back-light-rim",
+            "squashed-torus",
+            "averaged-normals-cube",
+        ],
     },
     Mistake {
         id: "only-light-zero",
@@ -306,7 +401,15 @@ pub const KNOWN: &[Mistake] = &[
         models: BOTH,
         reflections: EVERY,
         edits: &[("j < min(lighting.count, MAX_LIGHTS)", "j < 4u")],
-        exposed_by: &["ambient-only", "mixed-lights", "back-light-rim", "oblique-floor", "squashed-torus"],
+        exposed_by: &[
+            "ambient-only",
+            "mixed-lights",
+            "back-light-rim",
+            "oblique-floor",
+            "squashed-torus",
+            "averaged-normals-cube",
+            "non-uniform-scale",
+        ],
     },
     // ---- Interpolation ----
     // The edit must hold in both answers, so it makes the FIRST varying linear: Gouraud's colour, Phong's

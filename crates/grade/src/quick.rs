@@ -61,15 +61,14 @@ mod tests {
         }
     }
 
-    /// In the Lambert model squashed-torus no longer exposes phong-not-renormalized with the margin, so
-    /// its quick scenes add the first scene that does; Phong's are the measured list as it is.
+    /// The measured list covers the mistakes of every reflection model (`measure` chooses it over all of
+    /// them), so no model adds a scene; each mistake is still exposed by two scenes in each model.
     #[test]
     fn every_reflection_model_has_a_quick_scene_for_each_mistake() {
         use scene::ReflectionModel;
-        assert_eq!(super::scenes_in(ReflectionModel::Phong), super::scenes());
-        let lambert = super::scenes_in(ReflectionModel::Lambert);
-        assert_eq!(lambert.len(), super::scenes().len() + 1, "{lambert:?}");
-        assert_eq!(lambert.last().map(String::as_str), Some("tessellation-coarse"));
+        for reflection in ReflectionModel::ALL {
+            assert_eq!(super::scenes_in(reflection), super::scenes(), "{reflection}");
+        }
         for reflection in ReflectionModel::ALL {
             let quick = super::scenes_in(reflection);
             for m in crate::mistakes::KNOWN.iter().filter(|m| m.reflections.contains(&reflection)) {

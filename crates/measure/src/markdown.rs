@@ -381,7 +381,8 @@ pub fn markdown(report: &Measurement, plot: &str) -> String {
             let _ = writeln!(
                 w,
                 "The smallest set of catalog scenes on which every known mistake is caught with margin ≥ \
-                 {MIN_MARGIN}× on at least one of them, in every model it applies to and on every adapter: found \
+                 {MIN_MARGIN}× on at least one of them, in every reflection and shading model it applies to and on \
+                 every adapter: found \
                  exactly (all {} subsets of up to {} scenes tried; among the smallest that cover, the one whose \
                  weakest mistake keeps the largest margin). **{}** ({} of {} scenes); the weakest mistake there \
                  is {} at {}×. `shadecheck grade --quick` grades on these only (the list is \
@@ -402,20 +403,45 @@ pub fn markdown(report: &Measurement, plot: &str) -> String {
     }
     if let Some(q) = &report.quick {
         // The hint rules a candidate out when a scene of its `exposed_by` passes: under --quick only a
-        // quick scene can, so each mistake should list every quick scene that catches it.
+        // quick scene can, so each mistake should list every quick scene that catches it — in each
+        // reflection model, where the reflection study measured them (`exposed_by_in`), else in Phong.
         let per_mistake = all.by_mistake();
-        let missing: Vec<String> = grade::mistakes::KNOWN
+        let mut rows: Vec<(&grade::mistakes::Mistake, scene::ReflectionModel, Vec<String>, Vec<f32>)> = Vec::new();
+        match &report.clamping {
+            Some(study) => {
+                for f in study.folded() {
+                    let (Some(mistake), Some(reflection)) = (
+                        grade::mistakes::KNOWN.iter().find(|m| m.id == f.mistake),
+                        scene::ReflectionModel::ALL.into_iter().find(|r| r.name() == f.reflection),
+                    ) else {
+                        continue;
+                    };
+                    match rows.iter_mut().find(|(m, r, _, _)| m.id == mistake.id && *r == reflection) {
+                        Some((_, _, _, merged)) => merged.iter_mut().zip(&f.margins).for_each(|(a, b)| *a = a.min(*b)),
+                        None => rows.push((mistake, reflection, study.scenes.clone(), f.margins.clone())),
+                    }
+                }
+            }
+            None => {
+                for mistake in grade::mistakes::KNOWN {
+                    if let Some((_, row)) = per_mistake.rows.iter().find(|(id, _)| id == mistake.id) {
+                        rows.push((mistake, scene::ReflectionModel::Phong, per_mistake.scenes.clone(), row.clone()));
+                    }
+                }
+            }
+        }
+        let missing: Vec<String> = rows
             .iter()
-            .filter_map(|mistake| {
-                let (_, row) = per_mistake.rows.iter().find(|(id, _)| id == mistake.id)?;
+            .filter_map(|(mistake, reflection, scenes, row)| {
+                let listed = mistake.exposed_by_in(*reflection);
                 let absent: Vec<&str> = q
                     .scenes
                     .iter()
-                    .filter(|s| !mistake.exposed_by.contains(&s.as_str()))
-                    .filter(|s| per_mistake.scenes.iter().position(|n| n == *s).is_some_and(|i| row[i] >= MIN_MARGIN))
+                    .filter(|s| !listed.contains(&s.as_str()))
+                    .filter(|s| scenes.iter().position(|n| n == *s).is_some_and(|i| row[i] >= MIN_MARGIN))
                     .map(String::as_str)
                     .collect();
-                (!absent.is_empty()).then(|| format!("{} ({})", mistake.id, absent.join(", ")))
+                (!absent.is_empty()).then(|| format!("{} in {reflection} ({})", mistake.id, absent.join(", ")))
             })
             .collect();
         let _ = writeln!(
