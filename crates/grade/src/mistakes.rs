@@ -200,7 +200,15 @@ pub const KNOWN: &[Mistake] = &[
         models: BOTH,
         reflections: LAMBERT_R,
         edits: &[(shaders::LAMBERT_SPECULAR, shaders::PHONG_SPECULAR)],
-        exposed_by: &["high-shininess", "low-shininess", "back-light-rim", "oblique-floor", "squashed-torus"],
+        exposed_by: &[
+            "high-shininess",
+            "low-shininess",
+            "back-light-rim",
+            "oblique-floor",
+            "squashed-torus",
+            "averaged-normals-cube",
+            "non-uniform-scale",
+        ],
     },
     // Phong's reflected vector where the assignment is Blinn's half vector (the converse of
     // blinn-half-vector).
@@ -209,7 +217,15 @@ pub const KNOWN: &[Mistake] = &[
         models: BOTH,
         reflections: BLINN_R,
         edits: &[(shaders::BLINN_SPECULAR, shaders::PHONG_SPECULAR)],
-        exposed_by: &["high-shininess", "low-shininess", "back-light-rim", "oblique-floor", "squashed-torus"],
+        exposed_by: &[
+            "high-shininess",
+            "low-shininess",
+            "back-light-rim",
+            "oblique-floor",
+            "squashed-torus",
+            "averaged-normals-cube",
+            "non-uniform-scale",
+        ],
     },
     // ---- Clamping and guards ----
     // pow of a negative base is undefined in WGSL; the adapters here return NaN, so the image holds NaN
