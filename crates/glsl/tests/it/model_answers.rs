@@ -46,11 +46,11 @@ fn every_model_answer_translates_into_the_contract() {
 fn every_model_answer_translates_in_every_reflection_model_with_its_interfaces_rule() {
     for answer in &glsl::answers::ANSWERS {
         let named = Some(answer.profile.interface());
-        let phong = front_end_as(&answer.sources(), named.clone()).unwrap();
+        let phong = front_end_as(&answer.sources(), named).unwrap();
         for reflection in [scene::ReflectionModel::Lambert, scene::ReflectionModel::BlinnPhong] {
             let sources = answer.sources_in(reflection).expect("its edits apply");
-            let translated = front_end_as(&sources, named.clone())
-                .unwrap_or_else(|p| panic!("{} ({reflection}): {p:#?}", answer.name));
+            let translated =
+                front_end_as(&sources, named).unwrap_or_else(|p| panic!("{} ({reflection}): {p:#?}", answer.name));
             assert_eq!(translated.substitutions, phong.substitutions, "{} ({reflection})", answer.name);
             let validated = shaders::validate(&translated.wgsl, "translated.wgsl")
                 .unwrap_or_else(|e| panic!("{} ({reflection}): {e}\n{}", answer.name, translated.wgsl));
