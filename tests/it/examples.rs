@@ -33,6 +33,11 @@ struct Expectation {
     hidden_on_canvas: Vec<String>,
 }
 
+/// The examples with two known mistakes at once: (folder, the mistakes in the catalog's order, as the
+/// hint names them), each made in the Phong model answer.
+const PAIRS: &[(&str, &str, &str)] =
+    &[("ambient-missing-and-specular-unguarded", "specular-unguarded", "ambient-missing")];
+
 /// `(folder, file, contents)` of every example generated from a mistake.
 fn generated() -> Vec<(String, String, String)> {
     let templates = ShadingModel::ALL.map(|model| {
@@ -70,6 +75,16 @@ fn generated() -> Vec<(String, String, String)> {
             );
             (m.id.to_string(), format!("{}.wgsl", model.name()), header + &source)
         })
+        .chain(PAIRS.iter().map(|&(folder, first, second)| {
+            let known = |id: &str| KNOWN.iter().find(|m| m.id == id).expect("a known mistake");
+            let (_, answer) = shaders::model_answer_in(ShadingModel::Phong, ReflectionModel::Phong);
+            let source = known(first).combined_with(known(second), answer).expect("the two edits combine");
+            let header = format!(
+                "// Example submission with two known mistakes at once: {first} and {second} (see \
+                 crates/outcome/locales/en/mistakes.ftl); the hint names both.\n"
+            );
+            (folder.to_string(), "phong.wgsl".to_string(), header + &source)
+        }))
         .chain(correct)
         .chain(templates)
         .chain(GLSL_KNOWN.iter().flat_map(|m| {
@@ -127,7 +142,9 @@ fn every_mistake_has_a_current_example_and_an_expectation() {
             path.display()
         );
         let e = expected.get(&folder).unwrap_or_else(|| panic!("expected.toml has no [{folder}]"));
+        let pair = PAIRS.iter().find(|p| p.0 == folder).map(|p| format!("{}+{}", p.1, p.2));
         let own = match folder.strip_prefix("glsl-") {
+            _ if pair.is_some() => pair.as_deref(),
             _ if folder.starts_with("template-") => Some("unfinished"),
             _ if folder.starts_with("correct-") => None,
             Some(rest) => Some(GLSL_KNOWN.iter().find(|m| m.example_name() == folder).map_or(rest, |m| m.id)),

@@ -1,5 +1,5 @@
-// Example submission with two known mistakes at once: specular-unguarded and ambient-missing (see
-// crates/outcome/locales/en/mistakes.ftl); the hint names both.
+// Example submission with two known mistakes at once: specular-unguarded and ambient-missing (see crates/outcome/locales/en/mistakes.ftl); the hint names both.
+// Sombreamento de Phong: the project's reference shader and a model answer.
 // The vertex shader passes the eye-space position and normal as varyings; the rasterizer interpolates
 // them, and the colour equation is evaluated once per FRAGMENT with the renormalized normal.
 // Bindings, attributes and the colour equation are those of shaders/contract.wgsl.

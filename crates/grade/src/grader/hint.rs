@@ -47,8 +47,8 @@ struct Candidate {
     name: Message,
     advice: Message,
     distance: f64,
-    /// The candidates whose images are this one's own, where this one knows them (a pair: each
-    /// member's); for a single mistake they are found among the other candidates.
+    /// A pair's: the singles whose renders are a member's own (a single mistake's are found from its
+    /// renders when it is the best).
     equivalent: Vec<(String, Message)>,
 }
 
@@ -215,6 +215,20 @@ pub fn diagnose(
         singles.push((mistake, images));
     }
     candidates.sort_by(|a, b| a.distance.total_cmp(&b.distance));
+    // The other singles whose renders are those of single `id` (the same function of the inputs,
+    // written otherwise), whether or not they match the submission.
+    let same_renders = |id: &str| -> Vec<&'static Mistake> {
+        let Some((_, images)) = singles.iter().find(|(m, _)| m.id == id) else { return Vec::new() };
+        singles
+            .iter()
+            .filter(|(m, other)| {
+                m.id != id
+                    && rms(images.iter().zip(other).zip(&expected).map(|((x, y), r)| squared(x, y, &r.mask)))
+                        <= 2.0 * noise
+            })
+            .map(|(m, _)| *m)
+            .collect()
+    };
     // No single mistake is at the noise floor: two of them together may be.
     if let Some(best) = candidates.first().filter(|c| !is_sure(c.distance)) {
         let best_single = best.distance;
@@ -237,51 +251,24 @@ pub fn diagnose(
         }
         super::job::trace("hint pairs", t);
         if let Some((i, j, distance)) = nearest.filter(|p| is_sure(p.2) || p.2 <= pairs::GAIN * best_single) {
-            // Each member's equivalents: the singles whose images are the member's own.
-            let same_as = |m: usize| -> Vec<&'static Mistake> {
-                let images = list[m].images;
-                list.iter()
-                    .enumerate()
-                    .filter(|&(k, other)| {
-                        k != i
-                            && k != j
-                            && rms(images
-                                .iter()
-                                .zip(other.images)
-                                .zip(&expected)
-                                .map(|((x, y), r)| squared(x, y, &r.mask)))
-                                <= 2.0 * noise
-                    })
-                    .map(|(_, other)| other.mistake)
-                    .collect()
+            // Each member's equivalents: the other singles whose renders are the member's own.
+            let (a, b) = (list[i].mistake, list[j].mistake);
+            let same_as = |m: &Mistake| -> Vec<&'static Mistake> {
+                same_renders(m.id).into_iter().filter(|o| o.id != a.id && o.id != b.id).collect()
             };
-            let members = [(list[i].mistake, same_as(i)), (list[j].mistake, same_as(j))];
+            let members = [(a, same_as(a)), (b, same_as(b))];
             candidates.insert(0, pair_candidate(&members, distance, input.lang));
         }
     }
     let runners_up: Vec<(String, f64)> =
         candidates.iter().skip(1).take(3).map(|c| (c.id.clone(), c.distance)).collect();
-    // Candidates whose images are the best's own (the same function of the inputs, written otherwise):
-    // for a known mistake, the others whose renders are its renders, whether or not they match the
-    // submission; for a pair, each member's, found above.
-    let same_images = |id: &str| -> Option<Vec<(String, Message)>> {
-        let (_, images) = singles.iter().find(|(m, _)| m.id == id)?;
-        Some(
-            singles
-                .iter()
-                .filter(|(m, other)| {
-                    m.id != id
-                        && rms(images.iter().zip(other).zip(&expected).map(|((x, y), r)| squared(x, y, &r.mask)))
-                            <= 2.0 * noise
-                })
-                .map(|(m, _)| (m.id.to_string(), Message::new(m.name_id())))
-                .collect(),
-        )
-    };
+    // Candidates whose images are the best's own: for a known mistake, the singles whose renders are
+    // its renders; for a pair, each member's, found above.
     let equivalent: Vec<(String, Message)> = match candidates.first() {
-        Some(best) if !best.equivalent.is_empty() => best.equivalent.clone(),
-        Some(best) if matches!(best.diagnosis, Diagnosis::Mistakes { .. }) => Vec::new(),
-        Some(Candidate { diagnosis: Diagnosis::Mistake { id }, .. }) => same_images(id).unwrap_or_default(),
+        Some(best) if matches!(best.diagnosis, Diagnosis::Mistakes { .. }) => best.equivalent.clone(),
+        Some(Candidate { diagnosis: Diagnosis::Mistake { id }, .. }) => {
+            same_renders(id).into_iter().map(|m| (m.id.to_string(), Message::new(m.name_id()))).collect()
+        }
         Some(best) if is_sure(best.distance) => candidates
             .iter()
             .skip(1)
