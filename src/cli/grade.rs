@@ -96,9 +96,14 @@ pub(crate) struct GradeArgs {
     /// Write the result as JSON (the project's versioned schema, docs/GRADING.md).
     #[arg(long)]
     pub(crate) json: Option<PathBuf>,
-    /// Where failing scenes leave their reference / submission / diff images.
-    #[arg(long, default_value = "target/shadecheck/grade")]
-    pub(crate) artifacts: PathBuf,
+    /// Write each failing scene's reference / submission / diff images into this folder (default: no
+    /// images, which would be most of a failing submission's time; --report writes them too).
+    #[arg(long)]
+    pub(crate) artifacts: Option<PathBuf>,
+    /// Keep nothing across runs: compute the conditioning estimates and the known mistakes' renders
+    /// afresh (default: kept in the cache, see `shadecheck cache`).
+    #[arg(long)]
+    pub(crate) no_cache: bool,
     /// The language of every message to the student: `en` or `pt-BR` (default: from LC_ALL / LANG).
     #[arg(long)]
     pub(crate) lang: Option<String>,
@@ -194,10 +199,10 @@ fn options(args: &GradeArgs) -> Result<GradeOptions> {
         scenes: args.scenes.clone().map_or(SceneSource::Builtin, SceneSource::Dir),
         only_scenes,
         adapter: args.adapter.clone(),
-        images: Some(args.artifacts.clone()),
+        images: args.artifacts.clone(),
         all_images: false,
         max_images: None,
-        cache: None,
+        cache: if args.no_cache { None } else { super::cache::this_build(&exe) },
         rubric,
         hints: !args.no_hints,
         lang: lang(args.lang.as_deref())?,
@@ -233,8 +238,8 @@ pub(crate) fn grade(args: GradeArgs) -> Result<Exit> {
         files::check_writable(path)?;
     }
     // The failure images' folder is found foreign before grading, not after (the verdict would be lost).
-    if args.report.is_none() {
-        files::check_claimable(&args.artifacts, compare::Artifacts::MARKER)?;
+    if let (None, Some(artifacts)) = (&args.report, &args.artifacts) {
+        files::check_claimable(artifacts, compare::Artifacts::MARKER)?;
     }
     if args.all_adapters && args.path.is_dir() {
         bail!(
@@ -382,8 +387,7 @@ fn grade_class(args: GradeArgs) -> Result<Exit> {
     // writes beside the folder and switches it in whole at the end, so a kill or a full disk leaves the
     // previous report as it was.
     let staged = report::stage_report_dir(&out)?;
-    let options =
-        GradeOptions { max_images: Some(CLASS_IMAGES), cache: Some(staged.path().join(".cache")), ..options(&args)? };
+    let options = GradeOptions { max_images: Some(CLASS_IMAGES), ..options(&args)? };
     let found = grader::batch::discover(&args.path).map_err(anyhow::Error::msg)?;
     for file in grader::batch::not_submissions(&args.path) {
         eprintln!(
@@ -400,9 +404,7 @@ fn grade_class(args: GradeArgs) -> Result<Exit> {
     // A shard may be empty (more shards than submissions): it still writes its (empty) gradebook, so
     // `merge` of every shard works.
     let entries = grader::batch::shard(found, args.shard);
-    // One more worker than cores: each spends part of its time starting up and waiting on readbacks
-    // (`cargo bench --bench grade` on 2 cores, a class of 50: 16.0 s with 2 jobs, 14.2 s with 3).
-    let jobs = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(2, |n| n.get()) + 1);
+    let jobs = args.jobs.unwrap_or_else(|| grader::batch::default_jobs());
     // One identity per submission for every file it owns: its images under `images/<id>`, its page
     // under `students/<id>` (`write_gradebook` names the pages with the same function, over the same
     // students in the same order), so two names that sanitise alike never share a folder.
@@ -427,10 +429,6 @@ fn grade_class(args: GradeArgs) -> Result<Exit> {
         ),
     };
     let graded = grader::batch::grade_all(&entries, &options, jobs, &images_for, &progress);
-    // The mistakes' renders are only worth keeping for one batch (they are ~1 MB each).
-    if let Some(cache) = &options.cache {
-        let _ = std::fs::remove_dir_all(cache);
-    }
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }

@@ -1,6 +1,7 @@
 //! The command line: one subcommand per job, each a few calls into the libraries (one file each).
 
 mod bless;
+mod cache;
 mod conform;
 mod grade;
 mod measure;
@@ -188,6 +189,9 @@ enum Command {
         #[arg(required = true)]
         shards: Vec<PathBuf>,
     },
+    /// The grader's cache of what does not depend on the submission: `dir`, `info`, `clear`, `warm`.
+    #[command(subcommand)]
+    Cache(cache::CacheCommand),
     /// The sandboxed worker `grade` starts for each submission (reads a job on stdin).
     #[command(name = "__grade-worker", hide = true)]
     GradeWorker,
@@ -234,6 +238,7 @@ pub fn run(args: Args) -> Result<Exit> {
             ::grade::grader::sandbox::serve(std::io::stdin().lock(), std::io::stdout().lock())?;
             Ok(Exit::Passed)
         }
+        Command::Cache(command) => cache::run(command),
         Command::Adapters => {
             let list = gpu::adapters();
             if list.is_empty() {

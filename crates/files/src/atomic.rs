@@ -19,6 +19,17 @@ use crate::FileError;
 /// docs: links, pipes and devices are refused, not written through); [`FileError::Write`], one message
 /// with the OS's reason and advice, when the folder cannot be created or written.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), FileError> {
+    write_replacing(path, bytes, true)
+}
+
+/// [`write_atomic`] without the flush to disk: for a cache whose every entry is verified when read
+/// back (a power cut may leave an entry empty or short, which the reader rejects and recomputes), where
+/// a flush per entry would cost more than the work it keeps. Readers still never see a torn file.
+pub fn write_atomic_unsynced(path: &Path, bytes: &[u8]) -> Result<(), FileError> {
+    write_replacing(path, bytes, false)
+}
+
+fn write_replacing(path: &Path, bytes: &[u8], sync: bool) -> Result<(), FileError> {
     refuse_non_regular(path)?;
     if let Some(dir) = parent(path) {
         std::fs::create_dir_all(dir).map_err(|e| FileError::write(dir, e))?;
@@ -30,7 +41,9 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), FileError> {
         let _ = std::fs::remove_file(&tmp);
         let mut f = std::fs::OpenOptions::new().write(true).create_new(true).open(&tmp)?;
         f.write_all(bytes)?;
-        f.sync_all()?;
+        if sync {
+            f.sync_all()?;
+        }
         std::fs::rename(&tmp, path)
     })();
     if result.is_err() {

@@ -20,7 +20,7 @@ mod owned_dir;
 mod staged;
 mod temporary;
 
-pub use crate::atomic::{check_outputs, check_writable, write_atomic};
+pub use crate::atomic::{check_outputs, check_writable, write_atomic, write_atomic_unsynced};
 pub use crate::error::FileError;
 pub use crate::owned_dir::{check_claimable, claim_dir, claim_dir_locked, Claim, DirLock};
 pub use crate::staged::{stage_dir, Staged};

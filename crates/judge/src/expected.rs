@@ -1,9 +1,9 @@
 //! What an image of one scene and model must look like.
 
-use std::sync::{Arc, OnceLock};
+use std::sync::{Arc, Mutex, OnceLock};
 
 use framebuffer::{Image, Mask};
-use reference::{Options, PhongNormal, Render, RenderError};
+use reference::{Conditioning, Options, PhongNormal, Render, RenderError};
 use scene::{Frame, ShadingModel};
 
 /// The images a conforming render of one frame and model may match: the CPU reference in the project's
@@ -20,7 +20,23 @@ pub struct Expected {
     /// The other readings' renders; clones share them, so every adapter, shader and hint judged
     /// against this frame renders them at most once.
     others: Arc<OnceLock<Vec<(PhongNormal, Render)>>>,
+    /// The conditioning estimates asked of this frame, by tolerance (`f32` bits); shared like `others`.
+    conditioning: Arc<Mutex<Vec<(u32, Conditioning)>>>,
+    /// Where the other readings' renders may already be (a cache), asked before rendering them.
+    kept_readings: Option<Kept>,
 }
+
+#[derive(Clone)]
+struct Kept(Arc<KeptReadings>);
+
+impl std::fmt::Debug for Kept {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Kept(..)")
+    }
+}
+
+/// A source of the other readings' renders made earlier (a cache): `None` when it has not all of them.
+pub type KeptReadings = dyn Fn() -> Option<Vec<(PhongNormal, Render)>> + Send + Sync;
 
 impl Expected {
     /// Renders the reference of `frame` with `options` (its reading replaced by the project's own).
@@ -36,7 +52,59 @@ impl Expected {
 
     /// An expectation from a reference already rendered (or read from a cache) with `options`.
     pub fn new(reference: Render, options: Options) -> Self {
-        Expected { options, reference, golden: None, others: Arc::default() }
+        Expected {
+            options,
+            reference,
+            golden: None,
+            others: Arc::default(),
+            conditioning: Arc::default(),
+            kept_readings: None,
+        }
+    }
+
+    /// The same, with the other readings' renders already made (read from a cache): `others` must be
+    /// what [`Expected::readings`] would render, in the order of `reference::readings`.
+    pub fn with_readings(self, others: Vec<(PhongNormal, Render)>) -> Self {
+        let cell = OnceLock::new();
+        let _ = cell.set(others);
+        Expected { others: Arc::new(cell), ..self }
+    }
+
+    /// The same, asking `kept` for the other readings' renders when they are first needed, and rendering
+    /// them only if it has not all of them. `kept` must give what [`Expected::readings`] would render.
+    pub fn with_kept_readings(self, kept: Arc<KeptReadings>) -> Self {
+        Expected { kept_readings: Some(Kept(kept)), ..self }
+    }
+
+    /// The other readings' renders, if they have been made (rendered or given).
+    pub fn readings_made(&self) -> Option<&[(PhongNormal, Render)]> {
+        self.others.get().map(Vec::as_slice)
+    }
+
+    /// The same, with the conditioning estimate of the frame under tolerance `max_abs` already known
+    /// (read from a cache).
+    pub fn with_conditioning(self, max_abs: f32, conditioning: Conditioning) -> Self {
+        self.conditioning.lock().unwrap_or_else(|p| p.into_inner()).push((max_abs.to_bits(), conditioning));
+        self
+    }
+
+    /// `reference::conditioning_in(frame, max_abs, reflection)` of this expectation's frame, computed on
+    /// the first call for each tolerance ([`crate::conditioning`]) and kept.
+    pub fn conditioning(&self, frame: &Frame, max_abs: f32) -> Conditioning {
+        let bits = max_abs.to_bits();
+        if let Some((_, c)) = self.conditioning.lock().unwrap_or_else(|p| p.into_inner()).iter().find(|k| k.0 == bits)
+        {
+            return c.clone();
+        }
+        let c = crate::conditioning(frame, max_abs, self.options.reflection);
+        self.conditioning.lock().unwrap_or_else(|p| p.into_inner()).push((bits, c.clone()));
+        c
+    }
+
+    /// The conditioning estimates known so far, with their tolerances.
+    pub fn conditioning_known(&self) -> Vec<(f32, Conditioning)> {
+        let known = self.conditioning.lock().unwrap_or_else(|p| p.into_inner());
+        known.iter().map(|(bits, c)| (f32::from_bits(*bits), c.clone())).collect()
     }
 
     /// The same, also held to `golden`.
@@ -54,6 +122,9 @@ impl Expected {
     /// render is left out, since the default reading rendered and it is the one reported.
     pub fn readings<'a>(&'a self, frame: &Frame) -> impl Iterator<Item = (PhongNormal, &'a Render)> {
         let others = self.others.get_or_init(|| {
+            if let Some(kept) = self.kept_readings.as_ref().and_then(|k| (k.0)()) {
+                return kept;
+            }
             reference::readings(self.model())
                 .iter()
                 .skip(1)

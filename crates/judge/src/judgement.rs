@@ -94,9 +94,19 @@ pub fn judge(
         hidden_on_canvas: false,
     };
     if !judgement.passed() {
-        judgement.conditioning =
-            Some(crate::conditioning(frame, judgement.tolerance.max_abs, expected.options.reflection));
-        judgement.hidden_on_canvas = canvas_comparison(frame, expected, image, &judgement.tolerance)?.passed();
+        judgement.conditioning = Some(expected.conditioning(frame, judgement.tolerance.max_abs));
+        // Where no colour of the image or of a reading lies outside [0, 1], clamping changes nothing:
+        // the canvas comparisons would be the ones just made, and none of them is hidden.
+        let in_range = |pixels: &[[f32; 4]]| pixels.iter().flatten().all(|c| (0.0..=1.0).contains(c));
+        let all_in_range = in_range(&image.pixels)
+            && expected.readings(frame).all(|(_, r)| {
+                in_range(&r.image.pixels) && r.alternatives.iter().all(|(_, a)| in_range(std::slice::from_ref(a)))
+            });
+        judgement.hidden_on_canvas = if all_in_range {
+            judgement.comparison.passed()
+        } else {
+            canvas_comparison(frame, expected, image, &judgement.tolerance)?.passed()
+        };
     }
     Ok(judgement)
 }

@@ -71,7 +71,7 @@ const COVERAGE_SAFETY: f64 = 2.0;
 
 /// Whether f32 evaluation legitimately loses accuracy on a frame, and by how much; see the module
 /// documentation for the estimate.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Conditioning {
     /// The colour estimate reaches 1/[`CONDITIONING_SAFETY`] of the tolerance, or the position estimate
     /// half of [`COVERAGE_MARGIN_PIXELS`].
@@ -86,7 +86,7 @@ pub struct Conditioning {
 }
 
 /// One reason a frame is ill-conditioned, with its share of the estimate.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Cause {
     /// The vertices' f32 eye-space positions (large: a translation far from the eye, or a large scale)
     /// carry a rounding error that moves edges on screen by `error_px`, near the mask's margin.

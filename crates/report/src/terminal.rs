@@ -85,6 +85,8 @@ pub fn terminal(g: &Graded) -> String {
         g.scenes.iter().filter_map(|s| s.images.as_ref()).filter_map(|i| i.diff.parent()).collect();
     if let Some(dir) = images.first() {
         out += &format!("{}\n", l.render(&Message::new("term-images").arg("dir", dir.display().to_string())));
+    } else if g.scenes.iter().any(|s| !s.status.passed()) {
+        out += &format!("{}\n", l.render(&Message::new("term-images-how")));
     }
     out += &format!("({:.2} s)\n", g.seconds);
     printable(&out)

@@ -17,6 +17,8 @@ use super::assemble::{assemble, Ending, Header};
 use super::job::Event;
 use super::{grade_file, GradeOptions};
 
+pub use super::jobs::{default_jobs, WORKER_RESIDENT_BYTES};
+
 /// One submission found in the class folder.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Entry {

@@ -1,30 +1,133 @@
-//! Work that does not depend on the student, kept on disk for a batch: the reference render of a
-//! scene and the render of each known mistake on it depend only on the tool's version, the adapter,
-//! the shader and the scene — never on the submission — so a class computes each once and every worker
-//! after the first reads it back (a read is ~1 ms; a render with its pipeline, ~20 ms). An entry is
-//! ~1 MiB (256² RGBA f32), so the cache lives for one batch, not across runs.
+//! Work that does not depend on the student, kept on disk across runs: the reference render of a scene
+//! and its other readings, its conditioning estimate, its term images, and the render of each known
+//! mistake on it depend only on the tool's build, the adapter, the shader and the scene — never on the
+//! submission. So the first run computes each once and every later run, and every worker of a class,
+//! reads it back (a read is ~2 ms; a render with its pipeline, ~20 ms; a conditioning estimate, tens).
 //!
-//! Each entry is one file named by a SHA-256 of everything its content depends on, the tool's version
-//! first, so another version or driver never reads it. Format `SCF2`: width, height (u32 LE), the
-//! alternatives' count (u32 LE), an FNV-1a 64 checksum of the rest (u64 LE), then width × height × 4
-//! f32 LE, and for a reference render its mask (one byte per pixel) and alternatives (20 bytes each:
-//! pixel index u32 LE, RGBA f32 LE). Written atomically (temp + rename), so concurrent workers see a
-//! whole entry or none; an entry that is short, long or fails its checksum is rendered again and
-//! rewritten, never trusted.
+//! Where: `$SHADECHECK_CACHE_DIR`, else `$XDG_CACHE_HOME/shadecheck`, else `~/.cache/shadecheck`
+//! ([`default_root`]); entries live in one folder per build of the tool ([`build_dir`]: its version
+//! and the executable's size and modification time), so another build never reads them, and a folder
+//! no build has used for [`STALE_DAYS`] is removed ([`prune`]). `shadecheck cache clear` removes all.
+//!
+//! Each entry is one file named by a SHA-256 of everything its content depends on. Format `SCF3`: the
+//! magic, the payload's kind (u32 LE), its length (u64 LE) and a checksum of the compressed bytes (u64
+//! LE: FNV-1a's step over 8-byte words, the tail zero-padded), then the payload LZ4-compressed (a
+//! block). An image payload: width, height, the alternatives' count, whether a mask follows (u32 LE
+//! each), then width × height × 4 f32 LE, the mask (one byte per pixel) and the alternatives (20 bytes
+//! each: pixel index u32 LE, RGBA f32 LE). A conditioning payload: its TOML. Compressed, a 256² render
+//! is ~0.2 MiB instead of 1 MiB, and reads back in under a millisecond — faster than the CPU
+//! reference renders it, where deflate took longer (~3 ms). Written atomically (temp + rename), so
+//! concurrent runs see a whole entry or none; an entry that is short, long, of another kind or fails
+//! its checksum is computed again and rewritten, never trusted.
 
 use std::path::{Path, PathBuf};
+use std::time::{Duration, SystemTime};
 
 use framebuffer::Image;
 use sha2::{Digest, Sha256};
 
-const MAGIC: &[u8; 4] = b"SCF2";
+const MAGIC: &[u8; 4] = b"SCF3";
 const HEADER: usize = 24;
+/// The largest payload inflated: a 4096² render with its mask (far above the catalog's 256²).
+const MAX_PAYLOAD: usize = 4096 * 4096 * 17;
+/// A build folder untouched this long is removed by [`prune`].
+pub const STALE_DAYS: u64 = 30;
 
-/// The file of one entry in `dir`: `label` (for a reader of the folder) and a hash of the tool's
-/// version and everything the content depends on.
+/// What an entry holds.
+#[derive(Clone, Copy, PartialEq, Eq)]
+#[repr(u32)]
+enum Kind {
+    Image = 1,
+    Render = 2,
+    Conditioning = 3,
+}
+
+/// The cache's root folder: `$SHADECHECK_CACHE_DIR`, else `$XDG_CACHE_HOME/shadecheck`, else
+/// `$HOME/.cache/shadecheck`; `None` when none of them is set (then nothing is cached).
+pub fn default_root() -> Option<PathBuf> {
+    let var = |name: &str| std::env::var_os(name).filter(|v| !v.is_empty()).map(PathBuf::from);
+    var("SHADECHECK_CACHE_DIR")
+        .or_else(|| var("XDG_CACHE_HOME").map(|d| d.join("shadecheck")))
+        .or_else(|| var("HOME").map(|d| d.join(".cache").join("shadecheck")))
+}
+
+/// The folder of this build's entries under `root`: named by the tool's version and a hash of the
+/// executable's size and modification time, so a rebuilt tool (whose renders may differ) starts afresh.
+pub fn build_dir(root: &Path, exe: &Path) -> PathBuf {
+    let identity = std::fs::metadata(exe)
+        .map(|m| {
+            let modified = m.modified().ok().and_then(|t| t.duration_since(SystemTime::UNIX_EPOCH).ok());
+            format!("{} {}", m.len(), modified.map_or(0, |d| d.as_nanos()))
+        })
+        .unwrap_or_default();
+    let digest = Sha256::digest(format!("{} {identity}", exe.display()).as_bytes());
+    let hex: String = digest[..6].iter().map(|b| format!("{b:02x}")).collect();
+    root.join(format!("v{}-{hex}", env!("CARGO_PKG_VERSION")))
+}
+
+/// Removes the build folders under `root` other than `keep` that no run has touched for
+/// [`STALE_DAYS`] (best effort: another build's running process keeps its folder fresh).
+pub fn prune(root: &Path, keep: &Path) {
+    let Ok(entries) = std::fs::read_dir(root) else { return };
+    let stale = Duration::from_secs(STALE_DAYS * 24 * 3600);
+    for e in entries.flatten() {
+        let path = e.path();
+        let is_build = e.file_name().to_str().is_some_and(|n| n.starts_with('v'));
+        let old = e.metadata().ok().and_then(|m| m.modified().ok()).and_then(|t| t.elapsed().ok()) > Some(stale);
+        if path != keep && is_build && old && e.file_type().is_ok_and(|t| t.is_dir()) {
+            let _ = std::fs::remove_dir_all(&path);
+        }
+    }
+}
+
+/// The number of entries and their bytes under `root`, every build's.
+pub fn usage(root: &Path) -> (u64, u64) {
+    let mut total = (0, 0);
+    let Ok(builds) = std::fs::read_dir(root) else { return total };
+    for build in builds.flatten().filter(|e| e.file_type().is_ok_and(|t| t.is_dir())) {
+        for e in std::fs::read_dir(build.path()).into_iter().flatten().flatten() {
+            if e.path().extension().is_some_and(|x| x == "scf") {
+                total.0 += 1;
+                total.1 += e.metadata().map_or(0, |m| m.len());
+            }
+        }
+    }
+    total
+}
+
+/// Removes every build folder under `root` and the entries in them (nothing else: a file the cache
+/// did not write is left alone). Returns the number of entries removed.
+pub fn clear(root: &Path) -> std::io::Result<u64> {
+    let mut removed = 0;
+    let builds = match std::fs::read_dir(root) {
+        Ok(b) => b,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(0),
+        Err(e) => return Err(e),
+    };
+    for build in builds.flatten() {
+        let named = build.file_name().to_str().is_some_and(|n| n.starts_with('v'));
+        if !named || !build.file_type().is_ok_and(|t| t.is_dir()) {
+            continue;
+        }
+        for e in std::fs::read_dir(build.path())?.flatten() {
+            let name = e.file_name().to_string_lossy().into_owned();
+            let ours = name.ends_with(".scf") || (name.starts_with('.') && name.contains(".scf.") && name.ends_with(".tmp"));
+            if ours && e.file_type().is_ok_and(|t| t.is_file()) {
+                std::fs::remove_file(e.path())?;
+                removed += 1;
+            }
+        }
+        // Only an emptied folder goes; one holding something else stays.
+        let _ = std::fs::remove_dir(build.path());
+    }
+    Ok(removed)
+}
+
+/// The file of one entry in `dir`: `label` (for a reader of the folder) and a hash of everything the
+/// content depends on.
 pub fn path(dir: &Path, adapter: &str, source: &str, frame_hash: &str, label: &str) -> PathBuf {
     let mut h = Sha256::new();
-    for part in [env!("CARGO_PKG_VERSION"), adapter, source, frame_hash, label] {
+    for part in [adapter, source, frame_hash, label] {
         h.update((part.len() as u64).to_le_bytes());
         h.update(part.as_bytes());
     }
@@ -34,85 +137,131 @@ pub fn path(dir: &Path, adapter: &str, source: &str, frame_hash: &str, label: &s
     dir.join(format!("{label}-{digest}.scf"))
 }
 
-fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
+/// FNV-1a's step over 8-byte little-endian words (the last zero-padded), the length folded in: a
+/// byte-wise FNV costs as much as the decompression here.
+fn checksum(bytes: &[u8]) -> u64 {
+    let step = |h: u64, w: u64| (h ^ w).wrapping_mul(0x0100_0000_01b3);
+    let mut words = bytes.chunks_exact(8);
+    let mut h = words.by_ref().fold(0xcbf2_9ce4_8422_2325, |h, w| step(h, u64::from_le_bytes(w.try_into().unwrap_or_default())));
+    let mut tail = [0u8; 8];
+    tail[..words.remainder().len()].copy_from_slice(words.remainder());
+    h = step(h, u64::from_le_bytes(tail));
+    step(h, bytes.len() as u64)
 }
 
-fn encode(image: &Image, mask: Option<&[u8]>, alternatives: &[(u32, [f32; 4])]) -> Vec<u8> {
-    let mut body = Vec::with_capacity(image.pixels.len() * 17 + alternatives.len() * 20);
-    for p in &image.pixels {
-        for c in p {
-            body.extend_from_slice(&c.to_le_bytes());
-        }
-    }
-    body.extend_from_slice(mask.unwrap_or(&[]));
-    for (i, rgba) in alternatives {
-        body.extend_from_slice(&i.to_le_bytes());
-        for c in rgba {
-            body.extend_from_slice(&c.to_le_bytes());
-        }
-    }
-    let mut bytes = Vec::with_capacity(HEADER + body.len());
+fn word(b: &[u8]) -> u32 {
+    u32::from_le_bytes([b[0], b[1], b[2], b[3]])
+}
+
+/// An entry of `kind` holding `payload`.
+fn seal(kind: Kind, payload: &[u8]) -> Vec<u8> {
+    let compressed = lz4_flex::block::compress(payload);
+    let mut bytes = Vec::with_capacity(HEADER + compressed.len());
     bytes.extend_from_slice(MAGIC);
-    bytes.extend_from_slice(&image.width.to_le_bytes());
-    bytes.extend_from_slice(&image.height.to_le_bytes());
-    bytes.extend_from_slice(&(alternatives.len() as u32).to_le_bytes());
-    bytes.extend_from_slice(&fnv1a(&body).to_le_bytes());
-    bytes.extend_from_slice(&body);
+    bytes.extend_from_slice(&(kind as u32).to_le_bytes());
+    bytes.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    bytes.extend_from_slice(&checksum(&compressed).to_le_bytes());
+    bytes.extend_from_slice(&compressed);
     bytes
 }
 
-/// The image, the mask's flags (`with_mask`) and the alternatives of the entry at `path`, if it reads
-/// back whole and checks out.
-#[allow(clippy::type_complexity)]
-fn decode(path: &Path, with_mask: bool) -> Option<(Image, Vec<u8>, Vec<(u32, [f32; 4])>)> {
+/// The payload of the entry at `path`, if it is of `kind` and every check passes.
+fn open(path: &Path, kind: Kind) -> Option<Vec<u8>> {
     let bytes = std::fs::read(path).ok()?;
-    let (head, body) = bytes.split_at_checked(HEADER)?;
-    let word = |b: &[u8]| [b[0], b[1], b[2], b[3]];
-    if &head[..4] != MAGIC {
+    let (head, compressed) = bytes.split_at_checked(HEADER)?;
+    if &head[..4] != MAGIC || word(&head[4..]) != kind as u32 {
         return None;
     }
-    let width = u32::from_le_bytes(word(&head[4..]));
-    let height = u32::from_le_bytes(word(&head[8..]));
-    let count = u64::from(u32::from_le_bytes(word(&head[12..])));
-    let checksum = u64::from_le_bytes(head[16..24].try_into().ok()?);
-    let pixels = u64::from(width) * u64::from(height);
-    let expected = pixels * 16 + if with_mask { pixels } else { 0 } + count * 20;
-    if body.len() as u64 != expected || fnv1a(body) != checksum {
+    let length = usize::try_from(u64::from_le_bytes(head[8..16].try_into().ok()?)).ok()?;
+    let sum = u64::from_le_bytes(head[16..24].try_into().ok()?);
+    if length > MAX_PAYLOAD || checksum(compressed) != sum {
         return None;
     }
-    let (colour, rest) = body.split_at(pixels as usize * 16);
-    let (mask, alternatives) = rest.split_at(if with_mask { pixels as usize } else { 0 });
-    let pixels =
-        colour.chunks_exact(16).map(|p| std::array::from_fn(|c| f32::from_le_bytes(word(&p[4 * c..])))).collect();
-    let alternatives = alternatives
-        .chunks_exact(20)
-        .map(|a| (u32::from_le_bytes(word(a)), std::array::from_fn(|c| f32::from_le_bytes(word(&a[4 + 4 * c..])))))
-        .collect();
-    Some((Image { width, height, pixels }, mask.to_vec(), alternatives))
+    let payload = lz4_flex::block::decompress(compressed, length).ok()?;
+    (payload.len() == length).then_some(payload)
+}
+
+fn encode(image: &Image, mask: Option<&[u8]>, alternatives: &[(u32, [f32; 4])]) -> Vec<u8> {
+    let mut bytes = Vec::with_capacity(16 + image.pixels.len() * 17 + alternatives.len() * 20);
+    for n in [image.width, image.height, alternatives.len() as u32, u32::from(mask.is_some())] {
+        bytes.extend_from_slice(&n.to_le_bytes());
+    }
+    for p in &image.pixels {
+        for c in p {
+            bytes.extend_from_slice(&c.to_le_bytes());
+        }
+    }
+    bytes.extend_from_slice(mask.unwrap_or(&[]));
+    for (i, rgba) in alternatives {
+        bytes.extend_from_slice(&i.to_le_bytes());
+        for c in rgba {
+            bytes.extend_from_slice(&c.to_le_bytes());
+        }
+    }
+    bytes
+}
+
+/// The image, the mask's flags (if the payload has a mask) and the alternatives of a payload whose
+/// every length agrees with its header.
+#[allow(clippy::type_complexity)]
+fn decode(payload: &[u8]) -> Option<(Image, Option<Vec<u8>>, Vec<(u32, [f32; 4])>)> {
+    let (head, body) = payload.split_at_checked(16)?;
+    let (width, height, count, with_mask) = (word(head), word(&head[4..]), word(&head[8..]), word(&head[12..]));
+    let pixels = usize::try_from(u64::from(width) * u64::from(height)).ok()?;
+    let mask_len = match with_mask {
+        0 => 0,
+        1 => pixels,
+        _ => return None,
+    };
+    if body.len() != pixels.checked_mul(16)? + mask_len + count as usize * 20 {
+        return None;
+    }
+    let (colour, rest) = body.split_at(pixels * 16);
+    let (mask, alternatives) = rest.split_at(mask_len);
+    let f = |b: &[u8]| f32::from_le_bytes([b[0], b[1], b[2], b[3]]);
+    let pixels = colour.chunks_exact(16).map(|p| std::array::from_fn(|c| f(&p[4 * c..]))).collect();
+    let alternatives =
+        alternatives.chunks_exact(20).map(|a| (word(a), std::array::from_fn(|c| f(&a[4 + 4 * c..])))).collect();
+    Some((Image { width, height, pixels }, (with_mask == 1).then(|| mask.to_vec()), alternatives))
 }
 
 /// The image stored at `path`, if it reads back whole.
 pub fn load(path: &Path) -> Option<Image> {
-    decode(path, false).map(|(image, _, _)| image)
+    match decode(&open(path, Kind::Image)?)? {
+        (image, None, alternatives) if alternatives.is_empty() => Some(image),
+        _ => None,
+    }
 }
 
 /// Stores `image` at `path` (best effort: a cache that cannot be written only costs time).
 pub fn store(path: &Path, image: &Image) {
-    let _ = files::write_atomic(path, &encode(image, None, &[]));
+    let _ = files::write_atomic_unsynced(path, &seal(Kind::Image, &encode(image, None, &[])));
 }
 
 /// The reference render (image, mask and alternatives) stored at `path`, if it reads back whole.
 pub fn load_render(path: &Path) -> Option<reference::Render> {
-    let (image, flags, alternatives) = decode(path, true)?;
-    let mask = framebuffer::Mask { width: image.width, height: image.height, flags };
+    let (image, flags, alternatives) = decode(&open(path, Kind::Render)?)?;
+    let mask = framebuffer::Mask { width: image.width, height: image.height, flags: flags? };
     Some(reference::Render { image, mask, stats: Default::default(), alternatives })
 }
 
 /// Stores a reference render at `path` (best effort, like [`store`]): one file, so a reader finds the
 /// image, its mask and its alternatives together or not at all.
 pub fn store_render(path: &Path, render: &reference::Render) {
-    let _ = files::write_atomic(path, &encode(&render.image, Some(&render.mask.flags), &render.alternatives));
+    let payload = encode(&render.image, Some(&render.mask.flags), &render.alternatives);
+    let _ = files::write_atomic_unsynced(path, &seal(Kind::Render, &payload));
+}
+
+/// The conditioning estimate stored at `path`, if it reads back whole.
+pub fn load_conditioning(path: &Path) -> Option<reference::Conditioning> {
+    toml::from_str(std::str::from_utf8(&open(path, Kind::Conditioning)?).ok()?).ok()
+}
+
+/// Stores a conditioning estimate at `path` (best effort, like [`store`]).
+pub fn store_conditioning(path: &Path, conditioning: &reference::Conditioning) {
+    if let Ok(text) = toml::to_string(conditioning) {
+        let _ = files::write_atomic_unsynced(path, &seal(Kind::Conditioning, text.as_bytes()));
+    }
 }
 
 #[cfg(test)]
@@ -136,10 +285,14 @@ mod tests {
         let bytes = std::fs::read(&p).unwrap();
         std::fs::write(&p, &bytes[..bytes.len() - 1]).unwrap();
         assert!(load(&p).is_none(), "a torn file");
-        let mut flipped = bytes.clone();
-        flipped[HEADER + 5] ^= 0x10;
-        std::fs::write(&p, &flipped).unwrap();
-        assert!(load(&p).is_none(), "a flipped bit fails the checksum");
+        for at in [2, 5, 9, 17, HEADER + 3] {
+            let mut flipped = bytes.clone();
+            flipped[at] ^= 0x10;
+            std::fs::write(&p, &flipped).unwrap();
+            assert!(load(&p).is_none(), "a flipped bit at byte {at} is caught");
+        }
+        std::fs::write(&p, b"").unwrap();
+        assert!(load(&p).is_none(), "an empty file");
         let _ = std::fs::remove_dir_all(&dir);
     }
 
@@ -156,6 +309,51 @@ mod tests {
         let back = load_render(&p).unwrap();
         assert_eq!((&back.image, &back.mask, &back.alternatives), (&render.image, &render.mask, &render.alternatives));
         assert!(load(&p).is_none(), "a render is not read as a bare image");
+        assert!(load_conditioning(&p).is_none(), "nor as a conditioning estimate");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_256_square_render_is_stored_in_a_fraction_of_its_size() {
+        let dir = scratch("size");
+        let mut image = Image::new(256, 256, [0.0, 0.0, 0.0, 1.0]);
+        for y in 64..192 {
+            for x in 64..192 {
+                let v = ((x * y) as f32 / 37.0).sin() * 0.5 + 0.5;
+                image.set(x, y, [v, v * 0.5, 1.0 - v, 1.0]);
+            }
+        }
+        let p = path(&dir, "a", "s", "h", "big");
+        store(&p, &image);
+        let size = std::fs::metadata(&p).unwrap().len();
+        assert!(size < 1 << 19, "{size} bytes for a 1 MiB image");
+        assert_eq!(load(&p).as_ref(), Some(&image));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_conditioning_estimate_survives_with_an_infinite_estimate() {
+        use reference::{Cause, Conditioning};
+        let dir = scratch("conditioning");
+        let c = Conditioning {
+            ill_conditioned: true,
+            causes: vec![
+                Cause::PositionRounding {
+                    eye_distance: 0.1 + 0.2,
+                    nearest_light: Some((1, f64::INFINITY)),
+                    colour_error: 1e-310,
+                },
+                Cause::PositionRounding { eye_distance: 3.0, nearest_light: None, colour_error: -0.0 },
+                Cause::Unrenderable { reason: "a \"quoted\" reason\nover lines".into() },
+                Cause::Shininess { shininess: 128.0, colour_error: 2.5e-3 },
+            ],
+            estimated_colour_error: f64::INFINITY,
+            estimated_position_error_px: std::f64::consts::PI,
+        };
+        let p = path(&dir, "a", "", "h", "conditioning");
+        store_conditioning(&p, &c);
+        let back = load_conditioning(&p).unwrap();
+        assert_eq!(format!("{back:?}"), format!("{c:?}"), "bit for bit, the sign of zero included");
         let _ = std::fs::remove_dir_all(&dir);
     }
 
@@ -175,5 +373,27 @@ mod tests {
         }
         let odd = path(dir, "a", "b", "c", "../x y");
         assert_eq!(odd.parent(), Some(dir), "a label never leaves the folder: {odd:?}");
+    }
+
+    #[test]
+    fn each_build_has_its_own_folder_and_clearing_removes_only_entries() {
+        let root = scratch("builds");
+        let exe = root.join("tool");
+        std::fs::create_dir_all(&root).unwrap();
+        std::fs::write(&exe, b"one").unwrap();
+        let first = build_dir(&root, &exe);
+        assert_eq!(first, build_dir(&root, &exe), "stable for one build");
+        std::fs::write(&exe, b"a rebuilt tool").unwrap();
+        let second = build_dir(&root, &exe);
+        assert_ne!(first, second, "a rebuilt executable starts afresh");
+        store(&path(&first, "a", "", "h", "x"), &Image::new(1, 1, [0.0; 4]));
+        store(&path(&second, "a", "", "h", "y"), &Image::new(1, 1, [0.0; 4]));
+        std::fs::write(second.join("notes.txt"), b"not the cache's").unwrap();
+        assert_eq!(usage(&root).0, 2);
+        assert_eq!(clear(&root).unwrap(), 2);
+        assert_eq!(usage(&root), (0, 0));
+        assert!(!first.exists() && second.join("notes.txt").exists(), "a file the cache did not write stays");
+        assert!(exe.exists());
+        let _ = std::fs::remove_dir_all(&root);
     }
 }

@@ -74,6 +74,59 @@ fn rounding_explains(result: &SceneResult) -> bool {
     }
 }
 
+/// The cache entry of the render of known mistake (or pair) `id`, whose shader is `source`, on scene
+/// `scene` (frame hash `frame_hash`) with `model` in `reflection`, on `adapter`: what the hint reads
+/// and `cache warm` writes.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn mistake_entry(
+    dir: &std::path::Path,
+    adapter: &str,
+    source: &str,
+    frame_hash: &str,
+    id: &str,
+    scene: &str,
+    model: ShadingModel,
+    reflection: ReflectionModel,
+) -> std::path::PathBuf {
+    let name = format!("{id}.{scene}.{}.{reflection}", model.name());
+    super::cache::path(dir, adapter, source, frame_hash, &name)
+}
+
+/// The renders of each of `mistakes` on the `scenes` failing scenes that `load(source, id, scene)`
+/// finds (`None` for a mistake one of whose renders it lacks), read on every core at once.
+#[allow(clippy::type_complexity)]
+fn kept_renders(
+    mistakes: &[(&'static Mistake, String)],
+    scenes: usize,
+    load: &(dyn Fn(&str, &str, usize) -> Option<Image> + Sync),
+) -> Vec<Option<Vec<Image>>> {
+    let one = |(m, source): &(&Mistake, String)| (0..scenes).map(|k| load(source, m.id, k)).collect::<Option<Vec<_>>>();
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(mistakes.len()).max(1);
+    let mut found: Vec<Option<Vec<Image>>> = vec![None; mistakes.len()];
+    std::thread::scope(|s| {
+        let workers: Vec<_> = (0..threads)
+            .map(|t| {
+                let one = &one;
+                s.spawn(move || {
+                    (t..mistakes.len()).step_by(threads).map(|i| (i, one(&mistakes[i]))).collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        for w in workers {
+            // A reader that stopped leaves its mistakes to be rendered.
+            for (i, images) in w.join().unwrap_or_default() {
+                found[i] = images;
+            }
+        }
+    });
+    found
+}
+
+/// The label of a known mistake's pipeline (only for wgpu's messages).
+pub(crate) fn mistake_label(answer_path: &str, id: &str) -> String {
+    format!("{answer_path} with {id}")
+}
+
 /// The diagnosis of the failing scenes of `input`; `None` if every scene passed.
 pub fn diagnose(
     input: &HintInput,
@@ -161,15 +214,16 @@ pub fn diagnose(
     let adapter = gpu.adapter().to_string();
     // The known mistake (or pair, `id` joined by `+`) `source` makes, rendered on the failing scenes:
     // cached across a batch; `None` if a scene does not render.
+    let entry = |source: &str, id: &str, k: usize| {
+        let scene = &input.scenes[failing[k]].name;
+        input.cache.map(|dir| mistake_entry(dir, &adapter, source, &frame_hashes[k], id, scene, input.model, reflection))
+    };
     let render_failing = |source: &str, id: &str| -> Option<Vec<Image>> {
-        let label = format!("{answer_path} with {id}");
+        let label = mistake_label(answer_path, id);
         let mut images = Vec::with_capacity(failing.len());
         for (k, &i) in failing.iter().enumerate() {
             let s = &input.scenes[i];
-            let cached = input.cache.map(|dir| {
-                let name = format!("{id}.{}.{}.{reflection}", s.name, input.model.name());
-                super::cache::path(dir, &adapter, source, &frame_hashes[k], &name)
-            });
+            let cached = entry(source, id, k);
             let image = match cached.as_deref().and_then(super::cache::load) {
                 Some(image) => image,
                 None => {
@@ -198,10 +252,17 @@ pub fn diagnose(
             .map(|((image, r), &i)| squared(image, &input.images[i], &r.mask)))
     };
     let mut singles: Vec<(&'static Mistake, Vec<Image>)> = Vec::new();
-    for mistake in KNOWN.iter().filter(|m| !settled && plausible(m, input, reflection)) {
+    let plausible: Vec<(&'static Mistake, String)> = KNOWN
+        .iter()
+        .filter(|m| !settled && plausible(m, input, reflection))
+        .filter_map(|m| Some((m, m.apply(answer)?)))
+        .collect();
+    // What the cache holds is read on every core at once (a read is decompression, ~1 ms); the GPU
+    // renders the rest, one after the other, below.
+    let kept = kept_renders(&plausible, failing.len(), &|source, id, k| super::cache::load(&entry(source, id, k)?));
+    for ((mistake, source), kept) in plausible.iter().zip(kept) {
         let t = std::time::Instant::now();
-        let Some(source) = mistake.apply(answer) else { continue };
-        let Some(images) = render_failing(&source, mistake.id) else { continue };
+        let Some(images) = kept.or_else(|| render_failing(source, mistake.id)) else { continue };
         let distance = distance_to(&images);
         super::job::trace(&format!("hint candidate {} ({} scenes)", mistake.id, images.len()), t);
         candidates.push(Candidate {

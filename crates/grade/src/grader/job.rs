@@ -53,7 +53,8 @@ pub struct Job {
     /// only Vulkan saves the GL backend's EGL start (~0.1 s of a 0.3 s grading).
     #[serde(default)]
     pub backends: Option<String>,
-    /// Where the known mistakes' renders are shared across a batch.
+    /// This build's cache folder ([`super::cache`]): the conditioning estimates and the known mistakes'
+    /// renders, kept across runs (`None`: nothing is kept).
     #[serde(default)]
     pub cache: Option<PathBuf>,
 }
@@ -110,7 +111,7 @@ pub enum Event {
 pub(crate) const NO_ADAPTER: &str = "no GPU adapter found";
 
 /// Picks the adapter: the first whose name contains `wanted`, else the first Vulkan one, else the first.
-fn pick_adapter(wanted: Option<&str>) -> Result<gpu::AdapterDescription, String> {
+pub(crate) fn pick_adapter(wanted: Option<&str>) -> Result<gpu::AdapterDescription, String> {
     let all = gpu::adapters();
     let chosen = match wanted {
         Some(w) => {
@@ -219,7 +220,7 @@ fn render_and_judge(
         Some(m) => vec![m],
         None => ShadingModel::ALL.to_vec(),
     };
-    let mut references = References::new(job.cache.clone(), job.reflection);
+    let mut references = References::new(job.cache.clone(), job.reflection, tolerance.max_abs);
     let mut images: Vec<Image> = Vec::with_capacity(scenes.len());
     let mut per_model: Vec<Vec<SceneResult>> = vec![Vec::new(); models.len()];
     for (index, s) in scenes.iter().enumerate() {
@@ -315,6 +316,8 @@ fn render_and_judge(
         emit(Event::Hint { hint });
         trace("hint", t0);
     }
+    references.persist(&scenes);
+    trace("cache kept", t0);
     Ok(())
 }
 

@@ -6,11 +6,12 @@
 
 mod assemble;
 pub mod batch;
-mod cache;
+pub mod cache;
 mod conditioning;
 mod distance;
 mod hint;
 mod job;
+mod jobs;
 mod pairs;
 mod read_glsl;
 mod rubric;
@@ -18,6 +19,7 @@ pub mod sandbox;
 mod scenes;
 mod terms;
 mod view;
+mod warm;
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -30,6 +32,7 @@ pub use job::{Event, Job};
 pub use rubric::Rubric;
 pub use sandbox::{Limits, WORKER_COMMAND};
 pub use scenes::{load_scenes, GradeScene, SceneSource};
+pub use warm::{warm, Warmed};
 
 use crate::{Graded, Lang};
 
@@ -73,7 +76,8 @@ pub struct GradeOptions {
     pub all_images: bool,
     /// At most this many scenes get images, the worst failures first (`None`: every one).
     pub max_images: Option<usize>,
-    /// Where the known mistakes' renders are shared between the submissions of a batch.
+    /// This build's cache folder ([`cache::build_dir`]), where what does not depend on the submission
+    /// (conditioning estimates, the known mistakes' renders) is kept across runs; `None`: nothing kept.
     pub cache: Option<PathBuf>,
     pub rubric: Rubric,
     pub hints: bool,

@@ -155,6 +155,7 @@ batch-several-shaders = { $file }: a student folder with { $count } submissions 
 term-graded-as = { $file } as { $model } on { $adapter }
 term-hint = hint
 term-images = images of the failing scenes: { $dir }
+term-images-how = images of the failing scenes: add --artifacts DIR (the images) or --report DIR (a page with them)
 term-status = { $status ->
     [passed] PASSED
     [failed] FAILED

@@ -193,6 +193,7 @@ batch-several-shaders = { $file }: uma pasta de aluno com { $count } entregas ({
 term-graded-as = { $file } como { $model } em { $adapter }
 term-hint = dica
 term-images = imagens das cenas que falharam: { $dir }
+term-images-how = imagens das cenas que falharam: acrescente --artifacts PASTA (as imagens) ou --report PASTA (uma página com elas)
 term-status = { $status ->
     [passed] APROVADO
     [failed] REPROVADO
