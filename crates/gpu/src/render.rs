@@ -345,24 +345,23 @@ impl Gpu {
 
     /// The readback buffer's rows as f32 pixels.
     fn decode(&self, width: u32, height: u32, padded_row: u32, bytes: &[u8]) -> Image {
-        let mut image = Image::new(width, height, [0.0; 4]);
         let row_bytes = (width * self.format.bytes_per_pixel()) as usize;
-        let pixels = bytes.chunks_exact(padded_row as usize).flat_map(|row| {
+        let mut pixels = Vec::with_capacity(width as usize * height as usize);
+        for row in bytes.chunks_exact(padded_row as usize).take(height as usize) {
             let row = &row[..row_bytes];
-            let channels: Vec<f32> = match self.format {
-                TargetFormat::Rgba32Float => {
-                    row.chunks_exact(4).map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]])).collect()
-                }
-                TargetFormat::Rgba16Float => {
-                    row.chunks_exact(2).map(|b| f16_to_f32(u16::from_ne_bytes([b[0], b[1]]))).collect()
-                }
-            };
-            channels.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect::<Vec<_>>()
-        });
-        for (dst, src) in image.pixels.iter_mut().zip(pixels) {
-            *dst = src;
+            match self.format {
+                TargetFormat::Rgba32Float => pixels.extend(row.chunks_exact(16).map(|p| {
+                    std::array::from_fn(|c| f32::from_ne_bytes([p[4 * c], p[4 * c + 1], p[4 * c + 2], p[4 * c + 3]]))
+                })),
+                TargetFormat::Rgba16Float => pixels.extend(
+                    row.chunks_exact(8)
+                        .map(|p| std::array::from_fn(|c| f16_to_f32(u16::from_ne_bytes([p[2 * c], p[2 * c + 1]])))),
+                ),
+            }
         }
-        image
+        // A short buffer (never, for a buffer this crate sized) leaves the rest zero, as before.
+        pixels.resize(width as usize * height as usize, [0.0; 4]);
+        Image { width, height, pixels }
     }
 }
 

@@ -20,14 +20,22 @@ pub struct Expected {
     /// The other readings' renders; clones share them, so every adapter, shader and hint judged
     /// against this frame renders them at most once.
     others: Arc<OnceLock<Vec<(PhongNormal, Render)>>>,
-    /// The conditioning estimates asked of this frame, by tolerance (`f32` bits); shared like `others`.
-    conditioning: Arc<Mutex<Vec<(u32, Conditioning)>>>,
-    /// Where the other readings' renders may already be (a cache), asked before rendering them.
-    kept_readings: Option<Kept>,
+    /// The conditioning estimates asked of this frame, by tolerance (`f32` bits), and whether each was
+    /// computed here (not given by `kept`); shared like `others`.
+    conditioning: Arc<Mutex<Vec<(u32, Conditioning, bool)>>>,
+    /// Where the other readings' renders and the conditioning estimates may already be (a cache),
+    /// asked before they are computed.
+    kept: Kept,
 }
 
-#[derive(Clone)]
-struct Kept(Arc<KeptReadings>);
+/// A source of the conditioning estimate under tolerance `max_abs` made earlier (a cache).
+pub type KeptConditioning = dyn Fn(f32) -> Option<Conditioning> + Send + Sync;
+
+#[derive(Clone, Default)]
+struct Kept {
+    readings: Option<Arc<KeptReadings>>,
+    conditioning: Option<Arc<KeptConditioning>>,
+}
 
 impl std::fmt::Debug for Kept {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -58,7 +66,7 @@ impl Expected {
             golden: None,
             others: Arc::default(),
             conditioning: Arc::default(),
-            kept_readings: None,
+            kept: Kept::default(),
         }
     }
 
@@ -73,7 +81,7 @@ impl Expected {
     /// The same, asking `kept` for the other readings' renders when they are first needed, and rendering
     /// them only if it has not all of them. `kept` must give what [`Expected::readings`] would render.
     pub fn with_kept_readings(self, kept: Arc<KeptReadings>) -> Self {
-        Expected { kept_readings: Some(Kept(kept)), ..self }
+        Expected { kept: Kept { readings: Some(kept), ..self.kept.clone() }, ..self }
     }
 
     /// The other readings' renders, if they have been made (rendered or given).
@@ -81,30 +89,34 @@ impl Expected {
         self.others.get().map(Vec::as_slice)
     }
 
-    /// The same, with the conditioning estimate of the frame under tolerance `max_abs` already known
-    /// (read from a cache).
-    pub fn with_conditioning(self, max_abs: f32, conditioning: Conditioning) -> Self {
-        self.conditioning.lock().unwrap_or_else(|p| p.into_inner()).push((max_abs.to_bits(), conditioning));
-        self
+    /// The same, asking `kept` for a conditioning estimate before computing it.
+    pub fn with_kept_conditioning(self, kept: Arc<KeptConditioning>) -> Self {
+        Expected { kept: Kept { conditioning: Some(kept), ..self.kept.clone() }, ..self }
     }
 
-    /// `reference::conditioning_in(frame, max_abs, reflection)` of this expectation's frame, computed on
-    /// the first call for each tolerance ([`crate::conditioning`]) and kept.
+    /// `reference::conditioning_in(frame, max_abs, reflection)` of this expectation's frame: on the
+    /// first call for each tolerance, given by the source [`Expected::with_kept_conditioning`] named or
+    /// computed ([`crate::conditioning`]), and kept.
     pub fn conditioning(&self, frame: &Frame, max_abs: f32) -> Conditioning {
         let bits = max_abs.to_bits();
-        if let Some((_, c)) = self.conditioning.lock().unwrap_or_else(|p| p.into_inner()).iter().find(|k| k.0 == bits)
-        {
-            return c.clone();
+        let known = |m: &Mutex<Vec<(u32, Conditioning, bool)>>| {
+            m.lock().unwrap_or_else(|p| p.into_inner()).iter().find(|k| k.0 == bits).map(|k| k.1.clone())
+        };
+        if let Some(c) = known(&self.conditioning) {
+            return c;
         }
-        let c = crate::conditioning(frame, max_abs, self.options.reflection);
-        self.conditioning.lock().unwrap_or_else(|p| p.into_inner()).push((bits, c.clone()));
+        let (c, computed) = match self.kept.conditioning.as_ref().and_then(|k| k(max_abs)) {
+            Some(c) => (c, false),
+            None => (crate::conditioning(frame, max_abs, self.options.reflection), true),
+        };
+        self.conditioning.lock().unwrap_or_else(|p| p.into_inner()).push((bits, c.clone(), computed));
         c
     }
 
-    /// The conditioning estimates known so far, with their tolerances.
-    pub fn conditioning_known(&self) -> Vec<(f32, Conditioning)> {
+    /// The conditioning estimates computed here (not given by a kept source), with their tolerances.
+    pub fn conditioning_computed(&self) -> Vec<(f32, Conditioning)> {
         let known = self.conditioning.lock().unwrap_or_else(|p| p.into_inner());
-        known.iter().map(|(bits, c)| (f32::from_bits(*bits), c.clone())).collect()
+        known.iter().filter(|k| k.2).map(|(bits, c, _)| (f32::from_bits(*bits), c.clone())).collect()
     }
 
     /// The same, also held to `golden`.
@@ -122,7 +134,7 @@ impl Expected {
     /// render is left out, since the default reading rendered and it is the one reported.
     pub fn readings<'a>(&'a self, frame: &Frame) -> impl Iterator<Item = (PhongNormal, &'a Render)> {
         let others = self.others.get_or_init(|| {
-            if let Some(kept) = self.kept_readings.as_ref().and_then(|k| (k.0)()) {
+            if let Some(kept) = self.kept.readings.as_ref().and_then(|k| k()) {
                 return kept;
             }
             reference::readings(self.model())

@@ -111,7 +111,8 @@ pub fn clear(root: &Path) -> std::io::Result<u64> {
         }
         for e in std::fs::read_dir(build.path())?.flatten() {
             let name = e.file_name().to_string_lossy().into_owned();
-            let ours = name.ends_with(".scf") || (name.starts_with('.') && name.contains(".scf.") && name.ends_with(".tmp"));
+            let ours =
+                name.ends_with(".scf") || (name.starts_with('.') && name.contains(".scf.") && name.ends_with(".tmp"));
             if ours && e.file_type().is_ok_and(|t| t.is_file()) {
                 std::fs::remove_file(e.path())?;
                 removed += 1;
@@ -142,7 +143,9 @@ pub fn path(dir: &Path, adapter: &str, source: &str, frame_hash: &str, label: &s
 fn checksum(bytes: &[u8]) -> u64 {
     let step = |h: u64, w: u64| (h ^ w).wrapping_mul(0x0100_0000_01b3);
     let mut words = bytes.chunks_exact(8);
-    let mut h = words.by_ref().fold(0xcbf2_9ce4_8422_2325, |h, w| step(h, u64::from_le_bytes(w.try_into().unwrap_or_default())));
+    let mut h = words
+        .by_ref()
+        .fold(0xcbf2_9ce4_8422_2325, |h, w| step(h, u64::from_le_bytes(w.try_into().unwrap_or_default())));
     let mut tail = [0u8; 8];
     tail[..words.remainder().len()].copy_from_slice(words.remainder());
     h = step(h, u64::from_le_bytes(tail));

@@ -216,7 +216,9 @@ pub fn diagnose(
     // cached across a batch; `None` if a scene does not render.
     let entry = |source: &str, id: &str, k: usize| {
         let scene = &input.scenes[failing[k]].name;
-        input.cache.map(|dir| mistake_entry(dir, &adapter, source, &frame_hashes[k], id, scene, input.model, reflection))
+        input
+            .cache
+            .map(|dir| mistake_entry(dir, &adapter, source, &frame_hashes[k], id, scene, input.model, reflection))
     };
     let render_failing = |source: &str, id: &str| -> Option<Vec<Image>> {
         let label = mistake_label(answer_path, id);

@@ -13,7 +13,6 @@ use serde::{Deserialize, Serialize};
 use super::hint::{diagnose, HintInput};
 use super::rubric::Rubric;
 use super::scenes::{load_scenes, References, SceneSource};
-use super::view::scene_result;
 use crate::Lang;
 use outcome::{Hint, Problem, SceneImages, SceneResult, Skipped, Text};
 
@@ -177,7 +176,9 @@ pub fn run(job: &Job, emit: &mut dyn FnMut(Event)) {
             return;
         }
     };
-    if let Err(what) = render_and_judge(job, &validated, translated.as_ref(), emit) {
+    // The device opens (~45 ms on lavapipe) while the scenes load and the first references are made.
+    let mut opening = super::pipeline::Opening::start(job.adapter.clone());
+    if let Err(what) = render_and_judge(job, &validated, translated.as_ref(), &mut opening, emit) {
         emit(Event::ToolError { what });
     }
     emit(Event::Done);
@@ -194,6 +195,7 @@ fn render_and_judge(
     job: &Job,
     validated: &shaders::Validated,
     translated: Option<&glsl::Translated>,
+    opening: &mut super::pipeline::Opening,
     emit: &mut dyn FnMut(Event),
 ) -> Result<(), String> {
     let t0 = Instant::now();
@@ -210,36 +212,14 @@ fn render_and_judge(
     }
     emit(Event::Plan { scenes: scenes.iter().map(|s| (s.name.clone(), s.description.clone())).collect() });
     trace("scenes loaded", t0);
-    let adapter = pick_adapter(job.adapter.as_deref())?;
-    trace("adapters listed", t0);
-    let gpu = gpu::Gpu::open(&adapter).map_err(|e| e.to_string())?;
-    trace("device open", t0);
-    emit(Event::Adapter { name: gpu.adapter().to_string() });
-    let tolerance = judge::tolerance_for(gpu.format());
     let models: Vec<ShadingModel> = match expect {
         Some(m) => vec![m],
         None => ShadingModel::ALL.to_vec(),
     };
-    let mut references = References::new(job.cache.clone(), job.reflection, tolerance.max_abs);
-    let mut images: Vec<Image> = Vec::with_capacity(scenes.len());
-    let mut per_model: Vec<Vec<SceneResult>> = vec![Vec::new(); models.len()];
-    for (index, s) in scenes.iter().enumerate() {
-        emit(Event::SceneStart { scene: s.name.clone() });
-        let started = Instant::now();
-        let render = gpu.render_validated(&s.frame, validated, None).map_err(|e| e.to_string())?;
-        let mut results = Vec::new();
-        for (k, &m) in models.iter().enumerate() {
-            let expected = references.expected(&scenes, index, m)?;
-            let points = job.rubric.points(&s.name, m);
-            let mut result = scene_result(s, expected, &render.image, render.format, points, job.lang)?;
-            result.seconds = started.elapsed().as_secs_f64();
-            per_model[k].push(result.clone());
-            results.push(result);
-        }
-        emit(Event::SceneDone { results });
-        trace(&s.name, t0);
-        images.push(render.image);
-    }
+    let references = References::new(job.cache.clone(), job.reflection);
+    let super::pipeline::Rendered { gpu, images, mut per_model, mut references } =
+        super::pipeline::render_and_judge_scenes(job, &scenes, &models, opening, validated, references, emit, t0)?;
+    let tolerance = judge::tolerance_for(gpu.format());
     // The model judged: the one asked for, else the one with more scenes passed (then the smaller error).
     let k = (0..models.len())
         .max_by(|&a, &b| {

@@ -50,7 +50,10 @@ fn cgroup_headroom(self_cgroup: &str, read: &dyn Fn(&str) -> Option<String>) -> 
             (number(read(&format!("{dir}/memory.max"))), number(read(&format!("{dir}/memory.current"))))
         } else if controllers.split(',').any(|c| c == "memory") {
             let dir = format!("/sys/fs/cgroup/memory{path}");
-            (number(read(&format!("{dir}/memory.limit_in_bytes"))), number(read(&format!("{dir}/memory.usage_in_bytes"))))
+            (
+                number(read(&format!("{dir}/memory.limit_in_bytes"))),
+                number(read(&format!("{dir}/memory.usage_in_bytes"))),
+            )
         } else {
             continue;
         };

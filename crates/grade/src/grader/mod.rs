@@ -13,6 +13,7 @@ mod hint;
 mod job;
 mod jobs;
 mod pairs;
+mod pipeline;
 mod read_glsl;
 mod rubric;
 pub mod sandbox;

@@ -1,7 +1,7 @@
 //! The scenes a submission is graded on, and their reference renders (computed once per scene and
 //! model, on first use, and shared by every comparison and hint of the job).
 
-use std::collections::{HashMap, HashSet};
+use std::collections::HashMap;
 use std::path::PathBuf;
 
 use reference::{PhongNormal, Render};
@@ -56,17 +56,15 @@ pub struct References {
     cache: Option<std::path::PathBuf>,
     /// The reflection model of every reference (the assignment's).
     reflection: ReflectionModel,
-    /// The tolerance the images are judged under, whose conditioning estimate the cache holds.
-    max_abs: f32,
-    /// The expectations whose conditioning estimate was read from the cache.
-    read_back: HashSet<(usize, ShadingModel)>,
+    /// Each scene's frame hash, by name.
+    hashes: std::sync::Mutex<HashMap<String, String>>,
 }
 
 impl References {
-    /// References in reflection model `reflection`, for images judged under tolerance `max_abs`, with
-    /// the conditioning estimates kept in the cache folder `dir` (`None`: computed in this process only).
-    pub fn new(dir: Option<std::path::PathBuf>, reflection: ReflectionModel, max_abs: f32) -> Self {
-        References { renders: HashMap::new(), cache: dir, reflection, max_abs, read_back: HashSet::new() }
+    /// References in reflection model `reflection`, kept in the cache folder `dir` with their other
+    /// readings and conditioning estimates (`None`: computed in this process only).
+    pub fn new(dir: Option<std::path::PathBuf>, reflection: ReflectionModel) -> Self {
+        References { cache: dir, reflection, ..References::default() }
     }
 
     /// The reflection model the references are rendered in.
@@ -84,23 +82,22 @@ impl References {
         self.renders.get(&(index, model)).map(|e| &e.reference)
     }
 
-    /// The cache entry of the conditioning estimate of `scene` under this tolerance and reflection
-    /// model (the estimate does not depend on the shading model).
-    fn conditioning_entry(&self, scene: &GradeScene) -> Option<std::path::PathBuf> {
-        let name = format!("conditioning.{}.{}.{:08x}", scene.name, self.reflection, self.max_abs.to_bits());
-        self.entry(scene, &name)
-    }
-
     /// The cache entry of the CPU render of `scene` with `model` in `reading` (the reference itself in
     /// the project's reading).
-    fn render_entry(&self, scene: &GradeScene, model: ShadingModel, reading: PhongNormal) -> Option<std::path::PathBuf> {
+    fn render_entry(
+        &self,
+        scene: &GradeScene,
+        model: ShadingModel,
+        reading: PhongNormal,
+    ) -> Option<std::path::PathBuf> {
         let name = format!("reference.{}.{}.{}.{reading:?}", scene.name, model.name(), self.reflection);
-        self.entry(scene, &name)
+        Some(entry(self.cache.as_deref()?, &self.hash(scene), &name))
     }
 
-    fn entry(&self, scene: &GradeScene, name: &str) -> Option<std::path::PathBuf> {
-        let version = format!("reference v{}", reference::VERSION);
-        Some(super::cache::path(self.cache.as_deref()?, &version, "", &scene.frame.content_hash(), name))
+    /// The frame hash of `scene` (a SHA-256 of its buffers: once per scene, not once per entry).
+    fn hash(&self, scene: &GradeScene) -> String {
+        let mut hashes = self.hashes.lock().unwrap_or_else(|p| p.into_inner());
+        hashes.entry(scene.name.clone()).or_insert_with(|| scene.frame.content_hash()).clone()
     }
 
     /// What scene `index` of `scenes` must look like with `model`: the reference read from the cache,
@@ -147,10 +144,11 @@ impl References {
                     Some(all)
                 }));
             }
-            let kept = self.conditioning_entry(s).and_then(|p| super::cache::load_conditioning(&p));
-            if let Some(conditioning) = kept {
-                expected = expected.with_conditioning(self.max_abs, conditioning);
-                self.read_back.insert((index, model));
+            if let Some(dir) = self.cache.clone() {
+                let (name, reflection, hash) = (s.name.clone(), self.reflection, self.hash(s));
+                expected = expected.with_kept_conditioning(std::sync::Arc::new(move |max_abs: f32| {
+                    super::cache::load_conditioning(&conditioning_entry(&dir, &hash, &name, reflection, max_abs))
+                }));
             }
             self.renders.insert((index, model), expected);
         }
@@ -160,13 +158,15 @@ impl References {
     /// Keeps in the cache every conditioning estimate and other reading's render made in this process
     /// and not already there (best effort).
     pub fn persist(&self, scenes: &[GradeScene]) {
-        for (&(index, model), expected) in &self.renders {
-            if self.read_back.contains(&(index, model)) {
-                continue;
-            }
-            let computed = expected.conditioning_known().into_iter().find(|(t, _)| t.to_bits() == self.max_abs.to_bits());
-            if let (Some((_, c)), Some(path)) = (computed, self.conditioning_entry(&scenes[index])) {
-                super::cache::store_conditioning(&path, &c);
+        for (&(index, _), expected) in &self.renders {
+            for (max_abs, c) in expected.conditioning_computed() {
+                if let Some(dir) = self.cache.as_deref() {
+                    let s = &scenes[index];
+                    super::cache::store_conditioning(
+                        &conditioning_entry(dir, &self.hash(s), &s.name, self.reflection, max_abs),
+                        &c,
+                    );
+                }
             }
         }
         for (&(index, model), expected) in &self.renders {
@@ -178,4 +178,21 @@ impl References {
             }
         }
     }
+}
+
+/// The cache entry `name` of a frame whose hash is `hash`, computed by this version of the reference.
+fn entry(dir: &std::path::Path, hash: &str, name: &str) -> std::path::PathBuf {
+    super::cache::path(dir, &format!("reference v{}", reference::VERSION), "", hash, name)
+}
+
+/// The cache entry of the conditioning estimate of scene `name` (frame hash `hash`) under tolerance
+/// `max_abs` in `reflection` (the estimate does not depend on the shading model).
+fn conditioning_entry(
+    dir: &std::path::Path,
+    hash: &str,
+    name: &str,
+    reflection: ReflectionModel,
+    max_abs: f32,
+) -> std::path::PathBuf {
+    entry(dir, hash, &format!("conditioning.{name}.{reflection}.{:08x}", max_abs.to_bits()))
 }

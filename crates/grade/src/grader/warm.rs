@@ -40,7 +40,7 @@ pub fn warm(
     let name = gpu.adapter().to_string();
     let tolerance = judge::tolerance_for(gpu.format());
     let mut warmed = Warmed { adapter: name.clone(), ..Warmed::default() };
-    let mut references = References::new(Some(dir.to_path_buf()), reflection, tolerance.max_abs);
+    let mut references = References::new(Some(dir.to_path_buf()), reflection);
     for (index, s) in scenes.iter().enumerate() {
         let hash = s.frame.content_hash();
         for &model in models {
