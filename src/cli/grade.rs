@@ -404,7 +404,7 @@ fn grade_class(args: GradeArgs) -> Result<Exit> {
     // A shard may be empty (more shards than submissions): it still writes its (empty) gradebook, so
     // `merge` of every shard works.
     let entries = grader::batch::shard(found, args.shard);
-    let jobs = args.jobs.unwrap_or_else(|| grader::batch::default_jobs());
+    let jobs = args.jobs.unwrap_or_else(grader::batch::default_jobs);
     // One identity per submission for every file it owns: its images under `images/<id>`, its page
     // under `students/<id>` (`write_gradebook` names the pages with the same function, over the same
     // students in the same order), so two names that sanitise alike never share a folder.

@@ -40,6 +40,10 @@ pub(crate) struct MeasureArgs {
     /// Do not measure the mutation matrix in every reflection model and on a canvas (a few minutes).
     #[arg(long)]
     pub(crate) no_reflections: bool,
+    /// Timed runs of each case of what grading costs (passing, failing, two mistakes, a class of 50, by
+    /// cache state, on every processor and on one); 0: do not time them (a few minutes).
+    #[arg(long, default_value_t = 5)]
+    pub(crate) speed_runs: usize,
     /// Do not grade every pair of known mistakes for the hint's figures (several minutes).
     #[arg(long)]
     pub(crate) no_pairs: bool,
@@ -150,6 +154,9 @@ pub(crate) fn measure(args: MeasureArgs) -> Result<Exit> {
             }
         }
     }
+    if args.speed_runs > 0 {
+        report.speed = Some(speed(args.speed_runs)?);
+    }
     for path in measure::write(&report, &args.out, font)? {
         println!("wrote {}", path.display());
     }
@@ -191,4 +198,38 @@ pub(crate) fn measure(args: MeasureArgs) -> Result<Exit> {
         println!("the quick subset changed: rebuild (cargo build --release) so that `grade --quick` uses it");
     }
     Ok(Exit::Passed)
+}
+
+/// The cases of what grading costs, timed with this binary: run from the repository's root.
+fn speed(runs: usize) -> Result<measure::speed::SpeedStudy> {
+    let exe = std::env::current_exe()?;
+    let work = PathBuf::from("target/shadecheck/measure/speed");
+    let examples = std::path::Path::new("examples/submissions");
+    let class_dir = work.join("class-50");
+    let class = measure::speed::write_class(examples, &class_dir, 50)?;
+    let single = |case: &str, example: &str| measure::speed::SpeedCase {
+        case: case.into(),
+        args: vec![format!("examples/submissions/{example}/phong.wgsl"), "--expect".into(), "phong".into()],
+    };
+    let report = work.join("class-50-report");
+    let cases = [
+        single("passing (correct-phong)", "correct-phong"),
+        single("failing, with its hint (blinn-half-vector)", "blinn-half-vector"),
+        single(
+            "two mistakes, with the hint (ambient-missing-and-specular-unguarded)",
+            "ambient-missing-and-specular-unguarded",
+        ),
+        measure::speed::SpeedCase {
+            case: "a class of 50, half failing, with --report".into(),
+            args: vec![
+                class_dir.display().to_string(),
+                "--expect".into(),
+                "phong".into(),
+                "--report".into(),
+                report.display().to_string(),
+            ],
+        },
+    ];
+    let progress = |line: &str| eprintln!("measure: speed: {line}");
+    Ok(measure::speed::measure(&exe, &cases, runs, &work, class, &progress)?)
 }

@@ -14,11 +14,18 @@ pub fn repo(path: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(path).display().to_string()
 }
 
-/// The `shadecheck` binary under test, with `LC_ALL=C` (the assertions read English).
+/// The `shadecheck` binary under test, with `LC_ALL=C` (the assertions read English) and the tests'
+/// own cache folder ([`cache_dir`]).
 pub fn command() -> Command {
     let mut command = Command::new(env!("CARGO_BIN_EXE_shadecheck"));
-    command.env("LC_ALL", "C");
+    command.env("LC_ALL", "C").env("SHADECHECK_CACHE_DIR", cache_dir());
     command
+}
+
+/// Where the binary under test keeps its cache: inside `target/`, never the user's home. Every test
+/// sharing it exercises the cache both ways, since whichever runs first fills it.
+pub fn cache_dir() -> PathBuf {
+    root().join("target").join("shadecheck").join("test-cache")
 }
 
 /// `shadecheck ARGS…` run to completion.

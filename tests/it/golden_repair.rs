@@ -8,6 +8,7 @@ use std::process::{Command, Output};
 /// The binary, with the environment that decides whether bless may write cleared.
 fn shadecheck(args: &[&Path], cwd: &Path) -> Command {
     let mut command = Command::new(env!("CARGO_BIN_EXE_shadecheck"));
+    command.env("SHADECHECK_CACHE_DIR", crate::common::cache_dir());
     command.args(args).current_dir(cwd).env_remove("CI").env_remove("UPDATE_GOLDEN");
     command
 }

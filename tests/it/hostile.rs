@@ -14,6 +14,7 @@ fn corpus(name: &str) -> PathBuf {
 fn grade(file: &Path) -> (Option<i32>, String) {
     let cwd = testkit::scratch(&format!("hostile-{}", file.file_name().unwrap_or_default().to_string_lossy()));
     let out = Command::new(env!("CARGO_BIN_EXE_shadecheck"))
+        .env("SHADECHECK_CACHE_DIR", crate::common::cache_dir())
         .args(["grade", file.to_str().unwrap(), "--expect", "phong"])
         .env("LC_ALL", "C")
         .current_dir(&cwd)
@@ -116,6 +117,7 @@ fn a_class_of_every_hostile_submission_is_graded_row_by_row() {
     std::fs::write(class.join("zz-correct.wgsl"), shaders::PHONG_WGSL).unwrap();
     let out = dir.join("grades");
     let run = Command::new(env!("CARGO_BIN_EXE_shadecheck"))
+        .env("SHADECHECK_CACHE_DIR", crate::common::cache_dir())
         .args(["grade", class.to_str().unwrap(), "--expect", "phong", "--scene", "directional-one", "--report"])
         .arg(&out)
         .output()

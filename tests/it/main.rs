@@ -5,6 +5,7 @@
 mod adversarial_gpu;
 mod architecture;
 mod assignment;
+mod cache;
 mod catalog_traps;
 mod cli;
 mod common;

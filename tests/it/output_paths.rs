@@ -9,6 +9,7 @@ use std::time::{Duration, Instant};
 /// Runs the binary, killing it after `limit` (a FIFO opened for writing would block forever).
 fn shadecheck(args: &[&Path], limit: Duration) -> (Option<i32>, String) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_shadecheck"))
+        .env("SHADECHECK_CACHE_DIR", crate::common::cache_dir())
         .args(args)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())

@@ -40,6 +40,7 @@ fn grade_quick_grades_the_quick_scenes_only() {
     let artifacts = root.join("target/shadecheck/quick-cli");
     let json = std::env::temp_dir().join(format!("shadecheck-quick-{}.json", std::process::id()));
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_shadecheck"))
+        .env("SHADECHECK_CACHE_DIR", crate::common::cache_dir())
         .args(["grade", "examples/submissions/correct-phong/phong.wgsl", "--expect", "phong", "--quick", "--json"])
         .arg(&json)
         .arg("--artifacts")
@@ -53,6 +54,7 @@ fn grade_quick_grades_the_quick_scenes_only() {
     let scenes: Vec<&str> = graded["scenes"].as_array().unwrap().iter().map(|s| s["scene"].as_str().unwrap()).collect();
     assert_eq!(scenes, grade::quick::scenes());
     let refused = std::process::Command::new(env!("CARGO_BIN_EXE_shadecheck"))
+        .env("SHADECHECK_CACHE_DIR", crate::common::cache_dir())
         .args(["grade", "examples/submissions/correct-phong/phong.wgsl", "--quick", "--scene", "torus"])
         .current_dir(&root)
         .output()

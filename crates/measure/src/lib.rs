@@ -14,11 +14,13 @@ pub mod machine;
 mod markdown;
 mod markdown_assignments;
 mod markdown_skips;
+mod markdown_speed;
 pub mod matrix;
 pub mod pairs;
 pub mod plot;
 pub mod reflections;
 pub mod skips;
+pub mod speed;
 pub mod sweep;
 pub mod timing;
 pub mod variant;
@@ -67,6 +69,9 @@ pub struct Measurement {
     /// The hints of every compatible pair of known mistakes.
     #[serde(default)]
     pub pairs: Option<PairStudy>,
+    /// What grading costs, whole process, by cache state and processors ([`speed`]).
+    #[serde(default)]
+    pub speed: Option<speed::SpeedStudy>,
 }
 
 impl Measurement {
@@ -86,6 +91,7 @@ impl Measurement {
             skip_repeats: 0,
             clamping: None,
             pairs: None,
+            speed: None,
         }
     }
 

@@ -488,6 +488,7 @@ pub fn markdown(report: &Measurement, plot: &str) -> String {
         }
         let _ = writeln!(w);
     }
+    w.push_str(&crate::markdown_speed::section(report.speed.as_ref()));
     crate::markdown_skips::section(w, report);
     out
 }

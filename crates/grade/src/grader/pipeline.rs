@@ -124,7 +124,7 @@ pub fn render_and_judge_scenes(
             for (k, r) in results.iter().enumerate() {
                 per_model[k].push(r.clone());
             }
-            trace(&results.first().map_or("", |r| r.scene.as_str()).to_string(), t0);
+            trace(results.first().map_or("", |r| r.scene.as_str()), t0);
             emit(Event::SceneDone { results });
             images.push(image);
             Ok(())

@@ -131,17 +131,18 @@ impl References {
             if !others.is_empty() {
                 expected = expected.with_kept_readings(std::sync::Arc::new(move || {
                     let mut all = Vec::with_capacity(others.len());
+                    let mut whole = true;
                     for (reading, path) in &others {
                         match super::cache::load_render(path) {
                             Some(render) => all.push((*reading, render)),
                             None => {
                                 // A damaged entry goes, so `persist` writes it again.
                                 let _ = std::fs::remove_file(path);
-                                return None;
+                                whole = false;
                             }
                         }
                     }
-                    Some(all)
+                    whole.then_some(all)
                 }));
             }
             if let Some(dir) = self.cache.clone() {
