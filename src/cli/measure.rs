@@ -206,7 +206,9 @@ fn speed(runs: usize) -> Result<measure::speed::SpeedStudy> {
     let work = PathBuf::from("target/shadecheck/measure/speed");
     let examples = std::path::Path::new("examples/submissions");
     let class_dir = work.join("class-50");
-    let class = measure::speed::write_class(examples, &class_dir, 50)?;
+    let phong = |m: &&grade::mistakes::Mistake| m.applies_in(scene::ShadingModel::Phong, scene::ReflectionModel::Phong);
+    let mistakes: Vec<&str> = grade::mistakes::KNOWN.iter().filter(phong).map(|m| m.id).collect();
+    let class = measure::speed::write_class(examples, &class_dir, 50, &mistakes)?;
     let single = |case: &str, example: &str| measure::speed::SpeedCase {
         case: case.into(),
         args: vec![format!("examples/submissions/{example}/phong.wgsl"), "--expect".into(), "phong".into()],

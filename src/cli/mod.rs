@@ -194,7 +194,11 @@ enum Command {
     Cache(cache::CacheCommand),
     /// The sandboxed worker `grade` starts for each submission (reads a job on stdin).
     #[command(name = "__grade-worker", hide = true)]
-    GradeWorker,
+    GradeWorker {
+        /// Grade one job after another, one JSON line each, until the input ends (a class's worker).
+        #[arg(long = "many")]
+        many: bool,
+    },
     /// List the adapters wgpu sees (after WGPU_BACKEND / WGPU_ADAPTER_NAME filtering).
     Adapters,
 }
@@ -234,8 +238,13 @@ pub fn run(args: Args) -> Result<Exit> {
             }
             Ok(Exit::Passed)
         }
-        Command::GradeWorker => {
-            ::grade::grader::sandbox::serve(std::io::stdin().lock(), std::io::stdout().lock())?;
+        Command::GradeWorker { many } => {
+            let (input, output) = (std::io::stdin().lock(), std::io::stdout().lock());
+            if many {
+                ::grade::grader::pool::serve_many(input, output)?;
+            } else {
+                ::grade::grader::sandbox::serve(input, output)?;
+            }
             Ok(Exit::Passed)
         }
         Command::Cache(command) => cache::run(command),

@@ -75,21 +75,10 @@ pub struct SpeedStudy {
 }
 
 /// The submissions a class of `size` is made of: every other one passes (the model answer), the rest
-/// are the examples' one-mistake Phong submissions in turn.
-fn class_members(examples: &Path, size: usize) -> Result<Vec<(String, PathBuf)>, MeasureError> {
-    let io =
-        |e: std::io::Error| MeasureError::Process { command: examples.display().to_string(), reason: e.to_string() };
-    let mut mistakes: Vec<PathBuf> = std::fs::read_dir(examples)
-        .map_err(io)?
-        .flatten()
-        .map(|e| e.path().join("phong.wgsl"))
-        .filter(|p| p.is_file())
-        .filter(|p| {
-            let name = p.parent().and_then(|d| d.file_name()).map(|n| n.to_string_lossy().into_owned());
-            name.is_some_and(|n| !n.starts_with("correct-") && !n.contains("-and-") && n != "nan-output")
-        })
-        .collect();
-    mistakes.sort();
+/// are the examples of `mistakes` (each folder's `phong.wgsl`, where there is one) in turn.
+fn class_members(examples: &Path, size: usize, mistakes: &[&str]) -> Result<Vec<(String, PathBuf)>, MeasureError> {
+    let mistakes: Vec<PathBuf> =
+        mistakes.iter().map(|m| examples.join(m).join("phong.wgsl")).filter(|p| p.is_file()).collect();
     let correct = examples.join("correct-phong").join("phong.wgsl");
     if mistakes.is_empty() || !correct.is_file() {
         return Err(MeasureError::Process {
@@ -105,9 +94,10 @@ fn class_members(examples: &Path, size: usize) -> Result<Vec<(String, PathBuf)>,
         .collect())
 }
 
-/// Writes a class of `size` into `dir` (one `.wgsl` per student), replacing what was there.
-pub fn write_class(examples: &Path, dir: &Path, size: usize) -> Result<String, MeasureError> {
-    let members = class_members(examples, size)?;
+/// Writes a class of `size` into `dir` (one `.wgsl` per student, see `class_members`), replacing what
+/// was there; returns its makeup in words.
+pub fn write_class(examples: &Path, dir: &Path, size: usize, mistakes: &[&str]) -> Result<String, MeasureError> {
+    let members = class_members(examples, size, mistakes)?;
     let io = |e: std::io::Error| MeasureError::Process { command: dir.display().to_string(), reason: e.to_string() };
     let _ = std::fs::remove_dir_all(dir);
     std::fs::create_dir_all(dir).map_err(io)?;
@@ -116,8 +106,8 @@ pub fn write_class(examples: &Path, dir: &Path, size: usize) -> Result<String, M
     }
     let failing = members.iter().filter(|(_, f)| !f.starts_with(examples.join("correct-phong"))).count();
     Ok(format!(
-        "{size} submissions: {} copies of examples/submissions/correct-phong, {failing} of the one-mistake Phong \
-         examples in turn",
+        "{size} submissions: {} copies of examples/submissions/correct-phong, {failing} of the examples of the \
+         known mistakes that can be made in a Phong assignment, in turn",
         size - failing
     ))
 }

@@ -15,7 +15,7 @@ use outcome::{Graded, Problem, Stage, Text};
 
 use super::assemble::{assemble, Ending, Header};
 use super::job::Event;
-use super::{grade_file, GradeOptions};
+use super::GradeOptions;
 
 pub use super::jobs::{default_jobs, WORKER_RESIDENT_BYTES};
 
@@ -243,20 +243,32 @@ pub fn grade_all(
     let results: Mutex<Vec<Option<Graded>>> = Mutex::new(vec![None; entries.len()]);
     std::thread::scope(|scope| {
         for _ in 0..jobs.max(1).min(entries.len().max(1)) {
-            scope.spawn(|| loop {
-                let k = next.fetch_add(1, Ordering::SeqCst);
-                let Some(entry) = entries.get(k) else { break };
-                let graded = grade_entry(entry, options, images_for(k, entry));
-                let n = done.fetch_add(1, Ordering::SeqCst) + 1;
-                progress(n, entries.len(), &graded);
-                results.lock().unwrap_or_else(|p| p.into_inner())[k] = Some(graded);
+            scope.spawn(|| {
+                // One long-lived worker per thread: its device and what it read stay warm.
+                let mut worker = match &options.isolation {
+                    super::Isolation::Worker { exe, limits } => Some(super::pool::Worker::new(exe, limits)),
+                    super::Isolation::InProcess => None,
+                };
+                loop {
+                    let k = next.fetch_add(1, Ordering::SeqCst);
+                    let Some(entry) = entries.get(k) else { break };
+                    let graded = grade_entry(entry, options, images_for(k, entry), worker.as_mut());
+                    let n = done.fetch_add(1, Ordering::SeqCst) + 1;
+                    progress(n, entries.len(), &graded);
+                    results.lock().unwrap_or_else(|p| p.into_inner())[k] = Some(graded);
+                }
             });
         }
     });
     results.into_inner().unwrap_or_else(|p| p.into_inner()).into_iter().flatten().collect()
 }
 
-fn grade_entry(entry: &Entry, options: &GradeOptions, images: Option<PathBuf>) -> Graded {
+fn grade_entry(
+    entry: &Entry,
+    options: &GradeOptions,
+    images: Option<PathBuf>,
+    worker: Option<&mut super::pool::Worker>,
+) -> Graded {
     let started = Instant::now();
     let expect = entry.expect.or(options.expect);
     if let Some(message) = &entry.refused {
@@ -279,7 +291,7 @@ fn grade_entry(entry: &Entry, options: &GradeOptions, images: Option<PathBuf>) -
         return assemble(&header, &events, &Ending::Finished, started.elapsed().as_secs_f64());
     }
     let options = GradeOptions { expect, images, ..options.clone() };
-    grade_file(&entry.path, &entry.student, &options)
+    super::grade_file_in(&entry.path, &entry.student, &options, worker)
 }
 
 #[cfg(test)]

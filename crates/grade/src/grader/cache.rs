@@ -228,12 +228,64 @@ fn decode(payload: &[u8]) -> Option<(Image, Option<Vec<u8>>, Vec<(u32, [f32; 4])
     Some((Image { width, height, pixels }, (with_mask == 1).then(|| mask.to_vec()), alternatives))
 }
 
+/// What a long-lived worker keeps of what it read, by entry: the decoded image or render.
+#[derive(Default)]
+struct Memory {
+    on: bool,
+    bytes: usize,
+    order: std::collections::VecDeque<PathBuf>,
+    images: std::collections::HashMap<PathBuf, Image>,
+    renders: std::collections::HashMap<PathBuf, reference::Render>,
+}
+
+/// At most this much is kept in memory: the catalog's references and readings and the renders of the
+/// mistakes a class's hints compare, most of them.
+const MEMORY_BYTES: usize = 192 << 20;
+
+fn memory() -> std::sync::MutexGuard<'static, Memory> {
+    static MEMORY: std::sync::OnceLock<std::sync::Mutex<Memory>> = std::sync::OnceLock::new();
+    MEMORY.get_or_init(Default::default).lock().unwrap_or_else(|p| p.into_inner())
+}
+
+/// Whether what is read is also kept in this process's memory, so a second read of an entry costs a
+/// copy instead of a decompression: for a worker that grades many submissions
+/// ([`super::pool::serve_many`]). Entries are immutable once written (their name is a hash of
+/// everything they depend on), so a kept copy is never stale.
+pub fn keep_in_memory(on: bool) {
+    let mut m = memory();
+    m.on = on;
+    if !on {
+        *m = Memory::default();
+    }
+}
+
+/// Keeps `bytes` more in memory under `path`, forgetting the oldest entries past [`MEMORY_BYTES`].
+fn remember(m: &mut Memory, path: &Path, bytes: usize) {
+    m.order.push_back(path.to_path_buf());
+    m.bytes += bytes;
+    while m.bytes > MEMORY_BYTES {
+        let Some(old) = m.order.pop_front() else { break };
+        let freed = m.images.remove(&old).map(|i| i.pixels.len() * 16).unwrap_or(0)
+            + m.renders.remove(&old).map(|r| r.image.pixels.len() * 17).unwrap_or(0);
+        m.bytes = m.bytes.saturating_sub(freed);
+    }
+}
+
 /// The image stored at `path`, if it reads back whole.
 pub fn load(path: &Path) -> Option<Image> {
-    match decode(&open(path, Kind::Image)?)? {
-        (image, None, alternatives) if alternatives.is_empty() => Some(image),
-        _ => None,
+    if let Some(image) = memory().images.get(path) {
+        return Some(image.clone());
     }
+    let image = match decode(&open(path, Kind::Image)?)? {
+        (image, None, alternatives) if alternatives.is_empty() => image,
+        _ => return None,
+    };
+    let mut m = memory();
+    if m.on && !m.images.contains_key(path) {
+        remember(&mut m, path, image.pixels.len() * 16);
+        m.images.insert(path.to_path_buf(), image.clone());
+    }
+    Some(image)
 }
 
 /// Stores `image` at `path` (best effort: a cache that cannot be written only costs time).
@@ -243,9 +295,18 @@ pub fn store(path: &Path, image: &Image) {
 
 /// The reference render (image, mask and alternatives) stored at `path`, if it reads back whole.
 pub fn load_render(path: &Path) -> Option<reference::Render> {
+    if let Some(render) = memory().renders.get(path) {
+        return Some(render.clone());
+    }
     let (image, flags, alternatives) = decode(&open(path, Kind::Render)?)?;
     let mask = framebuffer::Mask { width: image.width, height: image.height, flags: flags? };
-    Some(reference::Render { image, mask, stats: Default::default(), alternatives })
+    let render = reference::Render { image, mask, stats: Default::default(), alternatives };
+    let mut m = memory();
+    if m.on && !m.renders.contains_key(path) {
+        remember(&mut m, path, render.image.pixels.len() * 17);
+        m.renders.insert(path.to_path_buf(), render.clone());
+    }
+    Some(render)
 }
 
 /// Stores a reference render at `path` (best effort, like [`store`]): one file, so a reader finds the

@@ -14,6 +14,7 @@ mod job;
 mod jobs;
 mod pairs;
 mod pipeline;
+pub mod pool;
 mod read_glsl;
 mod rubric;
 pub mod sandbox;
@@ -114,6 +115,12 @@ impl GradeOptions {
 
 /// Grades the file at `path` as `student`.
 pub fn grade_file(path: &Path, student: &str, options: &GradeOptions) -> Graded {
+    grade_file_in(path, student, options, None)
+}
+
+/// [`grade_file`], in the long-lived `worker` when there is one and `options` isolate the submission
+/// in a worker (a class: [`batch::grade_all`]).
+pub fn grade_file_in(path: &Path, student: &str, options: &GradeOptions, worker: Option<&mut pool::Worker>) -> Graded {
     let started = Instant::now();
     let header = Header {
         student: student.to_string(),
@@ -143,7 +150,7 @@ pub fn grade_file(path: &Path, student: &str, options: &GradeOptions) -> Graded 
             return assemble(&header, &events, &Ending::Finished, started.elapsed().as_secs_f64());
         }
     };
-    grade_source(&header, submission, options, started)
+    grade_source_in(&header, submission, options, started, worker)
 }
 
 /// The scene names of `source`, from the file names alone (nothing is loaded).
@@ -204,6 +211,16 @@ pub fn max_score(options: &GradeOptions) -> f64 {
 
 /// Grades a submission already read.
 pub fn grade_source(header: &Header, submission: Submission, options: &GradeOptions, started: Instant) -> Graded {
+    grade_source_in(header, submission, options, started, None)
+}
+
+fn grade_source_in(
+    header: &Header,
+    submission: Submission,
+    options: &GradeOptions,
+    started: Instant,
+    mut worker: Option<&mut pool::Worker>,
+) -> Graded {
     let job = Job {
         file: submission.file,
         source: submission.source,
@@ -225,12 +242,17 @@ pub fn grade_source(header: &Header, submission: Submission, options: &GradeOpti
     };
     let (events, ending) = match &options.isolation {
         Isolation::Worker { exe, limits } => {
-            let (events, ending) = sandbox::run_sandboxed(&job, exe, limits);
+            let mut run = |job: &Job| match worker.as_deref_mut() {
+                Some(w) => w.run(job),
+                None => sandbox::run_sandboxed(job, exe, limits),
+            };
+            let (events, ending) = run(&job);
             let no_adapter =
                 events.iter().any(|e| matches!(e, Event::ToolError { what } if what.starts_with(job::NO_ADAPTER)));
             if no_adapter && job.backends.is_some() {
-                // The Vulkan loader is there but no Vulkan adapter is: list every backend.
-                sandbox::run_sandboxed(&Job { backends: None, ..job }, exe, limits)
+                // The Vulkan loader is there but no Vulkan adapter is: list every backend (in a fresh
+                // worker: one that reported a tool error retires).
+                run(&Job { backends: None, ..job })
             } else {
                 (events, ending)
             }

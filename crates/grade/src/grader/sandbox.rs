@@ -140,8 +140,14 @@ pub fn run_sandboxed(job: &Job, exe: &PathBuf, limits: &Limits) -> (Vec<Event>, 
 /// Puts `command`'s process under `limits`: its address space, no core dumps, a CPU-time bound of its
 /// own, and death with its parent.
 fn confine(command: &mut Command, limits: &Limits) {
+    confine_for(command, limits, 1);
+}
+
+/// [`confine`] for a process that grades up to `jobs` submissions: its CPU-time bound is theirs
+/// together.
+pub(crate) fn confine_for(command: &mut Command, limits: &Limits, jobs: usize) {
     let memory = limits.memory_bytes;
-    let cpu_seconds = cpu_limit(limits.wall);
+    let cpu_seconds = cpu_limit(limits.wall).saturating_mul(jobs.max(1) as libc::rlim_t);
     // SAFETY: only async-signal-safe calls (setrlimit, prctl) between fork and exec.
     unsafe {
         use std::os::unix::process::CommandExt;
@@ -215,7 +221,7 @@ fn cpu_limit(wall: Duration) -> libc::rlim_t {
 }
 
 /// Why a worker stopped without finishing, in words.
-fn died(status: Option<std::process::ExitStatus>, stderr: &str) -> String {
+pub(crate) fn died(status: Option<std::process::ExitStatus>, stderr: &str) -> String {
     use std::os::unix::process::ExitStatusExt;
     let last = stderr
         .lines()
