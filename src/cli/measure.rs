@@ -212,6 +212,7 @@ fn speed(runs: usize) -> Result<measure::speed::SpeedStudy> {
     let single = |case: &str, example: &str| measure::speed::SpeedCase {
         case: case.into(),
         args: vec![format!("examples/submissions/{example}/phong.wgsl"), "--expect".into(), "phong".into()],
+        max_runs: None,
     };
     let report = work.join("class-50-report");
     let cases = [
@@ -230,6 +231,7 @@ fn speed(runs: usize) -> Result<measure::speed::SpeedStudy> {
                 "--report".into(),
                 report.display().to_string(),
             ],
+            max_runs: Some(3),
         },
     ];
     let progress = |line: &str| eprintln!("measure: speed: {line}");

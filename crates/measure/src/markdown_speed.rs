@@ -13,12 +13,14 @@ pub fn section(study: Option<&SpeedStudy>) -> String {
         w,
         "Process start to exit of `shadecheck grade`, as a student, a course platform or an instructor runs it \
          (release build, the default adapter, the worker sandbox, hints on, no images unless `--report`): the \
-         median of the runs after one untimed run, with the fastest and the slowest. The cache holds what does \
+         median of {} runs (the class: {}) after one untimed run, with the fastest and the slowest. The cache holds what does \
          not depend on the submission — the references and their other readings, the conditioning estimates, \
          the known mistakes' renders (`shadecheck cache`): *warm* is every run after a build's first, *empty* a \
          build's first run or a fresh container (`shadecheck cache warm` fills it ahead, for a grader image), \
          *off* is `--no-cache`. The class: {}, graded with `--report` (its pages and each student's worst \
          failures' images).\n",
+        study.rows.iter().filter(|r| !r.case.contains("class")).map(|r| r.runs).max().unwrap_or(0),
+        study.rows.iter().filter(|r| r.case.contains("class")).map(|r| r.runs).max().unwrap_or(0),
         study.class
     );
     for one_core in [false, true] {

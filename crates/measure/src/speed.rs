@@ -44,6 +44,8 @@ pub struct SpeedCase {
     pub case: String,
     /// The arguments after `grade`, relative to the working directory.
     pub args: Vec<String>,
+    /// At most this many timed runs (a class takes seconds a run, many times over).
+    pub max_runs: Option<usize>,
 }
 
 /// One case timed one way.
@@ -200,6 +202,7 @@ pub fn measure(
         }
         for case in cases {
             for state in CacheState::ALL {
+                let runs = case.max_runs.map_or(runs, |most| runs.min(most));
                 let row = time_one(exe, case, state, one_core, runs, &cache)?;
                 progress(&format!(
                     "{} cache {}{}: {:.3} s",

@@ -1,9 +1,12 @@
 //! How many submissions of a class to grade at once: from the processors and the memory this process
 //! may actually use — a container's CPU quota and memory limit, not the host's.
 
-/// What one grading worker holds resident at its peak (a lavapipe device, the catalog's references
-/// and a submission's images; ~0.3 GiB measured on 256² scenes), with room to spare.
-pub const WORKER_RESIDENT_BYTES: u64 = 512 << 20;
+/// What one grading worker holds resident at its peak, with room to spare: a class's long-lived
+/// worker (a lavapipe device, what it keeps of the cache, each thread's malloc arena at its peak)
+/// reached 0.77–0.87 GiB over a class of 50 on 256² scenes, one submission's worker 0.3 GiB.
+/// Returning the freed memory after each submission (`malloc_trim`) held it near 0.6 GiB but cost 11 %
+/// of the class's time.
+pub const WORKER_RESIDENT_BYTES: u64 = 1 << 30;
 
 /// The default `--jobs`: one more worker than the processors this process may run on (each spends part
 /// of its time starting up and waiting on readbacks), and no more than the memory available holds.
