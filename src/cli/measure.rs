@@ -203,7 +203,8 @@ pub(crate) fn measure(args: MeasureArgs) -> Result<Exit> {
 /// The cases of what grading costs, timed with this binary: run from the repository's root.
 fn speed(runs: usize) -> Result<measure::speed::SpeedStudy> {
     let exe = std::env::current_exe()?;
-    let work = PathBuf::from("target/shadecheck/measure/speed");
+    // Not under `target/shadecheck/measure`: that is the grade timings' artifacts folder, which must be ours.
+    let work = PathBuf::from("target/shadecheck/speed");
     let examples = std::path::Path::new("examples/submissions");
     let class_dir = work.join("class-50");
     let phong = |m: &&grade::mistakes::Mistake| m.applies_in(scene::ShadingModel::Phong, scene::ReflectionModel::Phong);

@@ -118,7 +118,7 @@ pub fn render_and_judge_scenes(
         emit(Event::Adapter { name: gpu.adapter().to_string() });
         let mut images = Vec::with_capacity(scenes.len());
         let mut per_model: Vec<Vec<SceneResult>> = vec![Vec::new(); models.len()];
-        // Emits one judged scene; false once judging has failed.
+        // Emits one judged scene; an error once judging has failed.
         let mut take = |judgement: Judged, emit: &mut dyn FnMut(Event)| -> Result<(), String> {
             let (results, image) = judgement?;
             for (k, r) in results.iter().enumerate() {
@@ -129,13 +129,16 @@ pub fn render_and_judge_scenes(
             images.push(image);
             Ok(())
         };
-        let mut outcome = Ok(());
+        // A judging error stops the taking; a render error only the rendering, so every scene judged
+        // before it is still reported, as it was when the two ran one after the other.
+        let mut judging = Ok(());
+        let mut rendering: Result<(), (String, String)> = Ok(());
         for (index, scene) in scenes.iter().enumerate() {
             // The judgements that came in while the last scene rendered, then this scene's start.
             while let Ok(j) = judged.try_recv() {
-                outcome = outcome.and_then(|()| take(j, emit));
+                judging = judging.and_then(|()| take(j, emit));
             }
-            if outcome.is_err() {
+            if judging.is_err() {
                 break;
             }
             emit(Event::SceneStart { scene: scene.name.clone() });
@@ -143,7 +146,7 @@ pub fn render_and_judge_scenes(
             let render = match gpu.render_validated(&scene.frame, validated, None) {
                 Ok(r) => r,
                 Err(e) => {
-                    outcome = Err(e.to_string());
+                    rendering = Err((scene.name.clone(), e.to_string()));
                     break;
                 }
             };
@@ -154,10 +157,15 @@ pub fn render_and_judge_scenes(
         }
         drop(to_judge);
         for j in judged.iter() {
-            outcome = outcome.and_then(|()| take(j, emit));
+            judging = judging.and_then(|()| take(j, emit));
         }
         let references = judge.join().map_err(|_| "the thread judging the scenes stopped".to_string())?;
-        outcome?;
+        if let Err((scene, what)) = rendering {
+            // The scene that failed is the one in progress when the error is reported.
+            emit(Event::SceneStart { scene });
+            return Err(what);
+        }
+        judging?;
         if images.len() != scenes.len() {
             return Err("the thread judging the scenes stopped".into());
         }
