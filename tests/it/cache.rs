@@ -15,19 +15,7 @@ fn scratch(name: &str) -> PathBuf {
 
 /// `graded` as JSON without its timings, which are all that may differ between two gradings.
 fn untimed(graded: &grade::Graded) -> serde_json::Value {
-    fn strip(v: &mut serde_json::Value) {
-        match v {
-            serde_json::Value::Object(map) => {
-                map.remove("seconds");
-                map.values_mut().for_each(strip);
-            }
-            serde_json::Value::Array(list) => list.iter_mut().for_each(strip),
-            _ => {}
-        }
-    }
-    let mut v = serde_json::to_value(graded).unwrap();
-    strip(&mut v);
-    v
+    crate::common::json_without(graded, &["seconds"])
 }
 
 fn entries(dir: &Path) -> BTreeSet<String> {

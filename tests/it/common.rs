@@ -65,3 +65,23 @@ pub fn slow_phong() -> String {
         ),
     )
 }
+
+/// `graded` as JSON without the fields named `keys`, at any depth: what may differ between two
+/// gradings of one file (`seconds`; in a class also `student`, `file`, `images`).
+pub fn json_without(graded: &grade::Graded, keys: &[&str]) -> serde_json::Value {
+    fn strip(v: &mut serde_json::Value, keys: &[&str]) {
+        match v {
+            serde_json::Value::Object(map) => {
+                for key in keys {
+                    map.remove(*key);
+                }
+                map.values_mut().for_each(|v| strip(v, keys));
+            }
+            serde_json::Value::Array(list) => list.iter_mut().for_each(|v| strip(v, keys)),
+            _ => {}
+        }
+    }
+    let mut v = serde_json::to_value(graded).expect("a Graded serializes");
+    strip(&mut v, keys);
+    v
+}

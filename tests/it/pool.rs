@@ -5,21 +5,7 @@ use crate::common::{have_gpu, repo, shadecheck, slow_phong, text};
 
 /// `graded` without what differs between two gradings of one file: timings, names, image paths.
 fn untimed(graded: &grade::Graded) -> serde_json::Value {
-    let mut v = serde_json::to_value(graded).unwrap();
-    fn strip(v: &mut serde_json::Value) {
-        match v {
-            serde_json::Value::Object(map) => {
-                for key in ["seconds", "student", "file", "images"] {
-                    map.remove(key);
-                }
-                map.values_mut().for_each(strip);
-            }
-            serde_json::Value::Array(list) => list.iter_mut().for_each(strip),
-            _ => {}
-        }
-    }
-    strip(&mut v);
-    v
+    crate::common::json_without(graded, &["seconds", "student", "file", "images"])
 }
 
 #[test]
