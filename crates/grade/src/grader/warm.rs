@@ -1,8 +1,9 @@
 //! `shadecheck cache warm`: everything the grader keeps in its cache computed ahead of the first
-//! submission — each scene's conditioning estimate, and the render of every known mistake on every
-//! scene, in the assignment's reflection model and each shading model, on this adapter. A grader image
-//! (Gradescope's `setup.sh`, a PrairieLearn image) warms it once when it is built, so every container
-//! started from it grades a failing submission without rendering any mistake.
+//! submission — each scene's references in every reading and its conditioning estimate, and the
+//! render of every known mistake on every scene, in the assignment's reflection model and each shading
+//! model, on this adapter. A grader image (Gradescope's `setup.sh`, a PrairieLearn image) warms it once
+//! when it is built, so every container started from it grades a failing submission without rendering
+//! anything but the submission.
 
 use std::path::Path;
 
@@ -46,6 +47,8 @@ pub fn warm(
         for &model in models {
             let expected = references.expected(&scenes, index, model)?;
             let _ = expected.conditioning(&s.frame, tolerance.max_abs);
+            // The other readings too: a failing scene is held to each of them.
+            let _ = expected.readings(&s.frame).count();
             let (answer_path, answer) = shaders::model_answer_in(model, reflection);
             for mistake in KNOWN.iter().filter(|m| m.applies_in(model, reflection)) {
                 let Some(source) = mistake.apply(answer) else { continue };
