@@ -70,14 +70,6 @@ impl Expected {
         }
     }
 
-    /// The same, with the other readings' renders already made (read from a cache): `others` must be
-    /// what [`Expected::readings`] would render, in the order of `reference::readings`.
-    pub fn with_readings(self, others: Vec<(PhongNormal, Render)>) -> Self {
-        let cell = OnceLock::new();
-        let _ = cell.set(others);
-        Expected { others: Arc::new(cell), ..self }
-    }
-
     /// The same, asking `kept` for the other readings' renders when they are first needed, and rendering
     /// them only if it has not all of them. `kept` must give what [`Expected::readings`] would render.
     pub fn with_kept_readings(self, kept: Arc<KeptReadings>) -> Self {
@@ -99,10 +91,14 @@ impl Expected {
     /// computed ([`crate::conditioning`]), and kept.
     pub fn conditioning(&self, frame: &Frame, max_abs: f32) -> Conditioning {
         let bits = max_abs.to_bits();
-        let known = |m: &Mutex<Vec<(u32, Conditioning, bool)>>| {
-            m.lock().unwrap_or_else(|p| p.into_inner()).iter().find(|k| k.0 == bits).map(|k| k.1.clone())
-        };
-        if let Some(c) = known(&self.conditioning) {
+        let known = self
+            .conditioning
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .iter()
+            .find(|k| k.0 == bits)
+            .map(|k| k.1.clone());
+        if let Some(c) = known {
             return c;
         }
         let (c, computed) = match self.kept.conditioning.as_ref().and_then(|k| k(max_abs)) {

@@ -261,7 +261,10 @@ pub fn diagnose(
         .collect();
     // What the cache holds is read on every core at once (a read is decompression, ~1 ms); the GPU
     // renders the rest, one after the other, below.
-    let kept = kept_renders(&plausible, failing.len(), &|source, id, k| super::cache::load(&entry(source, id, k)?));
+    let kept = match input.cache {
+        Some(_) => kept_renders(&plausible, failing.len(), &|source, id, k| super::cache::load(&entry(source, id, k)?)),
+        None => vec![None; plausible.len()],
+    };
     for ((mistake, source), kept) in plausible.iter().zip(kept) {
         let t = std::time::Instant::now();
         let Some(images) = kept.or_else(|| render_failing(source, mistake.id)) else { continue };

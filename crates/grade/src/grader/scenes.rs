@@ -159,20 +159,17 @@ impl References {
     /// Keeps in the cache every conditioning estimate and other reading's render made in this process
     /// and not already there (best effort).
     pub fn persist(&self, scenes: &[GradeScene]) {
-        for (&(index, _), expected) in &self.renders {
-            for (max_abs, c) in expected.conditioning_computed() {
-                if let Some(dir) = self.cache.as_deref() {
-                    let s = &scenes[index];
-                    super::cache::store_conditioning(
-                        &conditioning_entry(dir, &self.hash(s), &s.name, self.reflection, max_abs),
-                        &c,
-                    );
-                }
-            }
-        }
+        let Some(dir) = self.cache.as_deref() else { return };
         for (&(index, model), expected) in &self.renders {
+            let s = &scenes[index];
+            for (max_abs, c) in expected.conditioning_computed() {
+                super::cache::store_conditioning(
+                    &conditioning_entry(dir, &self.hash(s), &s.name, self.reflection, max_abs),
+                    &c,
+                );
+            }
             for (reading, render) in expected.readings_made().unwrap_or_default() {
-                match self.render_entry(&scenes[index], model, *reading) {
+                match self.render_entry(s, model, *reading) {
                     Some(path) if !path.exists() => super::cache::store_render(&path, render),
                     _ => {}
                 }
