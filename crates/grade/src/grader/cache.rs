@@ -1,8 +1,9 @@
 //! Work that does not depend on the student, kept on disk across runs: the reference render of a scene
-//! and its other readings, its conditioning estimate, its term images, and the render of each known
+//! and its other readings, its conditioning estimate, and the render of each known
 //! mistake on it depend only on the tool's build, the adapter, the shader and the scene — never on the
 //! submission. So the first run computes each once and every later run, and every worker of a class,
-//! reads it back (a read is ~2 ms; a render with its pipeline, ~20 ms; a conditioning estimate, tens).
+//! reads it back (`SHADECHECK_TRACE=1`, a failing Phong submission's hint over 18 candidates on 3
+//! scenes: 0.50 s rendering them, 0.14 s reading them back).
 //!
 //! Where: `$SHADECHECK_CACHE_DIR`, else `$XDG_CACHE_HOME/shadecheck`, else `~/.cache/shadecheck`
 //! ([`default_root`]); entries live in one folder per build of the tool ([`build_dir`]: its version
@@ -15,8 +16,8 @@
 //! block). An image payload: width, height, the alternatives' count, whether a mask follows (u32 LE
 //! each), then width × height × 4 f32 LE, the mask (one byte per pixel) and the alternatives (20 bytes
 //! each: pixel index u32 LE, RGBA f32 LE). A conditioning payload: its TOML. Compressed, a 256² render
-//! is ~0.2 MiB instead of 1 MiB, and reads back in under a millisecond — faster than the CPU
-//! reference renders it, where deflate took longer (~3 ms). Written atomically (temp + rename), so
+//! is ~0.2 MiB instead of 1 MiB (`shadecheck cache info`); deflated (~0.1 MiB) the same hint read its
+//! candidates in 0.25 s, not 0.14 s. Written atomically (temp + rename), so
 //! concurrent runs see a whole entry or none; an entry that is short, long, of another kind or fails
 //! its checksum is computed again and rewritten, never trusted.
 

@@ -3,7 +3,7 @@
 
 /// What one grading worker holds resident at its peak, with room to spare: a class's long-lived
 /// worker (a lavapipe device, what it keeps of the cache, each thread's malloc arena at its peak)
-/// reached 0.77–0.87 GiB over a class of 50 on 256² scenes, one submission's worker 0.3 GiB.
+/// reached 0.75–0.87 GiB (peak of the largest process, 5 runs) over a class of 50 on 256² scenes, one submission's worker 0.3 GiB.
 /// Returning the freed memory after each submission (`malloc_trim`) held it near 0.6 GiB but cost 11 %
 /// of the class's time.
 pub const WORKER_RESIDENT_BYTES: u64 = 1 << 30;
