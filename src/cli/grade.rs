@@ -136,6 +136,13 @@ pub(crate) struct GradeArgs {
     /// Do not look for the mistake a failing submission shows.
     #[arg(long)]
     pub(crate) no_hints: bool,
+    /// Run every HTML submission as a whole page in Chromium (its normals, normal matrix and shaders
+    /// as compiled), not only a page folder's index.html.
+    #[arg(long, conflicts_with = "no_browser")]
+    pub(crate) page: bool,
+    /// Grade an index.html by its <script type="x-shader/…"> elements alone, without running it.
+    #[arg(long)]
+    pub(crate) no_browser: bool,
     /// Print this course-platform format on stdout (or into --out) instead of the text.
     #[arg(long, value_enum)]
     pub(crate) format: Option<Format>,
@@ -247,6 +254,15 @@ fn options(args: &GradeArgs) -> Result<(GradeOptions, PlatformOptions)> {
         lang: lang(args.lang.as_deref())?,
         max_bytes: args.max_bytes,
         isolation: if args.in_process { Isolation::InProcess } else { Isolation::Worker { exe, limits } },
+        page: grader::page::PageOptions {
+            browser: match (args.page, args.no_browser) {
+                (true, _) => grader::page::Browser::Always,
+                (_, true) => grader::page::Browser::Never,
+                _ => grader::page::Browser::Auto,
+            },
+            limit: std::time::Duration::from_secs_f64(args.timeout),
+            ..Default::default()
+        },
     };
     let platform = assignment.as_ref().map(|a| a.platform.clone()).unwrap_or_default();
     if let Some(a) = assignment {
@@ -287,12 +303,17 @@ pub(crate) fn grade(args: GradeArgs) -> Result<Exit> {
              --adapter NAME with --format, or --format junit"
         );
     }
-    if args.path.is_dir() {
+    // A page folder (its index.html beside its scripts) is one submission, named after the folder.
+    let page_folder = args.path.is_dir()
+        && grader::batch::student_folder(&args.path).is_none()
+        && grader::page::is_page_folder(&args.path);
+    if args.path.is_dir() && !page_folder {
         if let Some(entries) = grader::batch::student_folder(&args.path) {
             return grade_student_folder(&args, &entries);
         }
         return grade_class(args);
     }
+    let path = if page_folder { args.path.join(grader::page::PAGE_ENTRY) } else { args.path.clone() };
     let (mut options, platform) = options(&args)?;
     // Held until the report is published: a second run into the folder is refused, not interleaved,
     // and the report (page and images) is written beside it and switched in whole.
@@ -302,16 +323,17 @@ pub(crate) fn grade(args: GradeArgs) -> Result<Exit> {
         options.all_images = true;
     }
     // `ana/phong.wgsl` is Ana's: a file named after its model takes its folder's name.
-    let stem = args.path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-    let folder = args.path.parent().and_then(|p| p.file_name()).map(|n| n.to_string_lossy().into_owned());
+    let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let folder = path.parent().and_then(|p| p.file_name()).map(|n| n.to_string_lossy().into_owned());
+    let named_by_folder = scene::ShadingModel::from_name(&stem).is_some() || stem == "index";
     let student = match folder {
-        Some(f) if scene::ShadingModel::from_name(&stem).is_some() && !f.is_empty() => f,
+        Some(f) if named_by_folder && !f.is_empty() => f,
         _ => stem,
     };
     if args.all_adapters {
         return grade_on_every_adapter(&args, options, &student);
     }
-    let graded = grader::grade_file(&args.path, &student, &options);
+    let graded = grader::grade_file(&path, &student, &options);
     // The page embeds the images from the staged folder; every other output names where they will be.
     let page = staged.as_ref().map(|s| report::write_html_report(&graded, s.path())).transpose()?;
     let graded = match &staged {

@@ -24,11 +24,13 @@ const EDGES: &[(&str, &[&str])] = &[
     ("golden", &["files", "framebuffer", "reference", "scene"]),
     ("outcome", &["compare", "location"]),
     ("intake", &["outcome", "shaders"]),
+    ("browser", &[]),
     ("page", &["lighting", "outcome"]),
     ("judge", &["compare", "framebuffer", "outcome", "reference", "scene"]),
     (
         "grade",
         &[
+            "browser",
             "compare",
             "files",
             "framebuffer",
@@ -38,6 +40,7 @@ const EDGES: &[(&str, &[&str])] = &[
             "intake",
             "judge",
             "outcome",
+            "page",
             "reference",
             "scene",
             "shaders",
@@ -52,6 +55,7 @@ const EDGES: &[(&str, &[&str])] = &[
 /// The crates whose dependency trees must hold neither wgpu nor glslang: everything below the GPU and
 /// the GLSL front end, the judge, the plain results, the front stages the fuzz target runs, reports.
 const GPU_FREE: &[&str] = &[
+    "browser",
     "lighting",
     "location",
     "scene",

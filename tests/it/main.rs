@@ -18,6 +18,7 @@ mod grade_cli;
 mod hostile;
 mod integrity;
 mod output_paths;
+mod pages;
 mod platforms;
 mod pool;
 mod quick;

@@ -20,6 +20,11 @@
 //! others = "after_due_date"  # visible | after_due_date | after_published | hidden: the other scenes
 //! output_format = "md"       # text | md (Gradescope)
 //! rejected_gradable = false  # PrairieLearn: does a submission that does not compile cost an attempt?
+//! [page]                     # a WebGL page run in the browser (omitted: these defaults)
+//! runs = 1.0                 # points: it draws a first frame without an uncaught error
+//! normals = 5.0              # points: the normals it uploads are the lecture's
+//! normal_matrix = 5.0        # points: K = (M⁻¹)ᵀ at every draw
+//! timeout = 10               # seconds from the browser's start to the first frame
 //! ```
 //!
 //! Every error names the file, the line and what to write instead.
@@ -61,6 +66,8 @@ pub struct Assignment {
     pub hints: bool,
     /// How course platforms show the results (`[platform]`).
     pub platform: PlatformOptions,
+    /// How a WebGL page is run and what its checks are worth (`[page]`).
+    pub page: crate::grader::page::PageOptions,
 }
 
 #[derive(Deserialize)]
@@ -86,6 +93,21 @@ struct AssignmentFile {
     hints: bool,
     #[serde(default)]
     platform: Option<PlatformTable>,
+    #[serde(default)]
+    page: Option<PageTable>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PageTable {
+    #[serde(default)]
+    runs: Option<Spanned<f64>>,
+    #[serde(default)]
+    normals: Option<Spanned<f64>>,
+    #[serde(default)]
+    normal_matrix: Option<Spanned<f64>>,
+    #[serde(default)]
+    timeout: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize)]
@@ -250,8 +272,13 @@ impl Assignment {
             None => PlatformOptions::default(),
             Some(table) => platform_options(table, &scenes, reflection, &catalog, &at)?,
         };
+        let page = match file.page {
+            None => crate::grader::page::PageOptions::default(),
+            Some(table) => page_options(table, &at)?,
+        };
         Ok(Assignment {
             platform,
+            page,
             name,
             shading,
             reflection,
@@ -264,6 +291,32 @@ impl Assignment {
             hints: file.hints,
         })
     }
+}
+
+/// The `[page]` table, checked: points are finite and not negative, the timeout within 1–600 s.
+fn page_options(
+    table: PageTable,
+    at: &dyn Fn(std::ops::Range<usize>, String) -> String,
+) -> Result<crate::grader::page::PageOptions, String> {
+    let mut options = crate::grader::page::PageOptions::default();
+    let points = |entry: Option<Spanned<f64>>, key: &str, default: f64| match entry {
+        None => Ok(default),
+        Some(p) if p.get_ref().is_finite() && *p.get_ref() >= 0.0 => Ok(*p.get_ref()),
+        Some(p) => Err(at(p.span(), format!("page.{key} = {}: points are a number ≥ 0", p.get_ref()))),
+    };
+    options.runs_points = points(table.runs, "runs", options.runs_points)?;
+    options.normals_points = points(table.normals, "normals", options.normals_points)?;
+    options.normal_matrix_points = points(table.normal_matrix, "normal_matrix", options.normal_matrix_points)?;
+    if let Some(t) = table.timeout {
+        if !(1.0..=600.0).contains(t.get_ref()) {
+            return Err(at(
+                t.span(),
+                format!("page.timeout = {}: write a number of seconds from 1 to 600", t.get_ref()),
+            ));
+        }
+        options.limit = std::time::Duration::from_secs_f64(*t.get_ref());
+    }
+    Ok(options)
 }
 
 /// The `[platform]` table, checked: every scene it names is in the catalog.
@@ -419,6 +472,7 @@ mod tests {
                 lang: None,
                 hints: true,
                 platform: PlatformOptions::default(),
+                page: crate::grader::page::PageOptions::default(),
             }
         );
         let inline =

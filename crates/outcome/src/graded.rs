@@ -318,6 +318,10 @@ pub struct Graded {
     /// Catalog scenes not graded because the submission's interface cannot draw them, with why.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub skipped: Vec<Skipped>,
+    /// A WebGL page run in a browser: how it ran and its own computations judged (their verdicts are
+    /// the `page-…` scenes).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub page: Option<crate::PageResult>,
 }
 
 /// The reflection model of a result that does not say: the contract's.

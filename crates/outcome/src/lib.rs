@@ -9,6 +9,7 @@
 mod exit;
 mod graded;
 pub mod message;
+pub mod page;
 pub mod platform;
 mod verdict;
 
@@ -18,5 +19,6 @@ pub use graded::{
     Skipped, Stage, Status, Text, SCHEMA_VERSION,
 };
 pub use message::{sci, Arg, Lang, Localizer, Message};
+pub use page::{PageError, PageMatrix, PageNormals, PageResult};
 pub use platform::{PlatformOptions, TextFormat, Visibility};
 pub use verdict::{CaseResult, ConformanceReport, Verdict};

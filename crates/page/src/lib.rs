@@ -11,8 +11,15 @@
 
 #![warn(missing_docs)]
 
+pub mod capture;
+mod findings;
 mod normal_matrix;
 mod normals;
+
+pub use capture::{instrumentation, Capture};
+pub use findings::{
+    findings, MeshNormals, PageFindings, PageNames, PictureVertex, PICTURE_VERTICES, SMOOTH_ANGLE_DEGREES,
+};
 
 pub use normal_matrix::{check_normal_matrices, Draw, NormalMatrixCheck, NormalMatrixMistake, NORMAL_MATRIX_TOLERANCE};
 pub use normals::{check_normals, NormalsCheck, NormalsMistake, Sharing, NORMALS_TOLERANCE};

@@ -39,6 +39,12 @@ pub enum NormalMatrixMistake {
         /// The draw (0-based) whose K it is.
         draw: usize,
     },
+    /// N the same as at an earlier draw whose M was another: set once (from an M never drawn with,
+    /// the initial one) and never updated.
+    Unchanged {
+        /// The earliest draw (0-based) with the same N.
+        draw: usize,
+    },
     /// None of these: a normal matrix computed some other wrong way.
     Other,
 }
@@ -52,6 +58,9 @@ impl NormalMatrixMistake {
             NormalMatrixMistake::TransposeOnly => Message::new("page-normal-matrix-transpose"),
             NormalMatrixMistake::Identity => Message::new("page-normal-matrix-identity"),
             NormalMatrixMistake::Stale { draw } => Message::new("page-normal-matrix-stale").arg("draw", draw + 1),
+            NormalMatrixMistake::Unchanged { draw } => {
+                Message::new("page-normal-matrix-unchanged").arg("draw", draw + 1)
+            }
             NormalMatrixMistake::Other => Message::new("page-normal-matrix-other"),
         }
     }
@@ -114,6 +123,7 @@ pub fn check_normal_matrices(draws: &[Draw]) -> Vec<NormalMatrixCheck> {
     let models: Vec<Option<DMat3>> =
         draws.iter().map(|d| upper_left(&d.model_view).filter(|_| d.model_view.len() == 16)).collect();
     let normals: Vec<Option<DMat3>> = models.iter().map(|m| m.and_then(|m| lighting::normal_matrix(m).ok())).collect();
+    let uploaded: Vec<Option<DMat3>> = draws.iter().map(|d| upper_left(&d.normal)).collect();
     draws
         .iter()
         .enumerate()
@@ -160,6 +170,11 @@ pub fn check_normal_matrices(draws: &[Draw]) -> Vec<NormalMatrixCheck> {
                     NormalMatrixMistake::Identity
                 } else if let Some(j) = earlier {
                     NormalMatrixMistake::Stale { draw: j }
+                } else if let Some(j) = (0..k).find(|&j| {
+                    uploaded[j].is_some_and(near)
+                        && models[j].is_some_and(|mj| relative(mj, m) > NORMAL_MATRIX_TOLERANCE)
+                }) {
+                    NormalMatrixMistake::Unchanged { draw: j }
                 } else {
                     NormalMatrixMistake::Other
                 }
@@ -239,6 +254,16 @@ mod tests {
         let checks = check_normal_matrices(&[draw(first, k_of(first)), draw(second, k_of(first))]);
         assert!(checks[0].passed);
         assert_eq!(checks[1].mistake, Some(NormalMatrixMistake::Stale { draw: 0 }));
+    }
+
+    #[test]
+    fn a_normal_matrix_set_once_from_an_m_never_drawn_is_unchanged() {
+        let start = model_view(0.0, Vec3::new(2.0, 0.5, 1.0));
+        let (first, second) = (model_view(0.4, Vec3::new(2.0, 0.5, 1.0)), model_view(0.8, Vec3::new(2.0, 0.5, 1.0)));
+        let checks = check_normal_matrices(&[draw(first, k_of(start)), draw(second, k_of(start))]);
+        assert_eq!(checks[0].mistake, Some(NormalMatrixMistake::Other));
+        assert_eq!(checks[1].mistake, Some(NormalMatrixMistake::Unchanged { draw: 0 }));
+        assert_eq!(checks[1].mistake.unwrap().message().id, "page-normal-matrix-unchanged");
     }
 
     #[test]

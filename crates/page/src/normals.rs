@@ -123,6 +123,13 @@ fn reference(
     }
 }
 
+/// Both readings' reference normals for `positions` as a page uploaded them (unit face normals
+/// summed, then area-weighted), per vertex.
+pub(crate) fn references(positions: &[[f32; 3]], triangles: &[[u32; 3]], sharing: Sharing) -> [Vec<Option<DVec3>>; 2] {
+    let p: Vec<DVec3> = positions.iter().copied().map(dvec).collect();
+    [NormalWeighting::Unweighted, NormalWeighting::Area].map(|w| reference(&p, triangles, sharing, w))
+}
+
 /// The largest component difference between `a` and `b` over the vertices `b` has, and where.
 fn distance(a: &[DVec3], b: &[Option<DVec3>]) -> (f64, Option<usize>) {
     let mut worst = (0.0, None);

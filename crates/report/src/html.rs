@@ -80,6 +80,9 @@ pub fn html_report(graded: &Graded) -> String {
     if let Some(hint) = &graded.hint {
         hint_panel(&mut out, hint, lang, l);
     }
+    if let Some(page) = &graded.page {
+        crate::page_run::page_section(&mut out, page, lang);
+    }
     if !graded.scenes.is_empty() {
         let _ = writeln!(out, "<section id=\"scenes\">\n<h2>{}</h2>", l.scenes);
         for i in card_order(graded) {

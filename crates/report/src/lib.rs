@@ -39,6 +39,7 @@ mod markdown;
 mod moodle_vpl;
 mod names;
 mod page;
+mod page_run;
 mod plots;
 pub mod png;
 mod prairielearn;

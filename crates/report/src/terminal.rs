@@ -70,6 +70,9 @@ pub fn terminal(g: &Graded) -> String {
             out += &format!("{}{}\n", " ".repeat(width + status_width + 6), note.text);
         }
     }
+    if let Some(page) = &g.page {
+        out += &page_lines(page, l);
+    }
     let skipped = l.render(&Message::new("term-skipped"));
     for s in &g.skipped {
         out += &format!("  {:<width$}  {:<status_width$}  {}\n", s.scene, skipped, s.reason.text);
@@ -90,6 +93,39 @@ pub fn terminal(g: &Graded) -> String {
     }
     out += &format!("({:.2} s)\n", g.seconds);
     printable(&out)
+}
+
+/// A page's run: its JavaScript errors at their lines, the requests refused, the dialogs dismissed.
+fn page_lines(page: &outcome::PageResult, l: &Localizer) -> String {
+    let mut out = String::new();
+    if !page.errors.is_empty() {
+        out += &format!("{}\n", l.render(&Message::new("term-page-errors").arg("count", page.errors.len())));
+        for e in page.errors.iter().take(10) {
+            match &e.location {
+                Some(at) => {
+                    out += &format!("  {}:{}:{}: {}\n", at.file, at.line, at.column, e.text);
+                    if !at.source_line.is_empty() {
+                        let caret = " ".repeat(at.column.saturating_sub(1) as usize);
+                        out += &format!("      {}\n      {caret}^\n", at.source_line);
+                    }
+                }
+                None => out += &format!("  {}\n", e.text),
+            }
+        }
+    }
+    if !page.refused.is_empty() {
+        out += &format!("{}\n", l.render(&Message::new("term-page-refused").arg("count", page.refused.len())));
+        for r in page.refused.iter().take(10) {
+            out += &format!("  {r}\n");
+        }
+    }
+    if !page.dialogs.is_empty() {
+        out += &format!("{}\n", l.render(&Message::new("term-page-dialogs").arg("count", page.dialogs.len())));
+        for d in page.dialogs.iter().take(5) {
+            out += &format!("  {d}\n");
+        }
+    }
+    out
 }
 
 #[cfg(test)]

@@ -59,6 +59,7 @@ pub fn assemble(header: &Header, events: &[Event], ending: &Ending, seconds: f64
         language: None,
         notes: Vec::new(),
         skipped: Vec::new(),
+        page: None,
     };
     let mut plan: Vec<(String, String)> = Vec::new();
     let mut started: Option<String> = None;

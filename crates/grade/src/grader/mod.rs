@@ -12,6 +12,7 @@ mod distance;
 mod hint;
 mod job;
 mod jobs;
+pub mod page;
 mod pairs;
 mod pipeline;
 pub mod pool;
@@ -86,6 +87,8 @@ pub struct GradeOptions {
     pub lang: Lang,
     pub max_bytes: u64,
     pub isolation: Isolation,
+    /// How a WebGL page is run and what its own checks are worth.
+    pub page: page::PageOptions,
 }
 
 impl GradeOptions {
@@ -109,6 +112,7 @@ impl GradeOptions {
             lang: Lang::En,
             max_bytes: DEFAULT_MAX_BYTES,
             isolation: Isolation::Worker { exe, limits: Limits::default() },
+            page: page::PageOptions::default(),
         }
     }
 }
@@ -125,6 +129,7 @@ impl GradeOptions {
         self.only_scenes = assignment.only;
         self.rubric = assignment.rubric;
         self.hints = assignment.hints;
+        self.page = page::PageOptions { browser: self.page.browser, ..assignment.page };
         if !keep_lang {
             self.lang = assignment.lang.unwrap_or(self.lang);
         }
@@ -156,6 +161,12 @@ pub fn grade_file(path: &Path, student: &str, options: &GradeOptions) -> Graded 
 /// [`grade_file`], in the long-lived `worker` when there is one and `options` isolate the submission
 /// in a worker (a class: [`batch::grade_all`]).
 pub fn grade_file_in(path: &Path, student: &str, options: &GradeOptions, worker: Option<&mut pool::Worker>) -> Graded {
+    if page::runs_in_browser(path, &options.page) {
+        if let (Some(folder), Some(name)) = (path.parent(), path.file_name().and_then(|n| n.to_str())) {
+            let folder = if folder.as_os_str().is_empty() { Path::new(".") } else { folder };
+            return page::grade_page(folder, name, student, options, worker);
+        }
+    }
     let started = Instant::now();
     let header = Header {
         student: student.to_string(),
@@ -249,7 +260,7 @@ pub fn grade_source(header: &Header, submission: Submission, options: &GradeOpti
     grade_source_in(header, submission, options, started, None)
 }
 
-fn grade_source_in(
+pub(crate) fn grade_source_in(
     header: &Header,
     submission: Submission,
     options: &GradeOptions,

@@ -186,3 +186,16 @@ diagnosis-unexplained = unexplained
 # A course platform's question (PrairieLearn's question.html, written by `shadecheck kit`): what to hand in.
 kit-question-ask = Write { $files } for this assignment, keeping the contract's bindings, vertex inputs and entry points (`shadecheck template contract`). Each submission is rendered over the catalog's scenes and compared with the reference; a failing scene says by how much, and the hint names the mistake its images show.
 kit-question-ask-glsl = Write { $files } for this assignment in GLSL ES, keeping the starter code's names for the uniforms, attributes and varyings. Each submission is rendered over the catalog's scenes and compared with the reference; a failing scene says by how much, and the hint names the mistake its images show.
+# A WebGL page's run, on the terminal.
+term-page-errors = { $count ->
+    [one] the page's JavaScript error:
+   *[other] the page's { $count } JavaScript errors:
+}
+term-page-refused = { $count ->
+    [one] one request refused (a page may read only its own folder):
+   *[other] { $count } requests refused (a page may read only its own folder):
+}
+term-page-dialogs = { $count ->
+    [one] one dialog or pop-up dismissed:
+   *[other] { $count } dialogs or pop-ups dismissed:
+}

@@ -8,6 +8,7 @@ page-normal-matrix-inverse = the normal matrix is M⁻¹, inverted but not trans
 page-normal-matrix-transpose = the normal matrix is Mᵀ, transposed but not inverted: invert first, K = (M⁻¹)ᵀ
 page-normal-matrix-identity = the normal matrix is the identity: it was never set, or set once to I; compute K = (M⁻¹)ᵀ from the model-view matrix before each draw
 page-normal-matrix-stale = the normal matrix is K of draw { $draw }'s model-view matrix: compute it again each time the model-view matrix changes
+page-normal-matrix-unchanged = the normal matrix is the same as at draw { $draw } though the model-view matrix changed: it was set once and never updated; compute K = (M⁻¹)ᵀ again each time M changes
 page-normal-matrix-other = the normal matrix is none of M, M⁻¹, Mᵀ or I: compute K = (M⁻¹)ᵀ from the model-view matrix of the same draw
 page-normals-pass = the normals of all { $vertices } vertices are the lecture's: N = N1 + N2 + … of the faces around each vertex, normalized
 page-normals-fail = the normals are not the lecture's (at vertex { $vertex }, off by { $error })
@@ -17,3 +18,37 @@ page-normals-inwards = the normals point into the surface: take the cross produc
 page-normals-one-face = each vertex has the normal of one of its faces: add up the normals of every face around the vertex (N = N1 + N2 + …), then normalize
 page-normals-not-merged = the vertices at one position were never merged: each copy kept its own triangle's normal, so the surface looks faceted; sum the faces around each position
 page-normals-other = the normals are none of the usual mistakes: compute each face's normal as a cross product of two edges, sum them at each shared vertex and normalize
+# A WebGL page run in a browser (crates/grade/src/grader/page.rs): its checks, beside the shaders' scenes.
+page-runs-description = The page runs: it draws a first frame with a linked program, without an uncaught JavaScript error
+page-normals-description = The normals the page uploads are the lecture's: N = N1 + N2 + … of the faces around each vertex, normalized
+page-normal-matrix-description = The normal matrix the page sets at each draw is K = (M⁻¹)ᵀ of its model-view matrix
+page-runs-pass = the page drew { $draws } { $draws ->
+    [one] time
+   *[other] times
+} in { $frames } { $frames ->
+    [one] frame
+   *[other] frames
+} without an error
+page-timed-out = the page did not finish its first frame within { $seconds } s: look for a loop that never ends (at load or in requestAnimationFrame)
+page-crashed = the browser's page crashed ({ $why }): the page may allocate too much memory
+page-js-error = JavaScript error at { $at }: { $error }{ $count ->
+    [one] {""}
+   *[other] {" "}({ $count } errors in all)
+}
+page-draws-nothing = the page never calls drawArrays or drawElements: nothing was drawn to judge
+page-draws-unlinked = draw { $draw } uses a program that did not link (or none): check gl.getProgramParameter(program, gl.LINK_STATUS) and the shaders' info logs
+page-no-program = { $file }: no shader program was compiled and linked, and the page has no <script type="x-shader/…"> elements
+page-not-captured = not checked: the page never drew a frame to capture
+page-no-interface = not checked: the page's attribute and uniform names are none of the interfaces the grader knows; the assignment can name its interface
+page-normals-failed = draw { $draw }: { $verdict }. { $hint }
+page-normal-matrix-failed = { $verdict }. { $hint }
+page-normal-matrix-all-pass = the normal matrix is K = (M⁻¹)ᵀ of the model-view matrix at all { $draws } draws
+page-normals-unreadable = draw { $draw }: the normals could not be read ({ $why })
+page-normals-not-drawn = not checked: no draw feeds the normal attribute { $name } from a buffer
+page-normal-matrix-none = not checked: the page's interface has no normal matrix
+page-normal-matrix-not-set = not checked: no draw sets both { $model_view } and { $normal }
+page-summary-passed = the shaders pass all { $scenes } scenes and the page its { $checks } checks: { $score } of { $max } points
+page-summary-failed = the shaders pass, but { $count ->
+    [one] one check of the page fails
+   *[other] { $count } checks of the page fail
+}: { $score } of { $max } points

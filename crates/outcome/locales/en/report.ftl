@@ -78,3 +78,13 @@ label-plot-scores = Scores: students by share of the points
 label-plot-scenes = Pass rate of each scene and model
 label-students-who = Students who made it
 label-no-mistakes = No hint named a known mistake.
+# A WebGL page run in a browser (crates/report/src/page_run.rs).
+label-page = The page in the browser
+label-page-canvas = the canvas after the first frame
+label-page-normals-picture = the normals of draw { $draw } as uploaded, seen along −z: { $wrong } of { $vertices } vertices off the lecture's (red)
+label-page-matrices = the normal matrix at draw { $draw }
+label-page-matrix-expected = K = (M⁻¹)ᵀ
+label-page-matrix-found = what the page set
+label-page-errors = JavaScript errors
+label-page-refused = Requests refused (a page may read only its own folder)
+label-page-dialogs = Dialogs and pop-ups dismissed

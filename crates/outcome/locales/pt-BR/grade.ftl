@@ -234,3 +234,16 @@ diagnosis-unexplained = sem explicação
 # A course platform's question (PrairieLearn's question.html, written by `shadecheck kit`): what to hand in.
 kit-question-ask = Escreva { $files } para esta tarefa, mantendo os bindings, as entradas de vértice e os pontos de entrada do contrato (`shadecheck template contract`). Cada entrega é renderizada nas cenas do catálogo e comparada com a referência; uma cena reprovada diz por quanto, e a dica nomeia o erro que as imagens mostram.
 kit-question-ask-glsl = Escreva { $files } para esta tarefa em GLSL ES, mantendo os nomes do código inicial para os uniforms, atributos e varyings. Cada entrega é renderizada nas cenas do catálogo e comparada com a referência; uma cena reprovada diz por quanto, e a dica nomeia o erro que as imagens mostram.
+# A execução de uma página WebGL, no terminal.
+term-page-errors = { $count ->
+    [one] o erro de JavaScript da página:
+   *[other] os { $count } erros de JavaScript da página:
+}
+term-page-refused = { $count ->
+    [one] uma requisição recusada (a página só pode ler a sua própria pasta):
+   *[other] { $count } requisições recusadas (a página só pode ler a sua própria pasta):
+}
+term-page-dialogs = { $count ->
+    [one] um diálogo ou pop-up descartado:
+   *[other] { $count } diálogos ou pop-ups descartados:
+}

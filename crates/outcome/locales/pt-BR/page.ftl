@@ -8,6 +8,7 @@ page-normal-matrix-inverse = a matriz normal é M⁻¹, invertida mas não trans
 page-normal-matrix-transpose = a matriz normal é Mᵀ, transposta mas não invertida: inverta antes, K = (M⁻¹)ᵀ
 page-normal-matrix-identity = a matriz normal é a identidade: nunca foi definida, ou foi definida uma vez como I; calcule K = (M⁻¹)ᵀ a partir da matriz modelview antes de cada desenho
 page-normal-matrix-stale = a matriz normal é a K da matriz modelview do desenho { $draw }: calcule-a de novo toda vez que a matriz modelview mudar
+page-normal-matrix-unchanged = a matriz normal é a mesma do desenho { $draw }, embora a matriz modelview tenha mudado: foi definida uma vez e nunca atualizada; calcule K = (M⁻¹)ᵀ de novo toda vez que M mudar
 page-normal-matrix-other = a matriz normal não é M, M⁻¹, Mᵀ nem I: calcule K = (M⁻¹)ᵀ a partir da matriz modelview do mesmo desenho
 page-normals-pass = as normais dos { $vertices } vértices são as da aula: N = N1 + N2 + … das faces ao redor de cada vértice, normalizada
 page-normals-fail = as normais não são as da aula (no vértice { $vertex }, diferença de { $error })
@@ -17,3 +18,37 @@ page-normals-inwards = as normais apontam para dentro da superfície: faça o pr
 page-normals-one-face = cada vértice tem a normal de uma só das suas faces: some as normais de todas as faces ao redor do vértice (N = N1 + N2 + …) e normalize
 page-normals-not-merged = os vértices numa mesma posição nunca foram unidos: cada cópia ficou com a normal do seu triângulo, e a superfície parece facetada; some as faces ao redor de cada posição
 page-normals-other = as normais não correspondem a nenhum erro comum: calcule a normal de cada face pelo produto vetorial de duas arestas, some-as em cada vértice compartilhado e normalize
+# Uma página WebGL executada num navegador (crates/grade/src/grader/page.rs): suas verificações, ao lado das cenas dos shaders.
+page-runs-description = A página executa: desenha um primeiro quadro com um programa ligado, sem erro de JavaScript não tratado
+page-normals-description = As normais que a página envia são as da aula: N = N1 + N2 + … das faces ao redor de cada vértice, normalizada
+page-normal-matrix-description = A matriz normal que a página define em cada desenho é K = (M⁻¹)ᵀ da sua matriz modelview
+page-runs-pass = a página desenhou { $draws } { $draws ->
+    [one] vez
+   *[other] vezes
+} em { $frames } { $frames ->
+    [one] quadro
+   *[other] quadros
+} sem erro
+page-timed-out = a página não terminou o primeiro quadro em { $seconds } s: procure um laço que nunca termina (no carregamento ou em requestAnimationFrame)
+page-crashed = a página travou o navegador ({ $why }): ela pode estar alocando memória demais
+page-js-error = erro de JavaScript em { $at }: { $error }{ $count ->
+    [one] {""}
+   *[other] {" "}({ $count } ao todo)
+}
+page-draws-nothing = a página nunca chama drawArrays nem drawElements: nada foi desenhado para avaliar
+page-draws-unlinked = o desenho { $draw } usa um programa que não foi ligado (ou nenhum): verifique gl.getProgramParameter(program, gl.LINK_STATUS) e os logs dos shaders
+page-no-program = { $file }: nenhum programa de shaders foi compilado e ligado, e a página não tem elementos <script type="x-shader/…">
+page-not-captured = não verificado: a página nunca desenhou um quadro para capturar
+page-no-interface = não verificado: os nomes de atributos e uniforms da página não são de nenhuma interface que o avaliador conhece; a tarefa pode indicar a sua interface
+page-normals-failed = desenho { $draw }: { $verdict }. { $hint }
+page-normal-matrix-failed = { $verdict }. { $hint }
+page-normal-matrix-all-pass = a matriz normal é K = (M⁻¹)ᵀ da matriz modelview em todos os { $draws } desenhos
+page-normals-unreadable = desenho { $draw }: as normais não puderam ser lidas ({ $why })
+page-normals-not-drawn = não verificado: nenhum desenho alimenta o atributo de normal { $name } a partir de um buffer
+page-normal-matrix-none = não verificado: a interface da página não tem matriz normal
+page-normal-matrix-not-set = não verificado: nenhum desenho define { $model_view } e { $normal } ao mesmo tempo
+page-summary-passed = os shaders passam nas { $scenes } cenas e a página nas suas { $checks } verificações: { $score } de { $max } pontos
+page-summary-failed = os shaders passam, mas { $count ->
+    [one] uma verificação da página falha
+   *[other] { $count } verificações da página falham
+}: { $score } de { $max } pontos

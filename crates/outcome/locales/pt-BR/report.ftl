@@ -77,3 +77,13 @@ label-plot-scores = Notas: alunos pela fração dos pontos
 label-plot-scenes = Taxa de aprovação de cada cena e modelo
 label-students-who = Alunos que o cometeram
 label-no-mistakes = Nenhuma dica nomeou um erro conhecido.
+# Uma página WebGL executada num navegador (crates/report/src/page_run.rs).
+label-page = A página no navegador
+label-page-canvas = o canvas após o primeiro quadro
+label-page-normals-picture = as normais do desenho { $draw } como enviadas, vistas ao longo de −z: { $wrong } de { $vertices } vértices diferentes das da aula (em vermelho)
+label-page-matrices = a matriz normal no desenho { $draw }
+label-page-matrix-expected = K = (M⁻¹)ᵀ
+label-page-matrix-found = o que a página definiu
+label-page-errors = Erros de JavaScript
+label-page-refused = Requisições recusadas (a página só pode ler a sua própria pasta)
+label-page-dialogs = Diálogos e pop-ups descartados

@@ -118,6 +118,7 @@ fn base(student: &str, status: Status) -> Graded {
         language: None,
         notes: Vec::new(),
         skipped: Vec::new(),
+        page: None,
     }
 }
 
