@@ -143,6 +143,10 @@ pub(crate) struct GradeArgs {
     /// Grade an index.html by its <script type="x-shader/…"> elements alone, without running it.
     #[arg(long)]
     pub(crate) no_browser: bool,
+    /// A page's own normals function, as the page calls it (utils.calculateNormals): run on the
+    /// catalog's meshes and held to the lecture's rule, as a check of its own.
+    #[arg(long, value_name = "NAME")]
+    pub(crate) normals_function: Option<String>,
     /// Print this course-platform format on stdout (or into --out) instead of the text.
     #[arg(long, value_enum)]
     pub(crate) format: Option<Format>,
@@ -205,6 +209,9 @@ fn options(args: &GradeArgs) -> Result<(GradeOptions, PlatformOptions)> {
     if !MEMORY_MB.contains(&args.memory_mb) {
         bail!("--memory-mb must be between {} and {} MiB, not {}", MEMORY_MB.start(), MEMORY_MB.end(), args.memory_mb);
     }
+    if let Some(name) = args.normals_function.as_deref().filter(|n| !grader::page::is_function_path(n)) {
+        bail!("--normals-function {name:?}: write the function's name as the page calls it, identifiers joined by dots (utils.calculateNormals)");
+    }
     if !MAX_BYTES.contains(&args.max_bytes) {
         bail!(
             "--max-bytes must be between {} and {} bytes, not {}",
@@ -261,6 +268,7 @@ fn options(args: &GradeArgs) -> Result<(GradeOptions, PlatformOptions)> {
                 _ => grader::page::Browser::Auto,
             },
             limit: std::time::Duration::from_secs_f64(args.timeout),
+            normals_function: args.normals_function.clone(),
             ..Default::default()
         },
     };

@@ -19,6 +19,7 @@ use outcome::{Graded, SceneStatus};
 struct Expectation {
     normals: Option<String>,
     normals_mistake: Option<String>,
+    normals_function: Option<String>,
     normal_matrix: Option<String>,
     normal_matrix_mistake: Option<String>,
     shaders: Option<String>,
@@ -65,6 +66,9 @@ fn differences(folder: &str, e: &Expectation, g: &Graded) -> Vec<String> {
     if let Some(wanted) = &e.normals_mistake {
         let got = page.and_then(|p| p.normals.iter().find(|m| !m.passed)).and_then(|m| m.mistake.clone());
         expect("normals mistake", wanted, got.unwrap_or_else(|| "none".into()));
+    }
+    if let Some(wanted) = &e.normals_function {
+        expect("normals function", wanted, check_status(g, "page-normals-function").unwrap_or("absent").to_string());
     }
     if let Some(wanted) = &e.normal_matrix {
         expect("normal matrix", wanted, check_status(g, "page-normal-matrix").unwrap_or("absent").to_string());
@@ -123,6 +127,7 @@ fn every_example_page_gets_the_verdicts_and_hints_expected() {
                                 // A page that never draws costs its limit: 4 s is plenty for one that does.
                                 page: PageOptions {
                                     limit: Duration::from_secs(if hostile { 3 } else { 15 }),
+                                    normals_function: Some("utils.calculateNormals".into()),
                                     ..PageOptions::default()
                                 },
                                 ..GradeOptions::new(PathBuf::new())

@@ -24,6 +24,8 @@
 //! runs = 1.0                 # points: it draws a first frame without an uncaught error
 //! normals = 5.0              # points: the normals it uploads are the lecture's
 //! normal_matrix = 5.0        # points: K = (M⁻¹)ᵀ at every draw
+//! normals_function = "utils.calculateNormals"  # the page's own normals function, run on the catalog's meshes
+//! normals_function_points = 5.0
 //! timeout = 10               # seconds from the browser's start to the first frame
 //! ```
 //!
@@ -106,6 +108,10 @@ struct PageTable {
     normals: Option<Spanned<f64>>,
     #[serde(default)]
     normal_matrix: Option<Spanned<f64>>,
+    #[serde(default)]
+    normals_function: Option<Spanned<String>>,
+    #[serde(default)]
+    normals_function_points: Option<Spanned<f64>>,
     #[serde(default)]
     timeout: Option<Spanned<f64>>,
 }
@@ -307,6 +313,20 @@ fn page_options(
     options.runs_points = points(table.runs, "runs", options.runs_points)?;
     options.normals_points = points(table.normals, "normals", options.normals_points)?;
     options.normal_matrix_points = points(table.normal_matrix, "normal_matrix", options.normal_matrix_points)?;
+    options.normals_function_points =
+        points(table.normals_function_points, "normals_function_points", options.normals_function_points)?;
+    if let Some(name) = table.normals_function {
+        if !page::function::is_function_path(name.get_ref()) {
+            return Err(at(
+                name.span(),
+                format!(
+                    "page.normals_function = {:?}: write the function's name as the page calls it, identifiers joined by dots (utils.calculateNormals)",
+                    name.get_ref()
+                ),
+            ));
+        }
+        options.normals_function = Some(name.into_inner());
+    }
     if let Some(t) = table.timeout {
         if !(1.0..=600.0).contains(t.get_ref()) {
             return Err(at(

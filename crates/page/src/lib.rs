@@ -13,6 +13,7 @@
 
 pub mod capture;
 mod findings;
+pub mod function;
 mod normal_matrix;
 mod normals;
 

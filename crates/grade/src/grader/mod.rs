@@ -129,7 +129,8 @@ impl GradeOptions {
         self.only_scenes = assignment.only;
         self.rubric = assignment.rubric;
         self.hints = assignment.hints;
-        self.page = page::PageOptions { browser: self.page.browser, ..assignment.page };
+        let function = assignment.page.normals_function.clone().or(self.page.normals_function.take());
+        self.page = page::PageOptions { browser: self.page.browser, normals_function: function, ..assignment.page };
         if !keep_lang {
             self.lang = assignment.lang.unwrap_or(self.lang);
         }

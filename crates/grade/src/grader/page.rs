@@ -14,6 +14,8 @@ use page::capture::Capture;
 use super::{assemble, grade_source_in, max_score, pool, Ending, GradeOptions, Header, Submission};
 use crate::{Graded, Lang};
 
+pub use page::function::is_function_path;
+
 /// The binding the instrumentation delivers its capture through.
 const BINDING: &str = "__shadecheckDeliver";
 
@@ -45,6 +47,10 @@ pub struct PageOptions {
     pub runs_points: f64,
     pub normals_points: f64,
     pub normal_matrix_points: f64,
+    /// The page's own normals function (`utils.calculateNormals`), run on the catalog's meshes when
+    /// the assignment names it, and what its answers are worth.
+    pub normals_function: Option<String>,
+    pub normals_function_points: f64,
     /// The page's JavaScript heap, MiB.
     pub heap_mb: u32,
 }
@@ -58,6 +64,8 @@ impl Default for PageOptions {
             runs_points: 1.0,
             normals_points: 5.0,
             normal_matrix_points: 5.0,
+            normals_function: None,
+            normals_function_points: 5.0,
             heap_mb: 512,
         }
     }
@@ -66,7 +74,8 @@ impl Default for PageOptions {
 impl PageOptions {
     /// The points the three checks are worth.
     pub fn max_points(&self) -> f64 {
-        self.runs_points + self.normals_points + self.normal_matrix_points
+        let function = if self.normals_function.is_some() { self.normals_function_points } else { 0.0 };
+        self.runs_points + self.normals_points + self.normal_matrix_points + function
     }
 }
 
@@ -115,12 +124,18 @@ pub fn grade_page(
         Ok(c) => c,
         Err(e) => return tool_failure(e.to_string()),
     };
+    let meshes = function_meshes();
+    let function = options
+        .page
+        .normals_function
+        .as_ref()
+        .and_then(|name| Some((name.clone(), page::function::expression(name, &meshes)?)));
     let request = browser::PageRequest {
         folder: folder.to_path_buf(),
         entry: entry.to_string(),
         inject: page::instrumentation(BINDING, millis(options.page.settle), 300, 64, 64 << 20),
         binding: BINDING.to_string(),
-        after: Vec::new(),
+        after: function.as_ref().map(|(_, js)| js.clone()).into_iter().collect(),
         limit: options.page.limit,
         after_limit: Duration::from_secs(2),
         window: (800, 800),
@@ -200,6 +215,9 @@ pub fn grade_page(
     let drew = capture.as_ref().is_some_and(|c| !c.draws.is_empty());
     let (normals, normal_matrix) = computation_checks(findings.as_ref(), drew, options, &mut result);
     checks.push(normals);
+    if let Some(name) = &options.page.normals_function {
+        checks.push(function_check(name, run.after.first(), &meshes, options));
+    }
     checks.push(normal_matrix);
     add_checks(&mut graded, checks, result);
     graded.seconds = started.elapsed().as_secs_f64();
@@ -457,6 +475,65 @@ fn computation_checks(
         }
     };
     (normals, normal_matrix)
+}
+
+/// The catalog's meshes a page's normals function is run on: a sphere (shared poles and seam), a
+/// torus (every vertex shared by six triangles) and a cube (each face its own four vertices).
+fn function_meshes() -> Vec<page::function::FunctionMesh> {
+    let of = |name: &str, mesh: Result<scene::Mesh, scene::ErrorKind>| {
+        mesh.ok().map(|m| page::function::FunctionMesh {
+            name: name.to_string(),
+            positions: m.positions.iter().map(|p| p.as_vec3().to_array()).collect(),
+            triangles: m.triangles,
+        })
+    };
+    [
+        of("sphere", scene::mesh::sphere(1.0, 8, 12)),
+        of("torus", scene::mesh::torus(1.0, 0.4, 12, 8)),
+        of("cube", Ok(scene::mesh::cube(2.0))),
+    ]
+    .into_iter()
+    .flatten()
+    .collect()
+}
+
+/// The page's normals function judged on the catalog's meshes.
+fn function_check(
+    name: &str,
+    answer: Option<&Result<String, String>>,
+    meshes: &[page::function::FunctionMesh],
+    options: &GradeOptions,
+) -> SceneResult {
+    let (lang, points) = (options.lang, options.page.normals_function_points);
+    let render = |m: &Message| outcome::Localizer::get(lang).render(m);
+    let (passed, message) = match answer {
+        None => (None, Message::new("page-not-captured")),
+        Some(Err(why)) => {
+            (Some(false), Message::new("page-function-failed-to-run").arg("name", name).arg("why", why.as_str()))
+        }
+        Some(Ok(json)) => match page::function::judge_function(json, meshes) {
+            Err(why) => (Some(false), why.arg("name", name)),
+            Ok(checks) => match checks.iter().find(|c| !c.check.as_ref().is_some_and(|k| k.passed)) {
+                None => (Some(true), Message::new("page-function-pass").arg("name", name).arg("meshes", checks.len())),
+                Some(c) => {
+                    let why = match (&c.check, &c.error) {
+                        (Some(k), _) => {
+                            let hint = k.mistake.map(|x| x.message()).unwrap_or_else(|| k.message.clone());
+                            format!("{}. {}", render(&k.message), render(&hint))
+                        }
+                        (None, Some(e)) => e.clone(),
+                        (None, None) => String::new(),
+                    };
+                    let message = Message::new("page-function-fail")
+                        .arg("name", name)
+                        .arg("mesh", c.mesh.as_str())
+                        .arg("why", why);
+                    (Some(false), message)
+                }
+            },
+        },
+    };
+    check("page-normals-function", passed, points, message, lang)
 }
 
 /// A serde enum's kebab-case name.

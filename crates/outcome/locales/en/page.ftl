@@ -52,3 +52,9 @@ page-summary-failed = the shaders pass, but { $count ->
     [one] one check of the page fails
    *[other] { $count } checks of the page fail
 }: { $score } of { $max } points
+page-normals-function-description = The page's own normals function, run on the catalog's meshes (a sphere, a torus, a cube), returns the lecture's normals
+page-function-pass = { $name } returns the lecture's normals for all { $meshes } of the catalog's meshes
+page-function-fail = { $name } on the catalog's { $mesh }: { $why }
+page-function-missing = { $name } is not a function in the page ({ $what }): the assignment asks for it by this name
+page-function-failed-to-run = { $name } did not return: { $why }
+page-function-unreadable = the answers of { $name } could not be read ({ $why })

@@ -52,3 +52,9 @@ page-summary-failed = os shaders passam, mas { $count ->
     [one] uma verificação da página falha
    *[other] { $count } verificações da página falham
 }: { $score } de { $max } pontos
+page-normals-function-description = A função de normais da própria página, executada nas malhas do catálogo (uma esfera, um toro, um cubo), devolve as normais da aula
+page-function-pass = { $name } devolve as normais da aula para todas as { $meshes } malhas do catálogo
+page-function-fail = { $name } na malha { $mesh } do catálogo: { $why }
+page-function-missing = { $name } não é uma função na página ({ $what }): a tarefa a pede com este nome
+page-function-failed-to-run = { $name } não retornou: { $why }
+page-function-unreadable = as respostas de { $name } não puderam ser lidas ({ $why })
