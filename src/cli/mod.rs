@@ -164,7 +164,7 @@ enum Command {
     /// Run the project's shaders (or --gouraud/--phong) over the catalog on every adapter and judge them.
     Conform(ConformArgs),
     /// Grade a student's shader (or a folder of them) over the catalog: verdicts, hints, reports.
-    Grade(grade::GradeArgs),
+    Grade(Box<grade::GradeArgs>),
     /// Print a student template (or the contract) on stdout: `template phong > my_phong.wgsl`.
     Template {
         /// `phong`, `gouraud`, `contract`, or `glsl-contract` (the GLSL ES interfaces, in the WebGL
@@ -226,7 +226,7 @@ pub fn run(args: Args) -> Result<Exit> {
         }
         Command::Bless { scenes, golden, check, prune } => bless::bless(&scenes, &golden, check, prune),
         Command::Conform(args) => conform::conform(args),
-        Command::Grade(args) => grade::grade(args),
+        Command::Grade(args) => grade::grade(*args),
         Command::Measure(args) => measure::measure(args),
         Command::Merge { out, shards } => grade::merge(&out, &shards),
         Command::Assignment(command) => assignment(command),
