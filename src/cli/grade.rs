@@ -312,9 +312,7 @@ pub(crate) fn grade(args: GradeArgs) -> Result<Exit> {
         );
     }
     // A page folder (its index.html beside its scripts) is one submission, named after the folder.
-    let page_folder = args.path.is_dir()
-        && grader::batch::student_folder(&args.path).is_none()
-        && grader::page::is_page_folder(&args.path);
+    let page_folder = grader::page::is_page_folder(&args.path);
     if args.path.is_dir() && !page_folder {
         if let Some(entries) = grader::batch::student_folder(&args.path) {
             return grade_student_folder(&args, &entries);

@@ -58,7 +58,7 @@ pub fn classroom50(models: &[Graded], _options: &PlatformOptions, run: &Classroo
     for graded in models {
         for scene in &graded.scenes {
             let mut message = scene_output(scene, graded.lang);
-            if let (Some(hint), false) = (&graded.hint, scene.status.passed()) {
+            if let Some(hint) = crate::text::hint_for(graded, scene) {
                 message.push_str("\n\n");
                 message.push_str(&hint_text(hint, graded.lang));
             }

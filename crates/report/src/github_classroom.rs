@@ -37,7 +37,7 @@ pub fn github_classroom(models: &[Graded], _options: &PlatformOptions) -> String
                 SceneStatus::Error => "error",
             };
             let mut message = scene_output(scene, graded.lang);
-            if let (Some(hint), false) = (&graded.hint, scene.status.passed()) {
+            if let Some(hint) = crate::text::hint_for(graded, scene) {
                 message.push_str("\n\n");
                 message.push_str(&hint_text(hint, graded.lang));
             }

@@ -43,7 +43,7 @@ pub fn gradescope(models: &[Graded], options: &PlatformOptions) -> String {
         let hint = graded.hint.as_ref().map(hint_id);
         for scene in &graded.scenes {
             let mut tags = vec![scene.model.clone(), scene.status.code().to_string()];
-            if let (Some(id), false) = (&hint, scene.status.passed()) {
+            if let (Some(id), Some(_)) = (&hint, crate::text::hint_for(graded, scene)) {
                 tags.push(id.clone());
             }
             tests.push(json!({

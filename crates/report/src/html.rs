@@ -275,6 +275,17 @@ fn scene_card(out: &mut String, index: usize, scene: &SceneResult, graded: &Grad
     if let Some(note) = &scene.hidden_on_canvas {
         let _ = writeln!(out, "<p class=\"canvas-note\">{}</p>", escape(&note.text));
     }
+    // A page's check judges numbers the page computed, not an image: its points are all there is.
+    if outcome::page::is_page_check(&scene.scene) {
+        let points = format!("{} / {}", points_text(scene.points), points_text(scene.max_points));
+        let _ = writeln!(
+            out,
+            "<dl class=\"numbers\">\n<div><dt>{}</dt><dd>{}</dd></div>\n</dl>\n</article>",
+            escape(l.points),
+            escape(&points)
+        );
+        return;
+    }
     match &scene.images {
         Some(images) => image_row(out, images, l),
         None => {

@@ -82,7 +82,7 @@ fn cases(graded: &Graded) -> Vec<Case> {
                 _ => scene.status.code(),
             };
             let mut text = scene_numbers(scene, graded.lang);
-            if let (Some(hint), false) = (&graded.hint, scene.status.passed()) {
+            if let Some(hint) = crate::text::hint_for(graded, scene) {
                 text.push_str("\n\n");
                 text.push_str(&hint_text(hint, graded.lang));
             }

@@ -103,7 +103,17 @@ pub(crate) fn non_finite_text(scene: &SceneResult, lang: outcome::Lang) -> Strin
 }
 
 /// A scene's numbers on one line each: max error, tolerance, ratio, RMSE, pixels, non-finite pixels.
+/// The hint a failing scene's test carries: the submission's, for a rendered scene (a page's check
+/// carries its own in its message).
+pub(crate) fn hint_for<'a>(graded: &'a outcome::Graded, scene: &SceneResult) -> Option<&'a outcome::Hint> {
+    graded.hint.as_ref().filter(|_| !scene.status.passed() && !outcome::page::is_page_check(&scene.scene))
+}
+
+/// A page's check (`page-normals`, …) has no pixels to count: no numbers.
 pub(crate) fn scene_numbers(scene: &SceneResult, lang: outcome::Lang) -> String {
+    if outcome::page::is_page_check(&scene.scene) {
+        return String::new();
+    }
     let l = labels(lang);
     let mut lines = vec![
         format!("{}: {}", l.max_error, error_text(scene.max_error)),
@@ -125,7 +135,9 @@ pub(crate) fn scene_numbers(scene: &SceneResult, lang: outcome::Lang) -> String 
 
 /// A scene's message and numbers, the text of its test.
 pub(crate) fn scene_output(scene: &SceneResult, lang: outcome::Lang) -> String {
-    let mut out = format!("{}\n{}", scene.message.text, scene_numbers(scene, lang));
+    let numbers = scene_numbers(scene, lang);
+    let mut out =
+        if numbers.is_empty() { scene.message.text.clone() } else { format!("{}\n{numbers}", scene.message.text) };
     if let Some(ill) = &scene.ill_conditioned {
         out.push_str(&format!("\n{}", ill.note.text));
         for cause in &ill.causes {

@@ -134,6 +134,11 @@ pub fn one_submission(dir: &Path, student: &str, ignore: &[&str]) -> Vec<Entry> 
         expect: None,
         refused: Some(Message::new(id).arg("file", path.display().to_string())),
     };
+    // A page folder is one submission, its index.html, whatever else it holds (the shaders it fetches).
+    if super::page::is_page_folder(dir) {
+        let page = dir.join(super::page::PAGE_ENTRY);
+        return vec![Entry { student: student.to_string(), path: page, expect: None, refused: None }];
+    }
     if let Some(mut entries) = student_folder(dir) {
         for e in &mut entries {
             e.student = student.to_string();

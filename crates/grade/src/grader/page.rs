@@ -90,9 +90,10 @@ pub fn runs_in_browser(path: &Path, options: &PageOptions) -> bool {
     }
 }
 
-/// Whether `path` is a page folder: a folder with an `index.html`.
+/// Whether `path` is a page folder: a folder with an `index.html` of its own (not a link, which the
+/// page's server would refuse anyway).
 pub fn is_page_folder(path: &Path) -> bool {
-    path.is_dir() && path.join(PAGE_ENTRY).is_file()
+    path.is_dir() && path.join(PAGE_ENTRY).symlink_metadata().is_ok_and(|m| m.is_file())
 }
 
 /// Grades the page `entry` (relative to `folder`) as `student`: the browser's run, the shaders it
