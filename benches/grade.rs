@@ -1,6 +1,7 @@
 //! `cargo bench --bench grade`: process start to verdict of `shadecheck grade` on the default adapter —
 //! one passing submission, one failing with its hint, a never-ending one stopped by its limit, and a
-//! class of 50 — with the peak memory of the grader and its workers. A bench binary (not criterion):
+//! class of 50 — then WebGL pages run whole in Chromium (one passing, one failing, a class of 30 pages),
+//! with the peak memory of the grader and its workers. A bench binary (not criterion):
 //! each figure is a whole process, timed from the outside as a user sees it.
 
 use std::path::{Path, PathBuf};
@@ -110,5 +111,40 @@ fn main() {
         t.as_secs_f64()
     );
     println!("peak resident memory of any grader or worker process: {:.0} MiB", peak_children_mib());
+    pages(&scratch);
     let _ = std::fs::remove_dir_all(&scratch);
+}
+
+/// WebGL pages in Chromium, browser start to verdict: the correct example page and one with a mistake
+/// (median of 5), and a class of 30 page folders (the examples that draw, over and over).
+fn pages(scratch: &Path) {
+    if browser::find_chromium().is_err() {
+        println!("no Chromium: the pages are not measured");
+        return;
+    }
+    for (what, page) in [("one passing WebGL page", "correct"), ("one failing WebGL page", "normals-inwards")] {
+        let page = repo(&format!("examples/pages/{page}"));
+        let (t, code) = median(5, &["grade", page.to_str().unwrap()]);
+        println!("| {what}, in Chromium (median of 5) | {:.3} s | exit {code} |", t.as_secs_f64());
+    }
+    let class = scratch.join("pages");
+    let mut examples: Vec<PathBuf> = std::fs::read_dir(repo("examples/pages"))
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        // The pages that never draw cost their limit, not grading: they are measured by the tests.
+        .filter(|p| p.is_dir() && !p.file_name().is_some_and(|n| n.to_string_lossy().starts_with("hostile-")))
+        .collect();
+    examples.sort();
+    for k in 0..30 {
+        let from = &examples[k % examples.len()];
+        let student = class.join(format!("student-{k:02}"));
+        std::fs::create_dir_all(&student).unwrap();
+        for entry in std::fs::read_dir(from).unwrap().flatten() {
+            std::fs::copy(entry.path(), student.join(entry.file_name())).unwrap();
+        }
+    }
+    let report = scratch.join("page-grades");
+    let (t, code) = run(&["grade", class.to_str().unwrap(), "--report", report.to_str().unwrap()]);
+    println!("| a class of 30 WebGL pages (--report, default --jobs) | {:.3} s | exit {code} |", t.as_secs_f64());
 }

@@ -253,3 +253,38 @@ fn normal_matrices(capture: &Capture, names: &PageNames) -> (Vec<NormalMatrixChe
     }
     (check_normal_matrices(&draws), None)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `triangles` over `positions` as separate triangles: each its own three vertices.
+    fn separate(positions: &[[f32; 3]], triangles: &[[u32; 3]]) -> (Vec<[f32; 3]>, Vec<[u32; 3]>) {
+        let p: Vec<[f32; 3]> = triangles.iter().flatten().map(|&i| positions[i as usize]).collect();
+        let t = (0..triangles.len() as u32).map(|k| [3 * k, 3 * k + 1, 3 * k + 2]).collect();
+        (p, t)
+    }
+
+    /// An octagonal band of a cylinder (faces meeting at 45°) and a cube's two faces at one edge (90°).
+    #[test]
+    fn separate_triangles_of_a_smooth_surface_share_by_position_and_a_cube_keeps_its_faces() {
+        let ring = |k: u32, y: f32| {
+            let a = k as f32 * std::f32::consts::TAU / 16.0;
+            [a.cos(), y, -a.sin()]
+        };
+        let positions: Vec<[f32; 3]> = (0..16).flat_map(|k| [ring(k, 0.0), ring(k, 1.0)]).collect();
+        let triangles: Vec<[u32; 3]> = (0..16u32)
+            .flat_map(|k| {
+                let (a, b, c, d) = (2 * k, 2 * ((k + 1) % 16), 2 * ((k + 1) % 16) + 1, 2 * k + 1);
+                [[a, b, c], [a, c, d]]
+            })
+            .collect();
+        assert!(!shares_no_vertex(&triangles));
+        let (p, t) = separate(&positions, &triangles);
+        assert!(shares_no_vertex(&t) && smooth(&p, &t), "a 16-sided band meets at 22.5°");
+        let cube =
+            [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0], [1.0, 0.0, -1.0], [1.0, 1.0, -1.0]];
+        let (p, t) = separate(&cube, &[[0, 1, 2], [0, 2, 3], [1, 4, 5], [1, 5, 2]]);
+        assert!(!smooth(&p, &t), "a cube's faces meet at 90°");
+    }
+}

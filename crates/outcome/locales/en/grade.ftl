@@ -190,12 +190,12 @@ kit-question-ask-glsl = Write { $files } for this assignment in GLSL ES, keeping
 term-page-errors = { $count ->
     [one] the page's JavaScript error:
    *[other] the page's { $count } JavaScript errors:
-}
+  }
 term-page-refused = { $count ->
     [one] one request refused (a page may read only its own folder):
    *[other] { $count } requests refused (a page may read only its own folder):
-}
+  }
 term-page-dialogs = { $count ->
     [one] one dialog or pop-up dismissed:
    *[other] { $count } dialogs or pop-ups dismissed:
-}
+  }

@@ -25,16 +25,16 @@ page-normal-matrix-description = The normal matrix the page sets at each draw is
 page-runs-pass = the page drew { $draws } { $draws ->
     [one] time
    *[other] times
-} in { $frames } { $frames ->
+  } in { $frames } { $frames ->
     [one] frame
    *[other] frames
-} without an error
+  } without an error
 page-timed-out = the page did not finish its first frame within { $seconds } s: look for a loop that never ends (at load or in requestAnimationFrame)
 page-crashed = the browser's page crashed ({ $why }): the page may allocate too much memory
 page-js-error = JavaScript error at { $at }: { $error }{ $count ->
     [one] {""}
    *[other] {" "}({ $count } errors in all)
-}
+  }
 page-draws-nothing = the page never calls drawArrays or drawElements: nothing was drawn to judge
 page-draws-unlinked = draw { $draw } uses a program that did not link (or none): check gl.getProgramParameter(program, gl.LINK_STATUS) and the shaders' info logs
 page-no-program = { $file }: no shader program was compiled and linked, and the page has no <script type="x-shader/…"> elements
@@ -51,7 +51,7 @@ page-summary-passed = the shaders pass all { $scenes } scenes and the page its {
 page-summary-failed = the shaders pass, but { $count ->
     [one] one check of the page fails
    *[other] { $count } checks of the page fail
-}: { $score } of { $max } points
+  }: { $score } of { $max } points
 page-normals-function-description = The page's own normals function, run on the catalog's meshes (a sphere, a torus, a cube), returns the lecture's normals
 page-function-pass = { $name } returns the lecture's normals for all { $meshes } of the catalog's meshes
 page-function-fail = { $name } on the catalog's { $mesh }: { $why }

@@ -238,12 +238,12 @@ kit-question-ask-glsl = Escreva { $files } para esta tarefa em GLSL ES, mantendo
 term-page-errors = { $count ->
     [one] o erro de JavaScript da página:
    *[other] os { $count } erros de JavaScript da página:
-}
+  }
 term-page-refused = { $count ->
     [one] uma requisição recusada (a página só pode ler a sua própria pasta):
    *[other] { $count } requisições recusadas (a página só pode ler a sua própria pasta):
-}
+  }
 term-page-dialogs = { $count ->
     [one] um diálogo ou pop-up descartado:
    *[other] { $count } diálogos ou pop-ups descartados:
-}
+  }

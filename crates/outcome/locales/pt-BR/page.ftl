@@ -25,16 +25,16 @@ page-normal-matrix-description = A matriz normal que a página define em cada de
 page-runs-pass = a página desenhou { $draws } { $draws ->
     [one] vez
    *[other] vezes
-} em { $frames } { $frames ->
+  } em { $frames } { $frames ->
     [one] quadro
    *[other] quadros
-} sem erro
+  } sem erro
 page-timed-out = a página não terminou o primeiro quadro em { $seconds } s: procure um laço que nunca termina (no carregamento ou em requestAnimationFrame)
 page-crashed = a página travou o navegador ({ $why }): ela pode estar alocando memória demais
 page-js-error = erro de JavaScript em { $at }: { $error }{ $count ->
     [one] {""}
    *[other] {" "}({ $count } ao todo)
-}
+  }
 page-draws-nothing = a página nunca chama drawArrays nem drawElements: nada foi desenhado para avaliar
 page-draws-unlinked = o desenho { $draw } usa um programa que não foi ligado (ou nenhum): verifique gl.getProgramParameter(program, gl.LINK_STATUS) e os logs dos shaders
 page-no-program = { $file }: nenhum programa de shaders foi compilado e ligado, e a página não tem elementos <script type="x-shader/…">
@@ -51,7 +51,7 @@ page-summary-passed = os shaders passam nas { $scenes } cenas e a página nas su
 page-summary-failed = os shaders passam, mas { $count ->
     [one] uma verificação da página falha
    *[other] { $count } verificações da página falham
-}: { $score } de { $max } pontos
+  }: { $score } de { $max } pontos
 page-normals-function-description = A função de normais da própria página, executada nas malhas do catálogo (uma esfera, um toro, um cubo), devolve as normais da aula
 page-function-pass = { $name } devolve as normais da aula para todas as { $meshes } malhas do catálogo
 page-function-fail = { $name } na malha { $mesh } do catálogo: { $why }
