@@ -140,7 +140,7 @@ pub(crate) struct GradeArgs {
     /// as compiled), not only a page folder's index.html.
     #[arg(long, conflicts_with = "no_browser")]
     pub(crate) page: bool,
-    /// Grade an index.html by its <script type="x-shader/…"> elements alone, without running it.
+    /// Grade an index.html by its `<script type="x-shader/…">` elements alone, without running it.
     #[arg(long)]
     pub(crate) no_browser: bool,
     /// A page's own normals function, as the page calls it (utils.calculateNormals): run on the
