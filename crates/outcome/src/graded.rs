@@ -126,6 +126,43 @@ impl SceneStatus {
     }
 }
 
+impl SceneResult {
+    /// A row with no image judged (a scene never rendered, a page's check): its verdict, points and
+    /// message, every figure empty.
+    pub fn without_figures(
+        scene: &str,
+        description: String,
+        model: &str,
+        status: SceneStatus,
+        (points, max_points): (f64, f64),
+        message: Text,
+    ) -> SceneResult {
+        SceneResult {
+            scene: scene.to_string(),
+            description,
+            model: model.to_string(),
+            status,
+            max_error: None,
+            rmse: None,
+            tolerance: None,
+            compared: 0,
+            exempt: 0,
+            exempt_differing: 0,
+            exempt_worst: None,
+            worst_pixel: None,
+            non_finite: None,
+            reading: None,
+            points,
+            max_points,
+            message,
+            images: None,
+            seconds: 0.0,
+            ill_conditioned: None,
+            hidden_on_canvas: None,
+        }
+    }
+}
+
 /// Pixels that were NaN or ±infinity in the submission's image.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct NonFinite {

@@ -143,29 +143,15 @@ pub fn assemble(header: &Header, events: &[Event], ending: &Ending, seconds: f64
                 ),
                 _ => (SceneStatus::NotRun, Message::new("scene-not-run")),
             };
-            graded.scenes.push(SceneResult {
-                scene: name.clone(),
-                description: description.clone(),
-                model: model.clone(),
+            let max_points = graded.scenes.first().map_or(1.0, |s| s.max_points);
+            graded.scenes.push(SceneResult::without_figures(
+                name,
+                description.clone(),
+                &model,
                 status,
-                max_error: None,
-                rmse: None,
-                tolerance: None,
-                compared: 0,
-                exempt: 0,
-                exempt_differing: 0,
-                exempt_worst: None,
-                worst_pixel: None,
-                non_finite: None,
-                reading: None,
-                points: 0.0,
-                max_points: graded.scenes.first().map_or(1.0, |s| s.max_points),
-                message: Text::new(message, lang),
-                images: None,
-                seconds: 0.0,
-                ill_conditioned: None,
-                hidden_on_canvas: None,
-            });
+                (0.0, max_points),
+                Text::new(message, lang),
+            ));
         }
     }
     // `+ 0.0`: the sum of no scenes is -0.0 in IEEE arithmetic, which reports would print as "-0".

@@ -15,29 +15,9 @@ pub(super) fn check(scene: &str, passed: Option<bool>, points: f64, message: Mes
         Some(false) => SceneStatus::Fail,
         None => SceneStatus::NotRun,
     };
-    SceneResult {
-        scene: scene.to_string(),
-        description: outcome::Localizer::get(lang).render(&Message::new(format!("{scene}-description"))),
-        model: "page".to_string(),
-        status,
-        max_error: None,
-        rmse: None,
-        tolerance: None,
-        compared: 0,
-        exempt: 0,
-        exempt_differing: 0,
-        exempt_worst: None,
-        worst_pixel: None,
-        non_finite: None,
-        reading: None,
-        points: if passed == Some(true) { points } else { 0.0 },
-        max_points: points,
-        message: Text::new(message, lang),
-        images: None,
-        seconds: 0.0,
-        ill_conditioned: None,
-        hidden_on_canvas: None,
-    }
+    let description = outcome::Localizer::get(lang).render(&Message::new(format!("{scene}-description")));
+    let earned = if passed == Some(true) { points } else { 0.0 };
+    SceneResult::without_figures(scene, description, "page", status, (earned, points), Text::new(message, lang))
 }
 
 /// Whether the page ran: it drew, its first draw's program linked, no uncaught error, in time.
