@@ -25,7 +25,7 @@ const EDGES: &[(&str, &[&str])] = &[
     ("outcome", &["compare", "location"]),
     ("intake", &["outcome", "shaders"]),
     ("browser", &[]),
-    ("page", &["lighting", "outcome"]),
+    ("page", &["lighting", "outcome", "scene"]),
     ("judge", &["compare", "framebuffer", "outcome", "reference", "scene"]),
     (
         "grade",

@@ -25,6 +25,7 @@ struct Expectation {
     shaders: Option<String>,
     shader_mistake: Option<String>,
     page: String,
+    canvas: Option<String>,
 }
 
 fn pages() -> PathBuf {
@@ -66,6 +67,9 @@ fn differences(folder: &str, e: &Expectation, g: &Graded) -> Vec<String> {
     if let Some(wanted) = &e.normals_mistake {
         let got = page.and_then(|p| p.normals.iter().find(|m| !m.passed)).and_then(|m| m.mistake.clone());
         expect("normals mistake", wanted, got.unwrap_or_else(|| "none".into()));
+    }
+    if let Some(wanted) = &e.canvas {
+        expect("canvas", wanted, check_status(g, "page-canvas").unwrap_or("absent").to_string());
     }
     if let Some(wanted) = &e.normals_function {
         expect("normals function", wanted, check_status(g, "page-normals-function").unwrap_or("absent").to_string());

@@ -24,6 +24,7 @@
 //! runs = 1.0                 # points: it draws a first frame without an uncaught error
 //! normals = 5.0              # points: the normals it uploads are the lecture's
 //! normal_matrix = 5.0        # points: K = (M⁻¹)ᵀ at every draw
+//! canvas = 2.0               # points: the canvas is the reference of the page's own draws
 //! normals_function = "utils.calculateNormals"  # the page's own normals function, run on the catalog's meshes
 //! normals_function_points = 5.0
 //! timeout = 10               # seconds from the browser's start to the first frame
@@ -108,6 +109,8 @@ struct PageTable {
     normals: Option<Spanned<f64>>,
     #[serde(default)]
     normal_matrix: Option<Spanned<f64>>,
+    #[serde(default)]
+    canvas: Option<Spanned<f64>>,
     #[serde(default)]
     normals_function: Option<Spanned<String>>,
     #[serde(default)]
@@ -313,6 +316,7 @@ fn page_options(
     options.runs_points = points(table.runs, "runs", options.runs_points)?;
     options.normals_points = points(table.normals, "normals", options.normals_points)?;
     options.normal_matrix_points = points(table.normal_matrix, "normal_matrix", options.normal_matrix_points)?;
+    options.canvas_points = points(table.canvas, "canvas", options.canvas_points)?;
     options.normals_function_points =
         points(table.normals_function_points, "normals_function_points", options.normals_function_points)?;
     if let Some(name) = table.normals_function {

@@ -25,4 +25,7 @@ pub use conditioning::conditioning;
 pub use expected::Expected;
 pub use judgement::{canvas_comparison, judge, nearest_reading, Judgement, Nearest};
 pub use non_finite::non_finite;
-pub use tolerance::{golden_tolerance, tolerance_for, F16_TARGET_MAX_ABS, F32_TARGET_MAX_ABS};
+pub use tolerance::{
+    canvas_tolerance, golden_tolerance, tolerance_for, CANVAS_SWIFTSHADER_MAX_ABS, F16_TARGET_MAX_ABS,
+    F32_TARGET_MAX_ABS,
+};

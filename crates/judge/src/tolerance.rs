@@ -49,3 +49,27 @@ pub fn golden_tolerance(format: TargetFormat) -> Tolerance {
         format!("{}; plus half a 16-bit code for the golden PNG's quantization", base.why),
     )
 }
+
+/// Largest per-channel |canvas − reference| accepted for a WebGL page's canvas (8-bit codes / 255),
+/// drawn by Chromium's SwiftShader and compared with the reference of the same draws clamped and
+/// rounded as a canvas stores them: what `page-canvas` is held to.
+///
+/// What bounds it: both sides are rounded to 8-bit codes, so a value within f32 noise of a code's
+/// boundary rounds apart by one code (1/255); SwiftShader's shading arithmetic is f32 and its
+/// interpolation of varyings differs from the reference's perspective-correct f64 by far less than a
+/// code away from edges (which the canvas check exempts and holds to their neighbours' colours).
+/// Measured on Chromium 156's SwiftShader with antialiasing off (`tests/it/pages.rs` prints each
+/// page's figure): the smooth example pages, correct or with a JavaScript mistake, differ by at most
+/// 0.5 codes; the faceted one (`normals-not-merged`: flat facets whose creases fall within a code of
+/// a pixel centre) by 1.5; a shader mistake (Blinn's half vector) by 92. 2 codes sits above the first
+/// two and far below the third. Not yet measured over the catalog's scenes.
+pub const CANVAS_SWIFTSHADER_MAX_ABS: f32 = 2.0 / 255.0;
+
+/// The tolerance a page's canvas is held to ([`CANVAS_SWIFTSHADER_MAX_ABS`]).
+pub fn canvas_tolerance() -> Tolerance {
+    Tolerance::new(
+        "canvas-swiftshader",
+        CANVAS_SWIFTSHADER_MAX_ABS,
+        "both sides rounded to 8-bit codes (one code apart at a boundary) + SwiftShader's f32 shading",
+    )
+}

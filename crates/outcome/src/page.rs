@@ -11,7 +11,8 @@ use serde::{Deserialize, Serialize};
 use crate::Location;
 
 /// The names of the page's checks among a [`crate::Graded`]'s scenes.
-pub const PAGE_CHECKS: [&str; 4] = ["page-runs", "page-normals", "page-normals-function", "page-normal-matrix"];
+pub const PAGE_CHECKS: [&str; 5] =
+    ["page-runs", "page-normals", "page-normals-function", "page-normal-matrix", "page-canvas"];
 
 /// Whether `scene` is one of a page's checks rather than a rendered scene.
 pub fn is_page_check(scene: &str) -> bool {

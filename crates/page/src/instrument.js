@@ -277,7 +277,7 @@
   Object.defineProperty(HTMLCanvasElement.prototype, 'getContext', {
     value: function (type, attributes) {
       if (/^(experimental-)?webgl2?$/.test(String(type))) {
-        attributes = Object.assign({}, attributes || {}, { preserveDrawingBuffer: true });
+        attributes = Object.assign({}, attributes || {}, { preserveDrawingBuffer: true, antialias: false });
         const gl = getContext.call(this, type, attributes);
         if (gl && contexts.indexOf(gl) < 0) {
           contextIndex(gl);

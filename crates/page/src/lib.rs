@@ -12,6 +12,7 @@
 #![warn(missing_docs)]
 
 pub mod capture;
+pub mod drawn;
 mod findings;
 pub mod function;
 mod normal_matrix;

@@ -276,7 +276,7 @@ fn scene_card(out: &mut String, index: usize, scene: &SceneResult, graded: &Grad
         let _ = writeln!(out, "<p class=\"canvas-note\">{}</p>", escape(&note.text));
     }
     // A page's check judges numbers the page computed, not an image: its points are all there is.
-    if outcome::page::is_page_check(&scene.scene) {
+    if outcome::page::is_page_check(&scene.scene) && scene.images.is_none() {
         let points = format!("{} / {}", points_text(scene.points), points_text(scene.max_points));
         let _ = writeln!(
             out,

@@ -13,6 +13,7 @@ mod hint;
 mod job;
 mod jobs;
 pub mod page;
+mod page_canvas;
 mod page_checks;
 mod pairs;
 mod pipeline;

@@ -53,6 +53,8 @@ pub struct PageOptions {
     /// the assignment names it, and what its answers are worth.
     pub normals_function: Option<String>,
     pub normals_function_points: f64,
+    /// The canvas after the first frame against the reference of the same draws.
+    pub canvas_points: f64,
     /// The page's JavaScript heap, MiB.
     pub heap_mb: u32,
 }
@@ -68,6 +70,7 @@ impl Default for PageOptions {
             normal_matrix_points: 5.0,
             normals_function: None,
             normals_function_points: 5.0,
+            canvas_points: 2.0,
             heap_mb: 512,
         }
     }
@@ -77,7 +80,7 @@ impl PageOptions {
     /// The points the three checks are worth.
     pub fn max_points(&self) -> f64 {
         let function = if self.normals_function.is_some() { self.normals_function_points } else { 0.0 };
-        self.runs_points + self.normals_points + self.normal_matrix_points + function
+        self.runs_points + self.normals_points + self.normal_matrix_points + self.canvas_points + function
     }
 }
 
@@ -184,7 +187,7 @@ pub fn grade_page(
     };
     let names = names_for(options.interface.as_ref(), capture.as_ref());
     let findings = match (&capture, &names) {
-        (Some(c), Some(n)) => Some(page::findings(c, n)),
+        (Some(c), Some((_, n))) => Some(page::findings(c, n)),
         _ => None,
     };
     let ending = match (&run.ending, &capture) {
@@ -208,8 +211,9 @@ pub fn grade_page(
         normal_matrices: Vec::new(),
     };
     if let (Some(dir), Some(png)) = (&options.images, capture.as_ref().and_then(|c| c.canvas_png())) {
-        let path = dir.join("page-canvas.png");
-        if std::fs::create_dir_all(dir).is_ok() && files::write_atomic(&path, &png).is_ok() {
+        // The images folder is claimed as the scenes' images claim it: ours, or nothing is written.
+        let path = dir.join("page.canvas.png");
+        if compare::Artifacts::claim(dir).is_ok() && files::write_atomic(&path, &png).is_ok() {
             result.canvas = Some(path);
         }
     }
@@ -222,6 +226,24 @@ pub fn grade_page(
         checks.push(function_check(name, run.after.first(), &meshes, options));
     }
     checks.push(normal_matrix);
+    let model = graded.judged_model.as_deref().and_then(scene::ShadingModel::from_name);
+    let canvas = match &capture {
+        Some(c) => super::page_canvas::canvas_check(
+            c,
+            names.as_ref().map(|(i, _)| i),
+            model.unwrap_or(scene::ShadingModel::Phong),
+            options,
+            options.page.canvas_points,
+        ),
+        None => Some(super::page_checks::check(
+            "page-canvas",
+            None,
+            options.page.canvas_points,
+            Message::new("page-not-captured"),
+            options.lang,
+        )),
+    };
+    checks.extend(canvas);
     add_checks(&mut graded, checks, result);
     graded.seconds = started.elapsed().as_secs_f64();
     graded
@@ -234,7 +256,10 @@ fn millis(d: Duration) -> u32 {
 /// The page's names for position, normal, model-view and normal matrix: the assignment's interface's,
 /// else the first built-in interface whose position and normal attributes and model-view uniform the
 /// page's first draw reads.
-fn names_for(interface: Option<&glsl::Interface>, capture: Option<&Capture>) -> Option<page::PageNames> {
+fn names_for(
+    interface: Option<&glsl::Interface>,
+    capture: Option<&Capture>,
+) -> Option<(glsl::Interface, page::PageNames)> {
     use glsl::interface::Role;
     let of = |i: &glsl::Interface| {
         let name = |role| i.uniforms.iter().chain(&i.attributes).find(|v| v.role == role).map(|v| v.name.clone());
@@ -246,13 +271,22 @@ fn names_for(interface: Option<&glsl::Interface>, capture: Option<&Capture>) -> 
         })
     };
     if let Some(i) = interface {
-        return of(i);
+        return Some((i.clone(), of(i)?));
     }
     let draw = capture?.draws.iter().find(|d| d.linked)?;
-    glsl::interface_file::builtins().iter().filter_map(of).find(|n| {
-        let attribute = |a: &str| draw.attributes.iter().any(|x| x.name == a);
+    let attribute = |a: &str| draw.attributes.iter().any(|x| x.name == a);
+    let fits = |n: &page::PageNames| {
         attribute(&n.position) && attribute(&n.normal) && draw.uniforms.contains_key(&n.model_view)
-    })
+    };
+    // The recognisable built-in whose every uniform the draw has, the fullest first; else any whose
+    // position, normal and model-view names it reads (enough for the normals and K, not the canvas).
+    let all_set = |i: &glsl::Interface| {
+        i.uniforms.iter().all(|v| draw.uniforms.keys().any(|k| k == &v.name || k.starts_with(&format!("{}[", v.name))))
+    };
+    let builtins = glsl::interface_file::builtins();
+    let mut complete: Vec<&glsl::Interface> = builtins.iter().filter(|i| i.recognisable && all_set(i)).collect();
+    complete.sort_by_key(|i| std::cmp::Reverse(i.uniforms.len()));
+    complete.into_iter().chain(builtins.iter()).find_map(|i| of(i).filter(fits).map(|n| (i.clone(), n)))
 }
 
 /// The two stages of the program the page drew with, each placed in the file it came from when its
