@@ -50,6 +50,10 @@ pub(crate) struct MeasureArgs {
     /// A TrueType font for the plot's text (default: DejaVu Sans or Liberation Sans, where installed).
     #[arg(long)]
     pub(crate) font: Option<PathBuf>,
+    /// Only the canvas tolerance: every catalog scene the book interface draws, as a WebGL page graded
+    /// whole in Chromium (SwiftShader), into OUT/canvas-tolerance.md.
+    #[arg(long, conflicts_with_all = ["quick", "sizes", "tessellations", "json", "from"])]
+    pub(crate) canvas: bool,
 }
 
 /// The submissions whose grading is timed: one passing, one failing with its hint.
@@ -59,6 +63,9 @@ const TIMED: [(&str, &str); 2] = [
 ];
 
 pub(crate) fn measure(args: MeasureArgs) -> Result<Exit> {
+    if args.canvas {
+        return canvas(&args.out);
+    }
     let mut config = if args.quick { Config::quick() } else { Config::full() };
     if !args.sizes.is_empty() {
         config.sizes = args.sizes.clone();
@@ -253,4 +260,16 @@ fn speed(runs: usize) -> Result<measure::speed::SpeedStudy> {
         }
     }
     Ok(study)
+}
+
+/// `measure --canvas`: the canvas study alone, written to `out/canvas-tolerance.md`.
+fn canvas(out: &std::path::Path) -> Result<Exit> {
+    let command = format!("cargo run --release -- {}", std::env::args().skip(1).collect::<Vec<_>>().join(" "));
+    let work = PathBuf::from("target/shadecheck/measure/canvas");
+    let study = measure::canvas::measure(&work, &|line| eprintln!("measure: {line}"))?;
+    let path = out.join("canvas-tolerance.md");
+    files::write_atomic(&path, measure::canvas::markdown(&study, &command).as_bytes())?;
+    println!("wrote {}", path.display());
+    let failed = study.rows.iter().filter(|r| r.status != "pass").count();
+    Ok(if failed == 0 { Exit::Passed } else { Exit::Failed })
 }

@@ -48,7 +48,7 @@ const EDGES: &[(&str, &[&str])] = &[
     ),
     ("report", &["files", "framebuffer", "outcome"]),
     ("platform", &["files", "grade", "outcome", "report", "scene"]),
-    ("measure", &["compare", "files", "framebuffer", "gpu", "grade", "judge", "reference", "scene", "shaders"]),
+    ("measure", &["compare", "files", "framebuffer", "glsl", "gpu", "grade", "judge", "reference", "scene", "shaders"]),
     ("testkit", &[]),
 ];
 

@@ -58,11 +58,12 @@ pub fn golden_tolerance(format: TargetFormat) -> Tolerance {
 /// boundary rounds apart by one code (1/255); SwiftShader's shading arithmetic is f32 and its
 /// interpolation of varyings differs from the reference's perspective-correct f64 by far less than a
 /// code away from edges (which the canvas check exempts and holds to their neighbours' colours).
-/// Measured on Chromium 156's SwiftShader with antialiasing off (`tests/it/pages.rs` prints each
-/// page's figure): the smooth example pages, correct or with a JavaScript mistake, differ by at most
-/// 0.5 codes; the faceted one (`normals-not-merged`: flat facets whose creases fall within a code of
-/// a pixel centre) by 1.5; a shader mistake (Blinn's half vector) by 92. 2 codes sits above the first
-/// two and far below the third. Not yet measured over the catalog's scenes.
+/// Measured on Chromium 156's SwiftShader with antialiasing off: over the catalog's 10 scenes the
+/// book interface draws, in both shading models, written as pages of the scenes' own buffers and
+/// uniforms (`cargo run --release -- measure --canvas --out docs`, docs/canvas-tolerance.md), at most
+/// 0.54 codes; the smooth example pages (`tests/it/pages.rs` prints each figure) 0.5; the faceted one
+/// (`normals-not-merged`: flat facets whose creases fall within a code of a pixel centre) 1.5; a shader
+/// mistake (Blinn's half vector) 92. 2 codes sits above the first three and far below the last.
 pub const CANVAS_SWIFTSHADER_MAX_ABS: f32 = 2.0 / 255.0;
 
 /// The tolerance a page's canvas is held to ([`CANVAS_SWIFTSHADER_MAX_ABS`]).

@@ -9,6 +9,7 @@
 //! `grade`, and nothing depends on it but the binary (`shadecheck measure`).
 
 pub mod analysis;
+pub mod canvas;
 mod error;
 pub mod machine;
 mod markdown;

@@ -84,6 +84,14 @@ impl PageOptions {
     }
 }
 
+/// The Chromium pages run in, as `--version` names it (`Chromium 156.0…`), or why there is none.
+pub fn chromium_version() -> Result<String, String> {
+    let path = browser::find_chromium().map_err(|e| e.to_string())?;
+    let out = std::process::Command::new(&path).arg("--version").output().map_err(|e| e.to_string())?;
+    let text = String::from_utf8_lossy(&out.stdout).trim().to_string();
+    Ok(if text.is_empty() { path.display().to_string() } else { text })
+}
+
 /// Whether the HTML file at `path` is run in the browser under `options`.
 pub fn runs_in_browser(path: &Path, options: &PageOptions) -> bool {
     let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("").to_ascii_lowercase();

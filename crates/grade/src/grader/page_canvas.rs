@@ -151,6 +151,13 @@ pub(super) fn canvas_check(
         r.images = images;
         r
     };
+    let figures = |mut r: SceneResult, c: &compare::Comparison| {
+        r.max_error = Some(c.max_error());
+        r.tolerance = Some(c.tolerance.max_abs);
+        r.compared = c.compared as u64;
+        r.exempt = c.exempt.total as u64;
+        r
+    };
     let not_run = |m: Message| Some(row(SceneStatus::NotRun, 0.0, m, None));
     if capture.draws.is_empty() {
         return not_run(Message::new("page-not-captured"));
@@ -213,7 +220,7 @@ pub(super) fn canvas_check(
             .arg("error", codes(c.max_error()))
             .arg("tolerance", codes(tolerance.max_abs))
             .arg("compared", c.compared);
-        Some(row(SceneStatus::Pass, points, message, images))
+        Some(figures(row(SceneStatus::Pass, points, message, images), &c))
     } else {
         let (x, y) = c.worst.first().map_or((0, 0), |p| (p.x, p.y));
         let message = Message::new("page-canvas-fail")
@@ -222,7 +229,7 @@ pub(super) fn canvas_check(
             .arg("count", c.over_tolerance + edges)
             .arg("x", x as usize)
             .arg("y", y as usize);
-        Some(row(SceneStatus::Fail, 0.0, message, images))
+        Some(figures(row(SceneStatus::Fail, 0.0, message, images), &c))
     }
 }
 
