@@ -282,3 +282,38 @@ fn write_images(
     let a = compare::write_failure_artifacts(dir, "page-canvas", reference, canvas, mask, c).ok()?;
     Some(SceneImages { reference: a.expected, submission: a.actual, diff: a.diff })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_canvas_reads_the_books_eye_space_interfaces_only() {
+        let book = drawn_names(glsl::Profile::Book.interface()).expect("the book's interface is read");
+        assert_eq!(book.light_direction, Some(("uLightDirection".to_string(), true)));
+        assert_eq!((book.model_view.as_str(), book.normal_matrix.as_deref()), ("uMVMatrix", Some("uNMatrix")));
+        let point = drawn_names(glsl::Profile::BookPoint.interface()).expect("a positional light in eye space");
+        assert_eq!(point.light_position.as_deref(), Some("uLightPosition"));
+        // Object space, several lights, world space: not read.
+        for p in [glsl::Profile::BookPointObject, glsl::Profile::Lights, glsl::Profile::WebglFundamentals] {
+            assert_eq!(drawn_names(p.interface()), None, "{}", p.name());
+        }
+    }
+
+    #[test]
+    fn an_edge_pixel_is_held_to_its_neighbours_range_and_a_silhouette_is_not_judged() {
+        let mut reference = Image::new(3, 3, [0.2, 0.2, 0.2, 1.0]);
+        reference.set(2, 1, [0.8, 0.8, 0.8, 1.0]);
+        let mut mask = Mask::none(3, 3);
+        mask.exempt(1, 1, Exemption::Coverage);
+        let covered = vec![true; 9];
+        let mut canvas = reference.clone();
+        canvas.set(1, 1, [0.5, 0.5, 0.5, 1.0]);
+        assert_eq!(edge_mismatches(&reference, &covered, &canvas, &mask, 0.01), 0, "between its neighbours");
+        canvas.set(1, 1, [0.9, 0.2, 0.2, 1.0]);
+        assert_eq!(edge_mismatches(&reference, &covered, &canvas, &mask, 0.01), 1, "a colour no neighbour has");
+        let mut silhouette = covered.clone();
+        silhouette[0] = false;
+        assert_eq!(edge_mismatches(&reference, &silhouette, &canvas, &mask, 0.01), 0, "beside the background");
+    }
+}
