@@ -25,6 +25,7 @@
 //! normals = 5.0              # points: the normals it uploads are the lecture's
 //! normal_matrix = 5.0        # points: K = (M⁻¹)ᵀ at every draw
 //! canvas = 2.0               # points: the canvas is the reference of the page's own draws
+//! normals_reading = "either" # either | unit-face-normals (the slides) | area-weighted (the textbook's helper)
 //! normals_function = "utils.calculateNormals"  # the page's own normals function, run on the catalog's meshes
 //! normals_function_points = 5.0
 //! timeout = 10               # seconds from the browser's start to the first frame
@@ -111,6 +112,8 @@ struct PageTable {
     normal_matrix: Option<Spanned<f64>>,
     #[serde(default)]
     canvas: Option<Spanned<f64>>,
+    #[serde(default)]
+    normals_reading: Option<Spanned<String>>,
     #[serde(default)]
     normals_function: Option<Spanned<String>>,
     #[serde(default)]
@@ -317,6 +320,17 @@ fn page_options(
     options.normals_points = points(table.normals, "normals", options.normals_points)?;
     options.normal_matrix_points = points(table.normal_matrix, "normal_matrix", options.normal_matrix_points)?;
     options.canvas_points = points(table.canvas, "canvas", options.canvas_points)?;
+    if let Some(r) = table.normals_reading {
+        options.normals_reading = page::Reading::from_name(r.get_ref()).ok_or_else(|| {
+            at(
+                r.span(),
+                format!(
+                    "page.normals_reading = {:?}: write either, unit-face-normals (the slides) or area-weighted (the textbook's helper)",
+                    r.get_ref()
+                ),
+            )
+        })?;
+    }
     options.normals_function_points =
         points(table.normals_function_points, "normals_function_points", options.normals_function_points)?;
     if let Some(name) = table.normals_function {
@@ -522,6 +536,28 @@ mod tests {
         assert_eq!(listed.platform.visibility_of("cube"), Visibility::Visible);
         assert_eq!(listed.platform.visibility_of("torus"), Visibility::Hidden);
         assert_eq!(parse("format = 1\nname = \"x\"\n").unwrap().platform, PlatformOptions::default());
+    }
+
+    #[test]
+    fn the_page_table_sets_the_page_checks_and_names_the_line_of_a_mistake() {
+        let a = parse(
+            "format = 1\nname = \"x\"\n[page]\nnormals = 3\ncanvas = 0\nnormals_reading = \"area-weighted\"\n\
+             normals_function = \"geometry.computeNormals\"\ntimeout = 5\n",
+        )
+        .unwrap();
+        assert_eq!((a.page.normals_points, a.page.canvas_points), (3.0, 0.0));
+        assert_eq!(a.page.normals_reading, page::Reading::AreaWeighted);
+        assert_eq!(a.page.normals_function.as_deref(), Some("geometry.computeNormals"));
+        assert_eq!(a.page.limit, std::time::Duration::from_secs(5));
+        for (text, at) in [
+            ("[page]\nnormals = -1\n", "lab.toml:4: page.normals = -1"),
+            ("[page]\nnormals_reading = \"both\"\n", "lab.toml:4: page.normals_reading"),
+            ("[page]\nnormals_function = \"alert(1)\"\n", "lab.toml:4: page.normals_function"),
+            ("[page]\ntimeout = 0\n", "lab.toml:4: page.timeout = 0"),
+        ] {
+            let e = Assignment::parse(Path::new("lab.toml"), &format!("format = 1\nname = \"x\"\n{text}")).unwrap_err();
+            assert!(e.starts_with(at), "{e}");
+        }
     }
 
     #[test]

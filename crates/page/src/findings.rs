@@ -9,7 +9,7 @@ use outcome::Message;
 use serde::{Deserialize, Serialize};
 
 use crate::capture::{Capture, CapturedDraw};
-use crate::{check_normal_matrices, check_normals, Draw, NormalMatrixCheck, NormalsCheck, Sharing};
+use crate::{check_normal_matrices, check_normals_as, Draw, NormalMatrixCheck, NormalsCheck, Reading, Sharing};
 
 /// The page's names for what the checks read (an interface's position and normal attributes, its
 /// model-view and normal-matrix uniforms; an interface without a normal matrix has none to check).
@@ -85,8 +85,8 @@ pub struct PageFindings {
 /// normals; a smooth one must merge them.
 pub const SMOOTH_ANGLE_DEGREES: f64 = 45.0;
 
-/// `capture` judged under `names`.
-pub fn findings(capture: &Capture, names: &PageNames) -> PageFindings {
+/// `capture` judged under `names`, the normals in `reading`.
+pub fn findings(capture: &Capture, names: &PageNames, reading: Reading) -> PageFindings {
     let mut problems = Vec::new();
     if capture.draws_seen == 0 {
         problems.push(Message::new("page-draws-nothing"));
@@ -94,7 +94,7 @@ pub fn findings(capture: &Capture, names: &PageNames) -> PageFindings {
     if let Some(k) = capture.draws.iter().position(|d| !d.linked) {
         problems.push(Message::new("page-draws-unlinked").arg("draw", k + 1));
     }
-    let (meshes, normals_unchecked) = normals(capture, names);
+    let (meshes, normals_unchecked) = normals(capture, names, reading);
     let (normal_matrices, normal_matrix_unchecked) = normal_matrices(capture, names);
     PageFindings {
         draws: capture.draws.len(),
@@ -112,7 +112,7 @@ fn uses(draw: &CapturedDraw, name: &str) -> bool {
     draw.linked && draw.attributes.iter().any(|a| a.name == name)
 }
 
-fn normals(capture: &Capture, names: &PageNames) -> (Vec<MeshNormals>, Option<Message>) {
+fn normals(capture: &Capture, names: &PageNames, reading: Reading) -> (Vec<MeshNormals>, Option<Message>) {
     let mut seen = HashSet::new();
     let mut meshes = Vec::new();
     let mut why = None;
@@ -152,8 +152,8 @@ fn normals(capture: &Capture, names: &PageNames) -> (Vec<MeshNormals>, Option<Me
         } else {
             Sharing::ByIndex
         };
-        let check = check_normals(&positions, &triangles, &uploaded, sharing);
-        let wrong = wrong_vertices(&positions, &triangles, &uploaded, sharing);
+        let check = check_normals_as(&positions, &triangles, &uploaded, sharing, reading);
+        let wrong = wrong_vertices(&positions, &triangles, &uploaded, sharing, reading);
         let picture = positions
             .iter()
             .zip(&uploaded)
@@ -209,14 +209,15 @@ fn smooth(positions: &[[f32; 3]], triangles: &[[u32; 3]]) -> bool {
     met
 }
 
-/// The vertices whose uploaded normal is off both readings of the reference.
+/// The vertices whose uploaded normal is off every reading of the reference that passes.
 fn wrong_vertices(
     positions: &[[f32; 3]],
     triangles: &[[u32; 3]],
     uploaded: &[[f32; 3]],
     sharing: Sharing,
+    reading: Reading,
 ) -> HashSet<usize> {
-    let readings = crate::normals::references(positions, triangles, sharing);
+    let readings = crate::normals::references(positions, triangles, sharing, reading);
     uploaded
         .iter()
         .enumerate()

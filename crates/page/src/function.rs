@@ -5,7 +5,7 @@
 use outcome::Message;
 use serde::{Deserialize, Serialize};
 
-use crate::{check_normals, NormalsCheck, Sharing};
+use crate::{check_normals_as, NormalsCheck, Reading, Sharing};
 
 /// A mesh to hand the function: flat arrays as a page holds them.
 #[derive(Clone, Debug, PartialEq)]
@@ -90,9 +90,13 @@ struct Result {
     error: Option<String>,
 }
 
-/// The function's answers (`json`, what [`expression`] returned) judged per mesh; `Err` with the
-/// student's message when the function does not exist.
-pub fn judge_function(json: &str, meshes: &[FunctionMesh]) -> std::result::Result<Vec<FunctionCheck>, Message> {
+/// The function's answers (`json`, what [`expression`] returned) judged per mesh in `reading`; `Err`
+/// with the student's message when the function does not exist.
+pub fn judge_function(
+    json: &str,
+    meshes: &[FunctionMesh],
+    reading: Reading,
+) -> std::result::Result<Vec<FunctionCheck>, Message> {
     let answer: Answer =
         serde_json::from_str(json).map_err(|e| Message::new("page-function-unreadable").arg("why", e.to_string()))?;
     let results = match answer {
@@ -113,7 +117,8 @@ pub fn judge_function(json: &str, meshes: &[FunctionMesh]) -> std::result::Resul
             });
             FunctionCheck {
                 mesh: mesh.name.clone(),
-                check: normals.map(|n| check_normals(&mesh.positions, &mesh.triangles, &n, Sharing::ByIndex)),
+                check: normals
+                    .map(|n| check_normals_as(&mesh.positions, &mesh.triangles, &n, Sharing::ByIndex, reading)),
                 error: r.error,
             }
         })
@@ -150,11 +155,11 @@ mod tests {
         let down = "[0,0,-1, 0,0,-1, 0,0,-1, 0,0,-1]";
         let json = format!("[{{\"normals\": {up}}}, {{\"normals\": {down}}}, {{\"error\": \"TypeError: x\"}}]");
         let meshes = [square(), square(), square()];
-        let checks = judge_function(&json, &meshes).unwrap();
+        let checks = judge_function(&json, &meshes, Reading::Either).unwrap();
         assert!(checks[0].check.as_ref().unwrap().passed);
         assert_eq!(checks[1].check.as_ref().unwrap().mistake, Some(crate::NormalsMistake::Inwards));
         assert_eq!((checks[2].check.as_ref(), checks[2].error.as_deref()), (None, Some("TypeError: x")));
-        let missing = judge_function("{\"missing\": \"undefined\"}", &meshes).unwrap_err();
+        let missing = judge_function("{\"missing\": \"undefined\"}", &meshes, Reading::Either).unwrap_err();
         assert_eq!(missing.id, "page-function-missing");
     }
 }

@@ -24,4 +24,4 @@ pub use findings::{
 };
 
 pub use normal_matrix::{check_normal_matrices, Draw, NormalMatrixCheck, NormalMatrixMistake, NORMAL_MATRIX_TOLERANCE};
-pub use normals::{check_normals, NormalsCheck, NormalsMistake, Sharing, NORMALS_TOLERANCE};
+pub use normals::{check_normals, check_normals_as, NormalsCheck, NormalsMistake, Reading, Sharing, NORMALS_TOLERANCE};

@@ -27,6 +27,35 @@ pub enum Sharing {
     ByPosition,
 }
 
+/// Which readings of "N = N1 + N2 + …" pass: both (the default), or the one the assignment asks for.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Reading {
+    /// The slides' unit face normals summed, or the textbook helper's raw cross products.
+    #[default]
+    Either,
+    /// The unit face normals summed, then normalized (the slides).
+    UnitFaceNormals,
+    /// The raw cross products summed (area-weighted), then normalized (the textbook's helper).
+    AreaWeighted,
+}
+
+impl Reading {
+    /// `either`, `unit-face-normals`, `area-weighted`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Reading::Either => "either",
+            Reading::UnitFaceNormals => "unit-face-normals",
+            Reading::AreaWeighted => "area-weighted",
+        }
+    }
+
+    /// The reading named `name`.
+    pub fn from_name(name: &str) -> Option<Reading> {
+        [Reading::Either, Reading::UnitFaceNormals, Reading::AreaWeighted].into_iter().find(|r| r.name() == name)
+    }
+}
+
 /// What wrong normals are, when they are one of the usual mistakes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -40,6 +69,9 @@ pub enum NormalsMistake {
     /// The average of each index's own triangles, where the vertices at one position should have been
     /// merged first ([`Sharing::ByPosition`]).
     NotMerged,
+    /// The reading the assignment did not ask for (area-weighted where it asks for unit face normals,
+    /// or the other way round).
+    OtherReading,
     /// None of these.
     Other,
 }
@@ -52,6 +84,7 @@ impl NormalsMistake {
             NormalsMistake::Inwards => "page-normals-inwards",
             NormalsMistake::OneFacePerVertex => "page-normals-one-face",
             NormalsMistake::NotMerged => "page-normals-not-merged",
+            NormalsMistake::OtherReading => "page-normals-other-reading",
             NormalsMistake::Other => "page-normals-other",
         })
     }
@@ -123,11 +156,21 @@ fn reference(
     }
 }
 
-/// Both readings' reference normals for `positions` as a page uploaded them (unit face normals
-/// summed, then area-weighted), per vertex.
-pub(crate) fn references(positions: &[[f32; 3]], triangles: &[[u32; 3]], sharing: Sharing) -> [Vec<Option<DVec3>>; 2] {
+/// The reference normals of `reading` (both for [`Reading::Either`]: unit face normals summed, then
+/// area-weighted) for `positions` as a page uploaded them, per vertex.
+pub(crate) fn references(
+    positions: &[[f32; 3]],
+    triangles: &[[u32; 3]],
+    sharing: Sharing,
+    reading: Reading,
+) -> Vec<Vec<Option<DVec3>>> {
     let p: Vec<DVec3> = positions.iter().copied().map(dvec).collect();
-    [NormalWeighting::Unweighted, NormalWeighting::Area].map(|w| reference(&p, triangles, sharing, w))
+    let weightings: &[NormalWeighting] = match reading {
+        Reading::Either => &[NormalWeighting::Unweighted, NormalWeighting::Area],
+        Reading::UnitFaceNormals => &[NormalWeighting::Unweighted],
+        Reading::AreaWeighted => &[NormalWeighting::Area],
+    };
+    weightings.iter().map(|&w| reference(&p, triangles, sharing, w)).collect()
 }
 
 /// The largest component difference between `a` and `b` over the vertices `b` has, and where.
@@ -157,6 +200,18 @@ pub fn check_normals(
     uploaded: &[[f32; 3]],
     sharing: Sharing,
 ) -> NormalsCheck {
+    check_normals_as(positions, triangles, uploaded, sharing, Reading::Either)
+}
+
+/// [`check_normals`] with only `reading` passing: the other reading is then the mistake
+/// [`NormalsMistake::OtherReading`].
+pub fn check_normals_as(
+    positions: &[[f32; 3]],
+    triangles: &[[u32; 3]],
+    uploaded: &[[f32; 3]],
+    sharing: Sharing,
+    reading: Reading,
+) -> NormalsCheck {
     if positions.len() != uploaded.len() || triangles.iter().flatten().any(|&i| i as usize >= positions.len()) {
         return NormalsCheck {
             passed: false,
@@ -171,8 +226,15 @@ pub fn check_normals(
     }
     let p: Vec<DVec3> = positions.iter().copied().map(dvec).collect();
     let n: Vec<DVec3> = uploaded.iter().copied().map(dvec).collect();
-    let readings = [("unit-face-normals", NormalWeighting::Unweighted), ("area-weighted", NormalWeighting::Area)];
+    let all = [("unit-face-normals", NormalWeighting::Unweighted), ("area-weighted", NormalWeighting::Area)];
+    let readings: Vec<(&str, NormalWeighting)> =
+        all.into_iter().filter(|(name, _)| reading == Reading::Either || *name == reading.name()).collect();
     let refs: Vec<Vec<Option<DVec3>>> = readings.iter().map(|(_, w)| reference(&p, triangles, sharing, *w)).collect();
+    let other: Vec<Vec<Option<DVec3>>> = all
+        .iter()
+        .filter(|(name, _)| !readings.iter().any(|(r, _)| r == name))
+        .map(|(_, w)| reference(&p, triangles, sharing, *w))
+        .collect();
     let (best, (worst, worst_vertex)) = refs
         .iter()
         .map(|r| distance(&n, r))
@@ -187,7 +249,9 @@ pub fn check_normals(
         let flipped: Vec<DVec3> = n.iter().map(|v| -*v).collect();
         let unmerged = sharing == Sharing::ByPosition
             && readings.iter().any(|(_, w)| near(&n, &reference(&p, triangles, Sharing::ByIndex, *w)));
-        if any_reading(&unit) {
+        if other.iter().any(|r| near(&n, r)) {
+            NormalsMistake::OtherReading
+        } else if any_reading(&unit) {
             NormalsMistake::NotNormalized
         } else if any_reading(&flipped)
             || any_reading(&flipped.iter().map(|v| v.normalize_or_zero()).collect::<Vec<_>>())
@@ -272,6 +336,24 @@ mod tests {
             let check = check_normals(&lopsided, &t, &normals, Sharing::ByIndex);
             assert_eq!((check.passed, check.reading.as_deref()), (true, Some(reading)), "{check:?}");
         }
+        // An assignment that picks one reading fails the other, naming it.
+        let (slides, book) =
+            (lecture(&lopsided, &t, NormalWeighting::Unweighted), lecture(&lopsided, &t, NormalWeighting::Area));
+        for (normals, asked, passes) in [
+            (&slides, Reading::UnitFaceNormals, true),
+            (&book, Reading::UnitFaceNormals, false),
+            (&book, Reading::AreaWeighted, true),
+            (&slides, Reading::AreaWeighted, false),
+        ] {
+            let check = check_normals_as(&lopsided, &t, normals, Sharing::ByIndex, asked);
+            assert_eq!(check.passed, passes, "{asked:?}: {check:?}");
+            if !passes {
+                assert_eq!(check.mistake, Some(NormalsMistake::OtherReading));
+                assert_eq!(check.mistake.unwrap().message().id, "page-normals-other-reading");
+            }
+        }
+        assert_eq!(Reading::from_name("area-weighted"), Some(Reading::AreaWeighted));
+        assert_eq!(Reading::from_name("both"), None);
         // The apex's normal points up: N = N1 + … + N4 of four symmetric sides.
         let apex = lecture(&p, &t, NormalWeighting::Unweighted)[0];
         assert!(apex[0].abs() < 1e-6 && (apex[1] - 1.0).abs() < 1e-6 && apex[2].abs() < 1e-6, "{apex:?}");

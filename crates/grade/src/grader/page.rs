@@ -53,6 +53,8 @@ pub struct PageOptions {
     /// the assignment names it, and what its answers are worth.
     pub normals_function: Option<String>,
     pub normals_function_points: f64,
+    /// Which readings of N = N1 + N2 + … pass (both, unless the assignment picks one).
+    pub normals_reading: page::Reading,
     /// The canvas after the first frame against the reference of the same draws.
     pub canvas_points: f64,
     /// The page's JavaScript heap, MiB.
@@ -70,6 +72,7 @@ impl Default for PageOptions {
             normal_matrix_points: 5.0,
             normals_function: None,
             normals_function_points: 5.0,
+            normals_reading: page::Reading::Either,
             canvas_points: 2.0,
             heap_mb: 512,
         }
@@ -195,7 +198,7 @@ pub fn grade_page(
     };
     let names = names_for(options.interface.as_ref(), capture.as_ref());
     let findings = match (&capture, &names) {
-        (Some(c), Some((_, n))) => Some(page::findings(c, n)),
+        (Some(c), Some((_, n))) => Some(page::findings(c, n, options.page.normals_reading)),
         _ => None,
     };
     let ending = match (&run.ending, &capture) {

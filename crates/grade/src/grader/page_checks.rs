@@ -176,7 +176,7 @@ pub(super) fn function_check(
         Some(Err(why)) => {
             (Some(false), Message::new("page-function-failed-to-run").arg("name", name).arg("why", why.as_str()))
         }
-        Some(Ok(json)) => match page::function::judge_function(json, meshes) {
+        Some(Ok(json)) => match page::function::judge_function(json, meshes, options.page.normals_reading) {
             Err(why) => (Some(false), why.arg("name", name)),
             Ok(checks) => match checks.iter().find(|c| !c.check.as_ref().is_some_and(|k| k.passed)) {
                 None => (Some(true), Message::new("page-function-pass").arg("name", name).arg("meshes", checks.len())),

@@ -63,3 +63,4 @@ page-canvas-pass = the canvas is the reference's rendering of the page's own dra
 page-canvas-fail = the canvas is not what the page's own draws should show: { $count } pixels differ by more than { $tolerance } codes, at most { $error } (at { $x }, { $y }); the buffers and uniforms are the page's, so look at the shaders and the GL state (viewport, depth test)
 page-canvas-unreadable = not checked: draw { $draw } cannot be rendered by the reference ({ $why })
 page-canvas-k-translation = not checked: the normal matrix the page sets carries a translation (its fourth column), which a shader's K · vec4(N, 1.0) adds to every normal; the normal-matrix check says what K should be
+page-normals-other-reading = the normals are the other reading of N = N1 + N2 + …: this assignment asks for the sum of the faces' unit normals (the slides) or of the raw cross products (the textbook's helper); see the assignment and sum as it says, then normalize
