@@ -203,8 +203,13 @@ pub(super) fn canvas_check(
         let Ok(c) = compare::compare_with(&shown, &alternatives, &canvas, &mask, &tolerance) else { continue };
         let edges = edge_mismatches(&shown, &covered, &canvas, &mask, tolerance.max_abs);
         let key = |c: &compare::Comparison, edges: usize| (c.over_tolerance + edges, c.max_error());
+        let done = c.over_tolerance + edges == 0;
         if best.as_ref().is_none_or(|(b, e, _, _)| key(&c, edges) < key(b, *e)) {
             best = Some((c, edges, shown, mask));
+        }
+        // A reading the canvas passes in is the verdict: the others cost a render each.
+        if done {
+            break;
         }
     }
     let Some((c, edges, shown, mask)) = best else {
