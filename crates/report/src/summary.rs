@@ -59,6 +59,32 @@ pub struct ClassSummary {
 /// The hint's mistakes as (id, name): each known mistake named (one, or both of two), else the hint's
 /// own id and name.
 fn named(graded: &Graded, lang: Lang) -> Vec<(String, String)> {
+    let mut out = page_mistakes(graded, lang);
+    out.extend(hint_mistakes(graded, lang));
+    out
+}
+
+/// A WebGL page's own mistakes, as (id, name): the first failing mesh's normals and draw's normal
+/// matrix, when they are one of the usual mistakes.
+fn page_mistakes(graded: &Graded, lang: Lang) -> Vec<(String, String)> {
+    let Some(page) = &graded.page else { return Vec::new() };
+    let localizer = Localizer::get(lang);
+    let normals = page.normals.iter().find(|m| !m.passed).and_then(|m| m.mistake.clone()).map(|m| ("normals", m));
+    let matrix = page.normal_matrices.iter().find(|m| !m.passed && m.mistake.as_deref().is_some_and(|k| k != "other"));
+    let matrix = matrix.and_then(|m| m.mistake.clone()).map(|m| ("normal-matrix", m));
+    normals
+        .into_iter()
+        .chain(matrix)
+        .filter_map(|(kind, code)| {
+            let id = format!("page-{kind}-{code}");
+            let name = localizer.render_known(&Message::new(format!("page-mistake-{kind}-{code}-name")))?;
+            Some((id, name))
+        })
+        .collect()
+}
+
+/// The hint's mistakes.
+fn hint_mistakes(graded: &Graded, lang: Lang) -> Vec<(String, String)> {
     let Some(hint) = &graded.hint else { return Vec::new() };
     let localizer = Localizer::get(lang);
     let name_of = |id: &str| {

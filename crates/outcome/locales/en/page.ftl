@@ -64,3 +64,15 @@ page-canvas-fail = the canvas is not what the page's own draws should show: { $c
 page-canvas-unreadable = not checked: draw { $draw } cannot be rendered by the reference ({ $why })
 page-canvas-k-translation = not checked: the normal matrix the page sets carries a translation (its fourth column), which a shader's K · vec4(N, 1.0) adds to every normal; the normal-matrix check says what K should be
 page-normals-other-reading = the normals are the other reading of N = N1 + N2 + …: this assignment asks for the sum of the faces' unit normals (the slides) or of the raw cross products (the textbook's helper); see the assignment and sum as it says, then normalize
+# A page's mistakes by name, for the class page's "what the class got wrong".
+page-mistake-normals-not-normalized-name = the page's normals never normalized
+page-mistake-normals-inwards-name = the page's normals pointing into the surface
+page-mistake-normals-one-face-per-vertex-name = one face's normal per vertex, never summed
+page-mistake-normals-not-merged-name = vertices at one position never merged (a faceted surface)
+page-mistake-normals-other-reading-name = the other reading of N = N1 + N2 + … than the assignment's
+page-mistake-normal-matrix-model-view-name = the model-view matrix M uploaded as the normal matrix
+page-mistake-normal-matrix-inverse-not-transposed-name = M⁻¹ without the transpose as the normal matrix
+page-mistake-normal-matrix-transpose-only-name = Mᵀ without the inverse as the normal matrix
+page-mistake-normal-matrix-identity-name = the identity as the normal matrix
+page-mistake-normal-matrix-stale-name = an earlier draw's normal matrix, never updated
+page-mistake-normal-matrix-unchanged-name = a normal matrix set once and never updated

@@ -64,3 +64,15 @@ page-canvas-fail = o canvas não é o que os desenhos da própria página deveri
 page-canvas-unreadable = não verificado: o desenho { $draw } não pode ser renderizado pela referência ({ $why })
 page-canvas-k-translation = não verificado: a matriz normal que a página define carrega uma translação (a sua quarta coluna), que o K · vec4(N, 1.0) de um shader soma a toda normal; a verificação da matriz normal diz o que K deveria ser
 page-normals-other-reading = as normais são a outra leitura de N = N1 + N2 + …: esta tarefa pede a soma das normais unitárias das faces (os slides) ou dos produtos vetoriais brutos (a função do livro); veja a tarefa e some como ela diz, depois normalize
+# Os erros de uma página pelo nome, para o "o que a turma errou" da página da turma.
+page-mistake-normals-not-normalized-name = as normais da página nunca normalizadas
+page-mistake-normals-inwards-name = as normais da página apontando para dentro da superfície
+page-mistake-normals-one-face-per-vertex-name = a normal de uma só face por vértice, nunca somadas
+page-mistake-normals-not-merged-name = vértices na mesma posição nunca unidos (uma superfície facetada)
+page-mistake-normals-other-reading-name = a outra leitura de N = N1 + N2 + …, não a da tarefa
+page-mistake-normal-matrix-model-view-name = a matriz modelview M enviada como matriz normal
+page-mistake-normal-matrix-inverse-not-transposed-name = M⁻¹ sem a transposta como matriz normal
+page-mistake-normal-matrix-transpose-only-name = Mᵀ sem a inversa como matriz normal
+page-mistake-normal-matrix-identity-name = a identidade como matriz normal
+page-mistake-normal-matrix-stale-name = a matriz normal de um desenho anterior, nunca atualizada
+page-mistake-normal-matrix-unchanged-name = uma matriz normal definida uma vez e nunca atualizada

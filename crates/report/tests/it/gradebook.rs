@@ -242,3 +242,37 @@ fn the_class_page_says_what_the_class_got_wrong_in_words_and_figures() {
     assert!(sentences[2].starts_with("A cena que mais reprova: "), "{sentences:?}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_pages_own_mistakes_are_counted_among_what_the_class_got_wrong() {
+    let mut ana = passing("ana");
+    ana.page = Some(outcome::PageResult {
+        normals: vec![outcome::PageNormals {
+            draw: 1,
+            vertices: 3,
+            triangles: 1,
+            sharing: "by-index".into(),
+            passed: false,
+            reading: None,
+            worst_vertex: Some(0),
+            worst: 2.0,
+            mistake: Some("inwards".into()),
+            picture: Vec::new(),
+        }],
+        normal_matrices: vec![outcome::PageMatrix {
+            draw: 1,
+            passed: false,
+            error: 1.0,
+            expected: None,
+            found: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            mistake: Some("other".into()),
+        }],
+        ..Default::default()
+    });
+    let summary = report::class_summary(&[ana, passing("bo")]);
+    let ids: Vec<&str> = summary.mistakes.iter().map(|m| m.id.as_str()).collect();
+    // A K that is none of the usual mistakes is not one to count.
+    assert_eq!(ids, ["page-normals-inwards"]);
+    assert_eq!(summary.mistakes[0].name, "the page's normals pointing into the surface");
+    assert_eq!(summary.mistakes[0].students, ["ana"]);
+}
