@@ -5,6 +5,7 @@
 use std::collections::{HashMap, HashSet};
 
 use glam::DVec3;
+use outcome::page::PictureVertex;
 use outcome::Message;
 use serde::{Deserialize, Serialize};
 
@@ -46,17 +47,6 @@ pub struct MeshNormals {
 
 /// The most vertices a mesh's picture keeps.
 pub const PICTURE_VERTICES: usize = 4096;
-
-/// A vertex in the report's picture of a mesh's normals.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct PictureVertex {
-    /// Its position, object space.
-    pub position: [f32; 3],
-    /// Its normal as uploaded.
-    pub normal: [f32; 3],
-    /// Whether that normal is off both readings of the reference.
-    pub wrong: bool,
-}
 
 /// What a capture shows, check by check.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -127,7 +117,7 @@ fn normals(capture: &Capture, names: &PageNames, reading: Reading) -> (Vec<MeshN
             draw.elements,
             draw.args.clone().into_iter().map(|a| a.map(f64::to_bits)).collect::<Vec<_>>(),
         );
-        if !seen.insert(format!("{key:?}")) {
+        if !seen.insert(key) {
             continue;
         }
         let mesh = (|| {

@@ -19,9 +19,8 @@ mod normal_matrix;
 mod normals;
 
 pub use capture::{instrumentation, Capture};
-pub use findings::{
-    findings, MeshNormals, PageFindings, PageNames, PictureVertex, PICTURE_VERTICES, SMOOTH_ANGLE_DEGREES,
-};
+pub use findings::{findings, MeshNormals, PageFindings, PageNames, PICTURE_VERTICES, SMOOTH_ANGLE_DEGREES};
+pub use outcome::page::PictureVertex;
 
 pub use normal_matrix::{check_normal_matrices, Draw, NormalMatrixCheck, NormalMatrixMistake, NORMAL_MATRIX_TOLERANCE};
 pub use normals::{check_normals, check_normals_as, NormalsCheck, NormalsMistake, Reading, Sharing, NORMALS_TOLERANCE};

@@ -141,7 +141,8 @@ pub fn grade_page(
         Ok(c) => c,
         Err(e) => return tool_failure(e.to_string()),
     };
-    let meshes = function_meshes();
+    // The catalog's meshes are built only for a page whose normals function is asked for.
+    let meshes = if options.page.normals_function.is_some() { function_meshes() } else { Vec::new() };
     let function = options
         .page
         .normals_function
@@ -162,9 +163,6 @@ pub fn grade_page(
         Ok(r) => r,
         Err(e) => return tool_failure(format!("the browser could not run {file}: {e}")),
     };
-    if let (Some(path), Some(json)) = (std::env::var_os("SHADECHECK_DUMP_CAPTURE"), &run.delivered) {
-        let _ = std::fs::write(path, json);
-    }
     let capture = run.delivered.as_deref().map(Capture::parse);
     let capture = match capture {
         Some(Ok(c)) => Some(c),

@@ -83,11 +83,7 @@ pub(super) fn computation_checks(
             worst_vertex: m.check.worst_vertex,
             worst: m.check.worst,
             mistake: m.check.mistake.map(|x| kebab(&x)),
-            picture: m
-                .picture
-                .iter()
-                .map(|v| outcome::page::PictureVertex { position: v.position, normal: v.normal, wrong: v.wrong })
-                .collect(),
+            picture: m.picture.clone(),
         })
         .collect();
     result.normal_matrices = f
